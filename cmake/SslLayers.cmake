@@ -1,4 +1,4 @@
-# The layer map of DESIGN.md, in one place: which folders may include which.
+# The layer map of docs/DESIGN.md, in one place: which folders may include which.
 # A folder's rule names the layers whose headers it may include (its own is always allowed).
 # The include check (check_layering.cmake) and ssl_add_layer's link check both read it.
 set(SSL_LAYER_RULES

@@ -71,6 +71,6 @@ foreach(layer ${_layers})
 endforeach()
 
 if(_violations GREATER 0)
-  message(FATAL_ERROR "${_violations} layering violation(s); see DESIGN.md for the allowed directions")
+  message(FATAL_ERROR "${_violations} layering violation(s); see docs/DESIGN.md for the allowed directions")
 endif()
 message(STATUS "layering: ${_files_read} files checked, no violations")
