@@ -12,6 +12,7 @@ endif()
 option(SSL_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(SSL_BUILD_BENCH "Build the benchmarks in bench/" ON)
 option(SSL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SSL_BUILD_FUZZERS "Build the libFuzzer targets (needs clang)" OFF)
 set(SSL_ARCH "x86-64-v3" CACHE STRING "Instruction-set baseline (-march); empty for the compiler default")
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)

@@ -6,7 +6,7 @@
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")"
 
-usage() { echo "usage: bash setup.sh run|test|build [--preset release|asan|debug]" >&2; exit 2; }
+usage() { echo "usage: bash setup.sh run|test|build [--preset release|asan|debug|fuzz]" >&2; exit 2; }
 [ $# -ge 1 ] || usage
 action=$1; shift
 preset=release
@@ -16,7 +16,7 @@ while [ $# -gt 0 ]; do
     *) usage ;;
   esac
 done
-case $preset in release|asan|debug) ;; *) usage ;; esac
+case $preset in release|asan|debug|fuzz) ;; *) usage ;; esac
 
 install_packages() {
   local missing=()

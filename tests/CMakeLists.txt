@@ -6,16 +6,35 @@ function(ssl_add_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main GTest::gmock ssl_compile_options)
-  target_compile_definitions(${name} PRIVATE SSL_TEST_FIXTURES="${CMAKE_CURRENT_SOURCE_DIR}/fixtures")
+  target_compile_definitions(${name} PRIVATE SSL_TEST_FIXTURES="${PROJECT_SOURCE_DIR}/tests/fixtures")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endfunction()
 
-ssl_add_test(core_tests
-  SOURCES
-    core/parse_number_test.cpp
-    core/xml_document_test.cpp
-    core/logging_test.cpp
-  LIBS ssl_core)
+# ssl_add_fuzzer(<name> SOURCES ... LIBS ... SEEDS <dir> [SECONDS n]): a libFuzzer target (clang,
+# SSL_BUILD_FUZZERS=ON), run by CTest for a bounded time over its seed corpus.
+set(SSL_FUZZ_SECONDS 20 CACHE STRING "How long CTest runs each fuzzer")
+function(ssl_add_fuzzer name)
+  if(NOT SSL_BUILD_FUZZERS)
+    return()
+  endif()
+  cmake_parse_arguments(F "" "SEEDS" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${F_SOURCES})
+  target_link_libraries(${name} PRIVATE ${F_LIBS} ssl_compile_options)
+  target_compile_options(${name} PRIVATE -fsanitize=fuzzer)
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+  set(_corpus ${CMAKE_CURRENT_BINARY_DIR}/fuzz_corpus/${name})
+  file(MAKE_DIRECTORY ${_corpus})
+  add_test(NAME fuzz.${name}
+    COMMAND ${name} -max_total_time=${SSL_FUZZ_SECONDS} -rss_limit_mb=2048 -timeout=10 ${_corpus} ${F_SEEDS})
+  set_tests_properties(fuzz.${name} PROPERTIES TIMEOUT 600 LABELS fuzz)
+endfunction()
+
+# One folder of suites per layer; a layer's tests arrive with the layer.
+foreach(layer core envs learning server_bridge agent behaviors ssl_gym)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
+    add_subdirectory(${layer})
+  endif()
+endforeach()
 
 # The layering rules hold for the project's own tree...
 add_test(NAME layering.project_tree

@@ -87,6 +87,8 @@ struct BadCase {
   const char* contains;  // expected text in the message
 };
 
+void PrintTo(const BadCase& c, std::ostream* os) { *os << c.label; }
+
 std::string huge_file() {
   std::string s = "<?xml version=\"1.0\"?>\n<experiment seed=\"1\">\n";
   while (s.size() < (9u << 20)) s += "  <!-- padding padding padding padding padding padding -->\n";
