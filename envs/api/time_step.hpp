@@ -1,0 +1,42 @@
+#pragma once
+// What an environment hands back from reset() and step(): the "data" half, one value per
+// worker and env instance, whose buffers are reused from step to step so that the learner's
+// millions of steps do not allocate.
+#include <Eigen/Core>
+
+namespace ssl::envs {
+
+// One row per agent (row-major, so an agent's vector is contiguous).
+using AgentMatrix = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+// Row i lists, slot by slot, which agent's message receiver i gets; kNoSender leaves that
+// slot zero (a3c3.md 1.2, step 5).
+using DeliveryMap = Eigen::Matrix<int, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+inline constexpr int kNoSender = -1;
+
+struct TimeStep {
+  AgentMatrix observations;          // N x observation_size
+  AgentMatrix central_observations;  // N x central_observation_size
+  Eigen::VectorXf rewards;           // N; for RewardKind::kTeam every entry is the team reward
+  // What this step adds to the logged episode return: the sum of the per-agent rewards, or
+  // the team reward once (a3c3.md 1.3).
+  float team_reward = 0.0F;
+  // Kept apart as Gymnasium does (a3c3.md, Decision 3): terminated is the task's own end,
+  // truncated is the step cap of EnvSpec::max_episode_steps.
+  bool terminated = false;
+  bool truncated = false;
+  // Who receives whose message at the next step; it routes the messages passed to the step
+  // that produced it (sent at t, received at t+1).
+  DeliveryMap delivery;  // N x S
+  // The messages each agent receives at the next step, slot k in columns [k*C, (k+1)*C),
+  // zeros where the delivery map has kNoSender. All zeros after reset (a3c3.md 1.2).
+  AgentMatrix received_messages;  // N x (S*C)
+  // This step's value of each counter named in EnvSpec::metric_names.
+  Eigen::VectorXf metrics;
+  // Steps taken in this episode so far (0 after reset).
+  int step_index = 0;
+
+  bool done() const { return terminated || truncated; }
+};
+
+}  // namespace ssl::envs
