@@ -1,0 +1,69 @@
+#include "learning/optim/shared_parameters.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace ssl::learning {
+
+SharedParameters::SharedParameters(std::vector<float> initial, AdamConfig config, SharingMode mode)
+    : config_(config), mode_(mode), params_(std::move(initial)), m_(params_.size(), 0.0f), v_(params_.size(), 0.0f) {}
+
+void SharedParameters::copy_to(std::span<float> local) const {
+  if (local.size() != params_.size()) throw std::invalid_argument("SharedParameters::copy_to: size mismatch");
+  if (mode_ == SharingMode::kLocked) {
+    std::lock_guard lock(mutex_);
+    std::copy(params_.begin(), params_.end(), local.begin());
+    return;
+  }
+  auto* p = const_cast<float*>(params_.data());  // atomic_ref needs a non-const object; loads only
+  for (std::size_t i = 0; i < local.size(); ++i) local[i] = std::atomic_ref<float>(p[i]).load(std::memory_order_relaxed);
+}
+
+std::int64_t SharedParameters::apply(std::span<const float> grad, ParamRange range) {
+  if (grad.size() != range.size || range.offset + range.size > params_.size()) {
+    throw std::invalid_argument("SharedParameters::apply: range does not fit");
+  }
+  if (mode_ == SharingMode::kLocked) {
+    std::lock_guard lock(mutex_);
+    const std::int64_t t = step_.fetch_add(1, std::memory_order_relaxed) + 1;
+    adam_update(config_, t, grad, range, params_, m_, v_);
+    return t;
+  }
+  const std::int64_t t = step_.fetch_add(1, std::memory_order_relaxed) + 1;
+  const float lr_t = static_cast<float>(adam_step_size(config_, t));
+  const float b1 = static_cast<float>(config_.beta1);
+  const float b2 = static_cast<float>(config_.beta2);
+  const float eps = static_cast<float>(config_.epsilon);
+  for (std::size_t i = 0; i < range.size; ++i) {
+    const std::size_t k = range.offset + i;
+    std::atomic_ref<float> pm(m_[k]);
+    std::atomic_ref<float> pv(v_[k]);
+    std::atomic_ref<float> pp(params_[k]);
+    const float g = grad[i];
+    const float m = b1 * pm.load(std::memory_order_relaxed) + (1.0f - b1) * g;
+    const float v = b2 * pv.load(std::memory_order_relaxed) + (1.0f - b2) * g * g;
+    pm.store(m, std::memory_order_relaxed);
+    pv.store(v, std::memory_order_relaxed);
+    pp.store(pp.load(std::memory_order_relaxed) - lr_t * m / (std::sqrt(v) + eps), std::memory_order_relaxed);
+  }
+  return t;
+}
+
+AdamSnapshot SharedParameters::snapshot() const {
+  std::lock_guard lock(mutex_);
+  return {params_, m_, v_, step_.load()};
+}
+
+void SharedParameters::restore(const AdamSnapshot& s) {
+  if (s.params.size() != params_.size() || s.m.size() != params_.size() || s.v.size() != params_.size()) {
+    throw std::invalid_argument("SharedParameters::restore: snapshot of a different network");
+  }
+  std::lock_guard lock(mutex_);
+  params_ = s.params;
+  m_ = s.m;
+  v_ = s.v;
+  step_.store(s.step);
+}
+
+}  // namespace ssl::learning

@@ -1,0 +1,9 @@
+ssl_add_test(learning_nn_tests
+  SOURCES
+    activation_test.cpp
+    mlp_test.cpp
+    init_test.cpp
+    grad_clip_test.cpp
+    adam_test.cpp
+    shared_parameters_test.cpp
+  LIBS ssl_learning)
