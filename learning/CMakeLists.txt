@@ -5,4 +5,8 @@ ssl_add_layer(learning
     nn/init.cpp
     optim/adam.cpp
     optim/shared_parameters.cpp
-  PUBLIC_LIBS Eigen3::Eigen ssl_core Threads::Threads)
+    a3c3/a3c3_model.cpp
+    a3c3/a3c3_net.cpp
+    a3c3/message_credit.cpp
+    a3c3/comm_channel.cpp
+  PUBLIC_LIBS Eigen3::Eigen ssl_envs_api ssl_core Threads::Threads)

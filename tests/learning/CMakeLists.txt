@@ -7,3 +7,9 @@ ssl_add_test(learning_nn_tests
     adam_test.cpp
     shared_parameters_test.cpp
   LIBS ssl_learning)
+
+ssl_add_test(learning_a3c3_tests
+  SOURCES
+    a3c3_net_test.cpp
+    message_credit_test.cpp
+  LIBS ssl_learning)

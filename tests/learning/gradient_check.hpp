@@ -27,7 +27,7 @@ inline std::vector<double> numeric_gradient(const std::function<double()>& f, st
   return g;
 }
 
-// Every component agrees to `tol` relative to max(1, |value|); returns how many were compared.
+// Every component agrees to `tol` relative to max(1, |value|).
 inline void expect_gradients_near(std::span<const double> analytic, std::span<const double> numeric, double tol,
                                   const std::string& what) {
   ASSERT_EQ(analytic.size(), numeric.size()) << what;
@@ -41,6 +41,10 @@ inline void expect_gradients_near(std::span<const double> analytic, std::span<co
       worst_i = i;
     }
   }
+  // A check of gradients that are all ~0 would prove nothing.
+  double largest = 0.0;
+  for (double n : numeric) largest = std::max(largest, std::abs(n));
+  EXPECT_GT(largest, 1e-3) << what << ": the gradient is too small to check anything";
   EXPECT_LT(worst, tol) << what << ": worst component " << worst_i << " analytic " << analytic[worst_i]
                         << " numeric " << numeric[worst_i];
 }
