@@ -9,4 +9,19 @@ ssl_add_layer(learning
     a3c3/a3c3_net.cpp
     a3c3/message_credit.cpp
     a3c3/comm_channel.cpp
+    a3c3/team_actor.cpp
+    a3c3/worker.cpp
+    a3c3/trainer.cpp
+    a3c3/evaluation.cpp
+    io/checkpoint.cpp
+    io/metrics_csv.cpp
+    experiment/experiment.cpp
+    apps/train_command.cpp
+    apps/eval_command.cpp
   PUBLIC_LIBS Eigen3::Eigen ssl_envs_api ssl_core Threads::Threads)
+ssl_embed_text(TARGET ssl_learning NAME experiment_xsd FILE schemas/experiment.xsd NAMESPACE ssl::learning)
+
+# The binaries link envs/poc too; only the library above is held to the layer rule.
+if(TARGET ssl_envs_poc)
+  add_subdirectory(apps)
+endif()
