@@ -9,7 +9,12 @@ ssl_add_layer(server_bridge
     percept/percept.cpp
     percept/percept_decoder.cpp
     effector/action.cpp
-  PUBLIC_LIBS ssl_core Eigen3::Eigen)
+    net/framed_socket.cpp
+    net/agent_connection.cpp
+    net/trainer_command.cpp
+    net/monitor_state.cpp
+    net/monitor_client.cpp
+  PUBLIC_LIBS ssl_core Eigen3::Eigen Boost::headers Threads::Threads)
 
 ssl_embed_text(TARGET ssl_server_bridge NAME robot_model_schema FILE robot/robot_model.xsd NAMESPACE ssl::server_bridge)
 foreach(type 0 1 2 3 4)

@@ -5,4 +5,10 @@ ssl_add_test(server_bridge_codec_tests
     percept_decoder_test.cpp
     action_test.cpp
     robot_model_test.cpp
+    monitor_state_test.cpp
+    trainer_command_test.cpp
+  LIBS ssl_server_bridge)
+
+ssl_add_test(server_bridge_net_tests
+  SOURCES connection_test.cpp
   LIBS ssl_server_bridge)

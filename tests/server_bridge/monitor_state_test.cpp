@@ -1,0 +1,96 @@
+#include "server_bridge/net/monitor_state.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "golden.hpp"
+
+namespace ssl::server_bridge {
+namespace {
+
+const RobotTruth* find_robot(const GroundTruth& t, Side side, int unum) {
+  for (const auto& r : t.robots) {
+    if (r.side == side && r.unum == unum) return &r;
+  }
+  return nullptr;
+}
+
+TEST(MonitorState, HeaderWithoutAgents) {
+  MonitorState s;
+  auto kind = s.apply(testing::golden("monitor_header_no_agents"));
+  ASSERT_TRUE(kind) << kind.error();
+  EXPECT_EQ(*kind, MonitorUpdate::kHeader);
+  EXPECT_EQ(s.parameter("FieldLength"), 30.0);
+  EXPECT_EQ(s.parameter("GoalWidth"), 2.1);
+  EXPECT_EQ(s.parameter("BallRadius"), 0.042);
+  EXPECT_EQ(s.parameter("RuleHalfTime"), 300.0);
+  ASSERT_EQ(s.play_modes().size(), 21u);
+  EXPECT_EQ(s.play_modes()[3], "PlayOn");
+  EXPECT_EQ(s.game().play_mode, PlayMode::kBeforeKickOff);
+  EXPECT_TRUE(s.truth().robots.empty());
+  ASSERT_TRUE(s.truth().ball_m);
+  EXPECT_NEAR(s.truth().ball_m->z(), 0.042, 0.003);  // resting slightly sunk into the soft contact
+}
+
+TEST(MonitorState, HeaderWithFourAgentsGivesTheirPoses) {
+  MonitorState s;
+  ASSERT_TRUE(s.apply(testing::golden("monitor_header_4_agents")));
+  EXPECT_EQ(s.game().team_left, "TeamA");
+  EXPECT_EQ(s.game().team_right, "TeamB");
+  const auto& t = s.truth();
+  ASSERT_EQ(t.robots.size(), 4u);
+  const RobotTruth* l1 = find_robot(t, Side::kLeft, 1);
+  ASSERT_NE(l1, nullptr);
+  EXPECT_NEAR(l1->torso_m.x(), -1.99233, 1e-5);
+  EXPECT_NEAR(l1->torso_m.z(), 0.383872, 1e-5);
+  EXPECT_NEAR(l1->heading_rad, std::atan2(-0.0418477, 0.999124), 1e-6);  // beamed to face +x, with noise
+  EXPECT_NEAR(l1->head_m.z(), 0.538865, 1e-5);
+  EXPECT_GT(l1->uprightness, 0.99);
+  EXPECT_EQ(l1->robot_type, 0);
+  const RobotTruth* r1 = find_robot(t, Side::kRight, 1);
+  ASSERT_NE(r1, nullptr);
+  EXPECT_GT(r1->torso_m.x(), 1.5);  // (beam -2 0 0) in its own frame: global (+2, 0) facing -x
+  EXPECT_GT(std::abs(r1->heading_rad), std::numbers::pi * 0.8);
+  const RobotTruth* l3 = find_robot(t, Side::kLeft, 3);
+  ASSERT_NE(l3, nullptr);
+  EXPECT_EQ(l3->robot_type, 4);
+  EXPECT_NEAR(l3->torso_m.x(), -6, 0.1);
+  EXPECT_NEAR(l3->torso_m.y(), -2, 0.1);
+}
+
+TEST(MonitorState, PartialUpdatesMoveTheFallingRobot) {
+  MonitorState s;
+  ASSERT_TRUE(s.apply(testing::golden("monitor_header_4_agents")));
+  auto still = s.apply(testing::golden("monitor_update_static_beforekickoff"));
+  ASSERT_TRUE(still) << still.error();
+  EXPECT_EQ(*still, MonitorUpdate::kPartialScene);
+  double previous_z = find_robot(s.truth(), Side::kLeft, 1)->torso_m.z();
+  for (const char* name : {"monitor_update_playon_0", "monitor_update_playon_1", "monitor_update_playon_2"}) {
+    auto kind = s.apply(testing::golden(name));
+    ASSERT_TRUE(kind) << name << ": " << kind.error();
+    const RobotTruth* l1 = find_robot(s.truth(), Side::kLeft, 1);
+    ASSERT_NE(l1, nullptr);
+    EXPECT_LT(l1->torso_m.z(), previous_z) << name;  // L1 is falling forward
+    previous_z = l1->torso_m.z();
+  }
+  EXPECT_NEAR(s.game().time_s, 0.24, 1e-9);
+  EXPECT_LT(find_robot(s.truth(), Side::kLeft, 1)->uprightness, 0.7);
+}
+
+TEST(MonitorState, MismatchedPartialUpdateIsAnErrorAndKeepsTheScene) {
+  MonitorState s;
+  ASSERT_TRUE(s.apply(testing::golden("monitor_header_no_agents")));
+  const auto ball = *s.truth().ball_m;
+  auto kind = s.apply(testing::golden("monitor_update_playon_0"));  // from a scene with four robots
+  ASSERT_FALSE(kind);
+  EXPECT_NE(kind.error().find("does not match"), std::string::npos) << kind.error();
+  EXPECT_EQ(*s.truth().ball_m, ball);
+  EXPECT_FALSE(MonitorState().apply("((time 0.1))(RDS 0 1)((nd))"));  // nothing to update yet
+  EXPECT_FALSE(s.apply("((time 0.1))(RDS 0 1)((nd (SLT 1 2 3))"));
+  EXPECT_FALSE(s.apply("garbage"));
+}
+
+}  // namespace
+}  // namespace ssl::server_bridge
