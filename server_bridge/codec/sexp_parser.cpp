@@ -1,5 +1,7 @@
 #include "server_bridge/codec/sexp_parser.hpp"
 
+#include <algorithm>
+
 namespace ssl::server_bridge {
 namespace {
 
@@ -47,65 +49,69 @@ SexpView SexpView::find(std::string_view name) const {
 }
 
 std::optional<SexpError> SexpDocument::parse(std::string_view payload, const SexpLimits& limits) {
-  nodes_.clear();
-  stack_.clear();
-  last_child_.clear();
   payload_ = payload;
+  node_count_ = 0;
   if (payload.size() >= kNone) {
     return SexpError{0, "payload of " + std::to_string(payload.size()) + " bytes is too large"};
   }
-  auto fail = [this](std::size_t offset, std::string message) {
-    nodes_.clear();
-    return SexpError{offset, std::move(message)};
-  };
-  auto add = [this](Node node) -> std::uint32_t {
-    const auto index = static_cast<std::uint32_t>(nodes_.size());
-    nodes_.push_back(node);
-    if (!stack_.empty()) {
-      const auto parent = stack_.back();
-      auto& last = last_child_.back();
-      if (last == kNone) {
-        nodes_[parent].first_child = index;
-      } else {
-        nodes_[last].next_sibling = index;
-      }
-      last = index;
-      ++nodes_[parent].child_count;
+  // The node array only ever grows, so after the first messages of a stream it never
+  // allocates; nodes are written by index, with one capacity check per node.
+  const std::size_t bound = limits.max_nodes + 1;
+  if (nodes_.size() < 64) nodes_.resize(64);
+  Node* nodes = nodes_.data();
+  std::uint32_t count = 0;
+  auto fail = [](std::size_t offset, std::string message) { return SexpError{offset, std::move(message)}; };
+  open_.clear();
+  nodes[count++] = Node{0, 0, kNone, kNone, 0, true};  // the root, never closed by ')'
+  open_.push_back({0, kNone});
+  auto link = [&](std::uint32_t index) {
+    OpenList& parent = open_.back();
+    if (parent.last == kNone) {
+      nodes[parent.node].first_child = index;
+    } else {
+      nodes[parent.last].next_sibling = index;
     }
-    return index;
+    parent.last = index;
+    ++nodes[parent.node].child_count;
   };
 
-  stack_.push_back(0);
-  last_child_.push_back(kNone);
-  nodes_.push_back(Node{0, 0, kNone, kNone, 0, true});  // the root, never closed by ')'
-
+  const char* const data = payload.data();
   const std::size_t n = payload.size();
   std::size_t i = 0;
   while (i < n) {
-    const char c = payload[i];
+    const char c = data[i];
     if (is_space(c)) {
       ++i;
-    } else if (c == '(') {
-      if (stack_.size() > limits.max_depth) return fail(i, "lists nested deeper than " + std::to_string(limits.max_depth));
-      const auto index = add(Node{static_cast<std::uint32_t>(i), 0, kNone, kNone, 0, true});
-      stack_.push_back(index);
-      last_child_.push_back(kNone);
+      continue;
+    }
+    if (count >= bound) return fail(i, "more than " + std::to_string(limits.max_nodes) + " nodes");
+    if (count == nodes_.size()) {
+      nodes_.resize(std::min(bound, 2 * nodes_.size()));
+      nodes = nodes_.data();
+    }
+    if (c == '(') {
+      if (open_.size() > limits.max_depth) return fail(i, "lists nested deeper than " + std::to_string(limits.max_depth));
+      const std::uint32_t index = count++;
+      nodes[index] = Node{static_cast<std::uint32_t>(i), 0, kNone, kNone, 0, true};
+      link(index);
+      open_.push_back({index, kNone});
       ++i;
     } else if (c == ')') {
-      if (stack_.size() == 1) return fail(i, "')' without a matching '('");
-      if (nodes_[stack_.back()].child_count == 0) return fail(nodes_[stack_.back()].offset, "empty list '()'");
-      stack_.pop_back();
-      last_child_.pop_back();
+      if (open_.size() == 1) return fail(i, "')' without a matching '('");
+      if (open_.back().last == kNone) return fail(nodes[open_.back().node].offset, "empty list '()'");
+      open_.pop_back();
       ++i;
     } else {
-      if (stack_.size() == 1) return fail(i, "atom outside of any list");
+      if (open_.size() == 1) return fail(i, "atom outside of any list");
       const std::size_t start = i;
-      while (i < n && !is_delimiter(payload[i])) ++i;
-      add(Node{static_cast<std::uint32_t>(start), static_cast<std::uint32_t>(i - start), kNone, kNone, 0, false});
+      while (i < n && !is_delimiter(data[i])) ++i;
+      const std::uint32_t index = count++;
+      nodes[index] = Node{static_cast<std::uint32_t>(start), static_cast<std::uint32_t>(i - start), kNone, kNone, 0, false};
+      link(index);
     }
-    if (nodes_.size() > limits.max_nodes) return fail(i, "more than " + std::to_string(limits.max_nodes) + " nodes");
   }
-  if (stack_.size() > 1) return fail(nodes_[stack_.back()].offset, "list opened here is not closed");
+  if (open_.size() > 1) return fail(nodes[open_.back().node].offset, "list opened here is not closed");
+  node_count_ = count;
   return std::nullopt;
 }
 

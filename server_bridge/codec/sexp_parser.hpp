@@ -81,8 +81,8 @@ class SexpDocument {
   std::optional<SexpError> parse(std::string_view payload, const SexpLimits& limits = {});
 
   // A list node holding the top-level lists.
-  SexpView root() const { return nodes_.empty() ? SexpView() : SexpView(this, 0); }
-  std::size_t node_count() const { return nodes_.size(); }
+  SexpView root() const { return node_count_ == 0 ? SexpView() : SexpView(this, 0); }
+  std::size_t node_count() const { return node_count_; }
 
  private:
   friend class SexpView;
@@ -95,10 +95,14 @@ class SexpDocument {
     std::uint32_t child_count = 0;
     bool is_list;
   };
+  struct OpenList {
+    std::uint32_t node;
+    std::uint32_t last;  // last child so far, kNone while empty
+  };
   std::string_view payload_;
-  std::vector<Node> nodes_;
-  std::vector<std::uint32_t> stack_;  // open lists while parsing: their node and last child
-  std::vector<std::uint32_t> last_child_;
+  std::vector<Node> nodes_;  // sized to a bound of the node count; only node_count_ are in use
+  std::size_t node_count_ = 0;
+  std::vector<OpenList> open_;
 };
 
 // Splits into tokens only, without building nodes: the lower bound a full decode is measured

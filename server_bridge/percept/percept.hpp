@@ -87,6 +87,28 @@ enum class Foot : std::uint8_t { kLeft, kRight, kLeftToe, kRightToe };
 inline constexpr std::size_t kFootCount = 4;
 inline constexpr std::array<std::string_view, kFootCount> kFootNames{"lf", "rf", "lf1", "rf1"};
 
+// An optional whose storage survives reset(), so a decode loop reuses the vectors inside.
+template <class T>
+class Reusable {
+ public:
+  explicit operator bool() const { return present_; }
+  bool has_value() const { return present_; }
+  T& emplace() {
+    value_.clear();
+    present_ = true;
+    return value_;
+  }
+  void reset() { present_ = false; }
+  T& operator*() { return value_; }
+  const T& operator*() const { return value_; }
+  T* operator->() { return &value_; }
+  const T* operator->() const { return &value_; }
+
+ private:
+  T value_{};
+  bool present_ = false;
+};
+
 struct Percept {
   std::optional<double> time_s;  // server (simulation) time
   std::optional<GameStatePercept> game_state;
@@ -94,7 +116,7 @@ struct Percept {
   std::optional<Eigen::Vector3d> accel_m_s2;  // torso frame
   std::array<std::optional<double>, kJointCount> joint_angle_rad;
   std::array<std::optional<ForceResistance>, kFootCount> force;  // absent: foot in the air
-  std::optional<VisionPercept> vision;
+  Reusable<VisionPercept> vision;
   std::vector<HeardMessage> heard;
   int unknown_perceptors = 0;  // skipped names, for forward compatibility with newer servers
   int unknown_fields = 0;

@@ -65,6 +65,14 @@ void set_once(std::optional<T>& slot, T value, const SexpView& at, std::string_v
   slot = std::move(value);
 }
 
+// The same, for perceptors keyed by name; the message is only built when it is needed.
+template <class T>
+void set_once_named(std::optional<T>& slot, T value, const SexpView& at, std::string_view perceptor,
+                    std::string_view name) {
+  if (slot) fail(at, "duplicate (" + std::string(perceptor) + " (n " + std::string(name) + ") ...)");
+  slot = std::move(value);
+}
+
 template <std::size_t N>
 std::optional<std::size_t> index_in(const std::array<std::string_view, N>& names, std::string_view name) {
   for (std::size_t i = 0; i < N; ++i) {
@@ -103,7 +111,7 @@ class Decoder {
       ++out_.unknown_fields;
       return;
     }
-    set_once(out_.joint_angle_rad[index_of(*id)], angle_deg * kDegToRad, p, "(HJ (n " + std::string(joint) + ") ...)");
+    set_once_named(out_.joint_angle_rad[index_of(*id)], angle_deg * kDegToRad, p, "HJ", joint);
   }
 
   void game_state(const SexpView& p) {
@@ -145,7 +153,7 @@ class Decoder {
       return;
     }
     ForceResistance f{vec3(required(p, "c"), "c"), vec3(required(p, "f"), "f")};
-    set_once(out_.force[*foot], f, p, "(FRP (n " + std::string(n.atom()) + ") ...)");
+    set_once_named(out_.force[*foot], f, p, "FRP", n.atom());
   }
 
   // (hear TEAM TIME self|DIRECTION MESSAGE); servers without message labels omit TEAM.
@@ -171,14 +179,14 @@ class Decoder {
 
   void see(const SexpView& p) {
     if (out_.vision) fail(p, "duplicate (See ...)");
-    VisionPercept& v = out_.vision.emplace();
+    VisionPercept& v = out_.vision.emplace();  // reuses the vectors of the previous See
     for (auto it = p.first().next(); it.valid(); it = it.next()) {
       if (!it.is_list()) fail(it, "expected an object list in (See ...)");
       const std::string_view name = it.head();
       if (name == "B") {
         set_once(v.ball, polar(it.child(1)), it, "ball");
       } else if (name == "P") {
-        v.players.push_back(player(it));
+        player(it, v.players.emplace_back());
       } else if (name == "L") {
         if (it.size() != 3) fail(it, "expected (L (pol ...) (pol ...))");
         v.lines.push_back({polar(it.child(1)), polar(it.child(2))});
@@ -196,8 +204,7 @@ class Decoder {
     }
   }
 
-  SeenPlayer player(const SexpView& p) {
-    SeenPlayer s;
+  void player(const SexpView& p, SeenPlayer& s) {
     for (auto it = p.first().next(); it.valid(); it = it.next()) {
       const std::string_view field = it.head();
       if (field == "team") {
@@ -210,7 +217,6 @@ class Decoder {
         ++out_.unknown_fields;
       }
     }
-    return s;
   }
 
   Percept& out_;

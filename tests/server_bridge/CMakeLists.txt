@@ -12,3 +12,8 @@ ssl_add_test(server_bridge_codec_tests
 ssl_add_test(server_bridge_net_tests
   SOURCES connection_test.cpp
   LIBS ssl_server_bridge)
+
+set(_seeds ${PROJECT_SOURCE_DIR}/tests/fixtures/rcssserver3d-0.7.3/messages)
+ssl_add_fuzzer(frame_fuzz SOURCES frame_fuzz.cpp LIBS ssl_server_bridge SEEDS ${_seeds})
+ssl_add_fuzzer(sexp_fuzz SOURCES sexp_fuzz.cpp LIBS ssl_server_bridge SEEDS ${_seeds})
+ssl_add_fuzzer(percept_fuzz SOURCES percept_fuzz.cpp LIBS ssl_server_bridge SEEDS ${_seeds})
