@@ -21,3 +21,4 @@ foreach(type 0 1 2 3 4)
   ssl_embed_text(TARGET ssl_server_bridge NAME nao_type${type}_xml FILE robot/data/nao_type${type}.xml
                  NAMESPACE ssl::server_bridge)
 endforeach()
+add_subdirectory(standin)

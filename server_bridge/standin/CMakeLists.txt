@@ -1,0 +1,6 @@
+ssl_add_layer(server_bridge/standin
+  SOURCES
+    physics/materials.cpp
+    physics/ode_handles.cpp
+    physics/physics_world.cpp
+  PUBLIC_LIBS ssl_server_bridge ssl_core PkgConfig::ODE)

@@ -1,0 +1,425 @@
+#include "server_bridge/standin/physics/physics_world.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <stdexcept>
+
+namespace ssl::standin {
+
+using server_bridge::BodyShape;
+using server_bridge::ColliderKind;
+using server_bridge::JointId;
+using server_bridge::RobotModel;
+
+struct PhysicsWorld::GeomInfo {
+  enum class Kind { kStatic, kField, kBall, kRobot };
+  Kind kind = Kind::kStatic;
+  MaterialId material = MaterialId::kDefault;
+  int robot = -1;
+  int body = -1;
+  int touch_sensor = -1;
+};
+
+namespace {
+
+constexpr double kRobotLinearDrag = 0.01;  // protocol.md 13.4: DragController on every robot body
+constexpr double kRobotAngularDrag = 0.01;
+constexpr double kBallLinearDrag = 0.01;  // protocol.md 13.6
+constexpr double kBallAngularDrag = 0.00005;
+const Eigen::Vector3d kGravity(0, 0, -9.81);
+
+Eigen::Vector3d to_eigen(const dReal* v) { return {v[0], v[1], v[2]}; }
+
+Eigen::Matrix3d rotation_of(dBodyID b) {
+  const dReal* r = dBodyGetRotation(b);  // row-major 3x4
+  Eigen::Matrix3d m;
+  m << r[0], r[1], r[2], r[4], r[5], r[6], r[8], r[9], r[10];
+  return m;
+}
+
+void set_rotation(dBodyID b, const Eigen::Matrix3d& m) {
+  dMatrix3 r;
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) r[i * 4 + j] = m(i, j);
+    r[i * 4 + 3] = 0;
+  }
+  dBodySetRotation(b, r);
+}
+
+void zero_velocity(dBodyID b) {
+  dBodySetLinearVel(b, 0, 0, 0);
+  dBodySetAngularVel(b, 0, 0, 0);
+}
+
+}  // namespace
+
+PhysicsWorld::PhysicsWorld() {
+  ensure_ode_initialised();
+  world_ = dWorldCreate();
+  dWorldSetGravity(world_, kGravity.x(), kGravity.y(), kGravity.z());
+  dWorldSetCFM(world_, 1e-5);
+  // ERP is never set by the real server: ODE's default 0.2 applies.
+  dWorldSetAutoDisableFlag(world_, 1);
+  dWorldSetAutoDisableLinearThreshold(world_, 0.01);
+  dWorldSetAutoDisableAngularThreshold(world_, 0.01);
+  dWorldSetAutoDisableSteps(world_, 10);
+  dWorldSetAutoDisableTime(world_, 0);
+  dWorldSetAutoDisableAverageSamplesCount(world_, 1);
+  dWorldSetContactSurfaceLayer(world_, 0.001);
+  space_ = dHashSpaceCreate(nullptr);
+  contacts_ = dJointGroupCreate(0);
+
+  dGeomID field = dCreatePlane(space_, 0, 0, 1, 0);
+  geom_infos_.push_back({GeomInfo::Kind::kField, MaterialId::kField});
+  dGeomSetData(field, &geom_infos_.back());
+
+  // Walls 1 m thick reaching 0.5 m up, 9.99 m behind the goal lines and 15 m beyond the sidelines.
+  make_static_box({-24.99, 0, 0}, {1, 51, 1});
+  make_static_box({24.99, 0, 0}, {1, 51, 1});
+  make_static_box({0, 25, 0}, {50.98, 1, 1});
+  make_static_box({0, -25, 0}, {50.98, 1, 1});
+  // Goals (protocol.md 13.2): side posts over the full depth, back wall, top plate. The
+  // goal box used for goal detection is not solid; the referee does that geometry itself.
+  for (const double s : {-1.0, 1.0}) {
+    make_static_box({s * 15.3, 1.07, 0.4}, {0.6, 0.04, 0.8});
+    make_static_box({s * 15.3, -1.07, 0.4}, {0.6, 0.04, 0.8});
+    make_static_box({s * 15.58, 0, 0.4}, {0.04, 2.1, 0.8});
+    make_static_box({s * 15.3, 0, 0.82}, {0.6, 2.18, 0.04});
+  }
+
+  ball_ = dBodyCreate(world_);
+  dMass mass;
+  dMassSetSphereTotal(&mass, kBallMassKg, kBallRadiusM);
+  dBodySetMass(ball_, &mass);
+  dBodySetPosition(ball_, 0, 0, kBallRadiusM);
+  dGeomID ball_geom = dCreateSphere(space_, kBallRadiusM);
+  dGeomSetBody(ball_geom, ball_);
+  geom_infos_.push_back({GeomInfo::Kind::kBall, MaterialId::kBall});
+  dGeomSetData(ball_geom, &geom_infos_.back());
+}
+
+PhysicsWorld::~PhysicsWorld() {
+  dJointGroupDestroy(contacts_);
+  dSpaceDestroy(space_);  // destroys the geoms and sub-spaces it holds (cleanup is on by default)
+  dWorldDestroy(world_);  // and with it every body and joint
+}
+
+void PhysicsWorld::make_static_box(const Eigen::Vector3d& centre, const Eigen::Vector3d& size) {
+  dGeomID g = dCreateBox(space_, size.x(), size.y(), size.z());
+  dGeomSetPosition(g, centre.x(), centre.y(), centre.z());
+  geom_infos_.push_back({GeomInfo::Kind::kStatic, MaterialId::kDefault});
+  dGeomSetData(g, &geom_infos_.back());
+}
+
+PhysicsWorld::GeomInfo* PhysicsWorld::info(dGeomID g) const { return static_cast<GeomInfo*>(dGeomGetData(g)); }
+
+int PhysicsWorld::add_robot(const RobotModel& model, const Eigen::Vector3d& torso_m) {
+  const int id = static_cast<int>(robots_.size());
+  auto r = std::make_unique<RobotBody>();
+  r->model = &model;
+  r->space = dHashSpaceCreate(space_);
+  r->bodies.resize(model.bodies.size());
+  r->geoms.resize(model.bodies.size(), nullptr);
+  r->touch.resize(model.touch_sensors.size());
+  for (std::size_t t = 0; t < model.touch_sensors.size(); ++t) r->touch[t].body = model.touch_sensors[t].body;
+  for (std::size_t i = 0; i < model.bodies.size(); ++i) {
+    const auto& part = model.bodies[i];
+    dBodyID b = dBodyCreate(world_);
+    const Eigen::Vector3d p = torso_m + part.centre_m;
+    dBodySetPosition(b, p.x(), p.y(), p.z());
+    dMass mass;
+    dGeomID geom = nullptr;
+    switch (part.shape) {
+      case BodyShape::kBox:
+        dMassSetBoxTotal(&mass, part.mass_kg, part.box_size_m.x(), part.box_size_m.y(), part.box_size_m.z());
+        if (part.collider != ColliderKind::kNone) {
+          geom = dCreateBox(r->space, part.box_size_m.x(), part.box_size_m.y(), part.box_size_m.z());
+        }
+        break;
+      case BodyShape::kSphere:
+        dMassSetSphereTotal(&mass, part.mass_kg, part.radius_m);
+        if (part.collider != ColliderKind::kNone) geom = dCreateSphere(r->space, part.radius_m);
+        break;
+      case BodyShape::kCapsule:
+        dMassSetCapsuleTotal(&mass, part.mass_kg, 3, part.radius_m, part.length_m);
+        if (part.collider != ColliderKind::kNone) geom = dCreateCapsule(r->space, part.radius_m, part.length_m);
+        break;
+    }
+    dBodySetMass(b, &mass);
+    r->bodies[i] = b;
+    if (geom) {
+      dGeomSetBody(geom, b);
+      GeomInfo gi{GeomInfo::Kind::kRobot, part.collider == ColliderKind::kFoot ? MaterialId::kFoot : MaterialId::kRobot,
+                  id, static_cast<int>(i), -1};
+      for (std::size_t t = 0; t < model.touch_sensors.size(); ++t) {
+        if (model.touch_sensors[t].body == static_cast<int>(i)) gi.touch_sensor = static_cast<int>(t);
+      }
+      geom_infos_.push_back(gi);
+      dGeomSetData(geom, &geom_infos_.back());
+      r->geoms[i] = geom;
+    }
+  }
+  for (const auto& jm : model.joints) {
+    dJointID j = dJointCreateHinge(world_, nullptr);
+    dJointAttach(j, r->bodies[static_cast<std::size_t>(jm.child_body)], r->bodies[static_cast<std::size_t>(jm.parent_body)]);
+    const Eigen::Vector3d anchor = torso_m + jm.anchor_m;
+    dJointSetHingeAnchor(j, anchor.x(), anchor.y(), anchor.z());
+    dJointSetHingeAxis(j, jm.axis.x(), jm.axis.y(), jm.axis.z());
+    // protocol.md 13.5: one motor per joint, active from the start with velocity 0.
+    dJointSetHingeParam(j, dParamLoStop, jm.min_rad);
+    dJointSetHingeParam(j, dParamHiStop, jm.max_rad);
+    dJointSetHingeParam(j, dParamFMax, 10);
+    dJointSetHingeParam(j, dParamVel, 0);
+    dJointSetHingeParam(j, dParamCFM, 1e-8);
+    dJointSetHingeParam(j, dParamStopCFM, 1e-8);
+    dJointSetHingeParam(j, dParamStopERP, 0.8);
+    dJointSetHingeParam(j, dParamFudgeFactor, 1e-5);
+    dJointSetHingeParam(j, dParamBounce, 1);
+    r->joints[server_bridge::index_of(jm.id)] = j;
+  }
+  robots_.push_back(std::move(r));
+  return id;
+}
+
+void PhysicsWorld::remove_robot(int robot) {
+  auto& r = robots_.at(static_cast<std::size_t>(robot));
+  if (!r) return;
+  for (dJointID j : r->joints) {
+    if (j) dJointDestroy(j);
+  }
+  dSpaceDestroy(r->space);  // its geoms go with it
+  for (dBodyID b : r->bodies) dBodyDestroy(b);
+  r.reset();
+}
+
+bool PhysicsWorld::has_robot(int robot) const {
+  return robot >= 0 && static_cast<std::size_t>(robot) < robots_.size() && robots_[static_cast<std::size_t>(robot)];
+}
+
+void PhysicsWorld::command_joint(int robot, JointId joint, double velocity_rad_s) {
+  RobotBody& r = *robots_.at(static_cast<std::size_t>(robot));
+  const dJointID j = r.joints[server_bridge::index_of(joint)];
+  const auto* jm = r.model->joint(joint);
+  if (!j || !jm || !std::isfinite(velocity_rad_s)) return;
+  double v = std::clamp(velocity_rad_s, -jm->max_speed_rad_s, jm->max_speed_rad_s);
+  if (r.frozen[server_bridge::index_of(joint)]) v = 0;
+  // The 0.7.2+ "exploding toes" fix: compared in degrees, strictly inside the stops.
+  constexpr double kToDeg = 180.0 / 3.14159265358979323846;
+  const double angle_deg = dJointGetHingeAngle(j) * kToDeg;
+  if (angle_deg > jm->min_rad * kToDeg && angle_deg < jm->max_rad * kToDeg) {
+    dJointSetHingeParam(j, dParamVel, v);
+    r.commanded_rad_s[server_bridge::index_of(joint)] = v;
+  }
+  if (velocity_rad_s != 0) dBodyEnable(dJointGetBody(j, 0));
+}
+
+std::optional<double> PhysicsWorld::joint_angle_rad(int robot, JointId joint) const {
+  const RobotBody& r = *robots_.at(static_cast<std::size_t>(robot));
+  const dJointID j = r.joints[server_bridge::index_of(joint)];
+  if (!j) return std::nullopt;
+  return dJointGetHingeAngle(j);
+}
+
+void PhysicsWorld::set_frozen(int robot, JointId joint, bool frozen) {
+  robots_.at(static_cast<std::size_t>(robot))->frozen[server_bridge::index_of(joint)] = frozen;
+}
+
+void PhysicsWorld::move_robot(int robot, const Eigen::Vector3d& torso_m, double yaw_rad) {
+  RobotBody& r = *robots_.at(static_cast<std::size_t>(robot));
+  const Eigen::Vector3d old_p = to_eigen(dBodyGetPosition(r.torso()));
+  const Eigen::Matrix3d old_r = rotation_of(r.torso());
+  const Eigen::Matrix3d new_r = Eigen::AngleAxisd(yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const Eigen::Matrix3d delta = new_r * old_r.transpose();
+  for (dBodyID b : r.bodies) {
+    const Eigen::Vector3d p = torso_m + delta * (to_eigen(dBodyGetPosition(b)) - old_p);
+    const Eigen::Matrix3d rot = delta * rotation_of(b);
+    dBodySetPosition(b, p.x(), p.y(), p.z());
+    set_rotation(b, rot);
+    zero_velocity(b);
+  }
+  r.previous_torso_velocity.setZero();
+}
+
+void PhysicsWorld::translate_robot(int robot, const Eigen::Vector3d& torso_m) {
+  RobotBody& r = *robots_.at(static_cast<std::size_t>(robot));
+  const Eigen::Vector3d delta = torso_m - to_eigen(dBodyGetPosition(r.torso()));
+  for (dBodyID b : r.bodies) {
+    const Eigen::Vector3d p = to_eigen(dBodyGetPosition(b)) + delta;
+    dBodySetPosition(b, p.x(), p.y(), p.z());
+    zero_velocity(b);
+  }
+}
+
+BodyPose PhysicsWorld::body_pose(int robot, int body) const {
+  const RobotBody& r = *robots_.at(static_cast<std::size_t>(robot));
+  const dBodyID b = r.bodies.at(static_cast<std::size_t>(body));
+  return {to_eigen(dBodyGetPosition(b)), rotation_of(b)};
+}
+
+Eigen::Vector3d PhysicsWorld::gyro_rad_s(int robot) const {
+  const RobotBody& r = *robots_.at(static_cast<std::size_t>(robot));
+  return rotation_of(r.torso()).transpose() * to_eigen(dBodyGetAngularVel(r.torso()));
+}
+
+void PhysicsWorld::set_ball_position(const Eigen::Vector3d& p) {
+  dBodySetPosition(ball_, p.x(), p.y(), p.z());
+  dBodyEnable(ball_);
+}
+
+void PhysicsWorld::set_ball_velocity(const Eigen::Vector3d& v) {
+  dBodySetLinearVel(ball_, v.x(), v.y(), v.z());
+  dBodySetAngularVel(ball_, 0, 0, 0);
+  dBodyEnable(ball_);
+}
+
+void PhysicsWorld::place_ball(const Eigen::Vector3d& p) {
+  dBodySetPosition(ball_, p.x(), p.y(), p.z());
+  zero_velocity(ball_);
+  dBodyEnable(ball_);
+}
+
+Eigen::Vector3d PhysicsWorld::ball_position() const { return to_eigen(dBodyGetPosition(ball_)); }
+Eigen::Vector3d PhysicsWorld::ball_velocity() const { return to_eigen(dBodyGetLinearVel(ball_)); }
+
+void PhysicsWorld::near_callback(void* data, dGeomID a, dGeomID b) {
+  auto* self = static_cast<PhysicsWorld*>(data);
+  if (dGeomIsSpace(a) || dGeomIsSpace(b)) {
+    // A robot's own space is never collided with itself: no self-collision in ODE (13.2).
+    dSpaceCollide2(a, b, data, &PhysicsWorld::near_callback);
+    return;
+  }
+  self->collide_pair(a, b);
+}
+
+void PhysicsWorld::collide_pair(dGeomID a, dGeomID b) {
+  GeomInfo* ia = info(a);
+  GeomInfo* ib = info(b);
+  if (!ia || !ib) return;
+  const bool a_static = ia->kind == GeomInfo::Kind::kStatic || ia->kind == GeomInfo::Kind::kField;
+  const bool b_static = ib->kind == GeomInfo::Kind::kStatic || ib->kind == GeomInfo::Kind::kField;
+  if (a_static && b_static) return;
+  // Moving geoms come first against static ones, as ODE's hash space passes them against the
+  // plane; this is what makes the foot the contact's first body on the ground (13.2).
+  if (a_static) {
+    std::swap(a, b);
+    std::swap(ia, ib);
+  }
+  std::array<dContact, 4> contact{};
+  const int n = dCollide(a, b, static_cast<int>(contact.size()), &contact[0].geom, sizeof(dContact));
+  if (n <= 0) return;
+  const ContactSurface s = mix(material(ia->material), material(ib->material));
+  dBodyID body_a = dGeomGetBody(a);
+  dBodyID body_b = dGeomGetBody(b);
+  const bool ball_touch = (ia->kind == GeomInfo::Kind::kBall && ib->kind == GeomInfo::Kind::kRobot) ||
+                          (ib->kind == GeomInfo::Kind::kBall && ia->kind == GeomInfo::Kind::kRobot);
+  if (ball_touch) {
+    const GeomInfo* robot_part = ia->kind == GeomInfo::Kind::kRobot ? ia : ib;
+    robots_[static_cast<std::size_t>(robot_part->robot)]->touched_ball = true;
+  }
+  for (int i = 0; i < n; ++i) {
+    dContact& c = contact[static_cast<std::size_t>(i)];
+    c.surface.mode = 0;
+    c.surface.mu = dInfinity;
+    if (s.bounce) {
+      c.surface.mode |= dContactBounce;
+      c.surface.bounce = s.bounce_value;
+      c.surface.bounce_vel = s.bounce_velocity;
+    }
+    if (s.soft_erp) {
+      c.surface.mode |= dContactSoftERP;
+      c.surface.soft_erp = s.erp;
+    }
+    if (s.soft_cfm) {
+      c.surface.mode |= dContactSoftCFM;
+      c.surface.soft_cfm = s.cfm;
+    }
+    if (s.slip) {
+      c.surface.mode |= dContactSlip1 | dContactSlip2;
+      c.surface.slip1 = s.slip_value;
+      c.surface.slip2 = s.slip_value;
+    }
+    dJointID j = dJointCreateContact(world_, contacts_, &c);
+    dJointAttach(j, body_a, body_b);
+    ++contacts_last_step_;
+    // The foot's handler creates the joint, and measures it, only as the pair's first geom.
+    if (ia->touch_sensor >= 0) {
+      feedback_.emplace_back();
+      dJointSetFeedback(j, &feedback_.back());
+      foot_feedback_.push_back({ia->robot, ia->touch_sensor, true, &feedback_.back(),
+                                Eigen::Vector3d(c.geom.pos[0], c.geom.pos[1], c.geom.pos[2])});
+      ++robots_[static_cast<std::size_t>(ia->robot)]->touch[static_cast<std::size_t>(ia->touch_sensor)].contacts;
+    }
+  }
+}
+
+void PhysicsWorld::step() {
+  // Pre-physics pass (13.1): drag, accelerometer, clear the contact lists.
+  for (auto& r : robots_) {
+    if (!r) continue;
+    for (dBodyID b : r->bodies) {
+      if (!dBodyIsEnabled(b)) continue;
+      const Eigen::Vector3d v = to_eigen(dBodyGetLinearVel(b));
+      const Eigen::Vector3d w = to_eigen(dBodyGetAngularVel(b));
+      dBodyAddForce(b, -kRobotLinearDrag * v.x(), -kRobotLinearDrag * v.y(), -kRobotLinearDrag * v.z());
+      dBodyAddTorque(b, -kRobotAngularDrag * w.x(), -kRobotAngularDrag * w.y(), -kRobotAngularDrag * w.z());
+    }
+    const Eigen::Vector3d v_torso = to_eigen(dBodyGetLinearVel(r->torso()));
+    const Eigen::Vector3d a_world = (v_torso - r->previous_torso_velocity) / kStepS - kGravity;
+    r->accelerometer_m_s2 = rotation_of(r->torso()).transpose() * a_world;
+    r->previous_torso_velocity = v_torso;
+    for (auto& t : r->touch) t.contacts = 0;
+    r->touched_ball = false;
+  }
+  if (dBodyIsEnabled(ball_)) {
+    const Eigen::Vector3d v = ball_velocity();
+    const Eigen::Vector3d w = to_eigen(dBodyGetAngularVel(ball_));
+    dBodyAddForce(ball_, -kBallLinearDrag * v.x(), -kBallLinearDrag * v.y(), -kBallLinearDrag * v.z());
+    dBodyAddTorque(ball_, -kBallAngularDrag * w.x(), -kBallAngularDrag * w.y(), -kBallAngularDrag * w.z());
+  }
+  contacts_last_step_ = 0;
+  dSpaceCollide(space_, this, &PhysicsWorld::near_callback);
+  dWorldStep(world_, kStepS);
+  time_s_ += kStepS;
+
+  // FRP (13.6): total force on the foot and the force-weighted contact centre, in the foot frame.
+  struct Sum {
+    Eigen::Vector3d force = Eigen::Vector3d::Zero();
+    Eigen::Vector3d weighted = Eigen::Vector3d::Zero();
+    double weight = 0;
+  };
+  std::vector<std::vector<Sum>> sums(robots_.size());
+  for (const auto& f : foot_feedback_) {
+    auto& per_robot = sums[static_cast<std::size_t>(f.robot)];
+    per_robot.resize(robots_[static_cast<std::size_t>(f.robot)]->touch.size());
+    Sum& s = per_robot[static_cast<std::size_t>(f.sensor)];
+    const Eigen::Vector3d force = f.foot_is_body1 ? to_eigen(f.feedback->f1) : to_eigen(f.feedback->f2);
+    s.force += force;
+    s.weighted += f.point_m * force.norm();
+    s.weight += force.norm();
+  }
+  for (std::size_t i = 0; i < robots_.size(); ++i) {
+    auto& r = robots_[i];
+    if (!r) continue;
+    for (std::size_t t = 0; t < r->touch.size(); ++t) {
+      TouchSensorState& ts = r->touch[t];
+      if (ts.contacts == 0) {
+        ts.measured = false;
+        continue;
+      }
+      const Sum s = t < sums[i].size() ? sums[i][t] : Sum{};
+      if (s.weight <= 0) continue;  // contacts without force (a sleeping foot): repeat the last value
+      const dBodyID foot = r->bodies[static_cast<std::size_t>(ts.body)];
+      const Eigen::Matrix3d rot = rotation_of(foot);
+      const Eigen::Vector3d centre = s.weighted / s.weight;
+      ts.centre_m = rot.transpose() * (centre - to_eigen(dBodyGetPosition(foot)));
+      ts.force_n = rot.transpose() * s.force;
+      ts.measured = true;
+    }
+  }
+  dJointGroupEmpty(contacts_);
+  feedback_.clear();
+  foot_feedback_.clear();
+}
+
+}  // namespace ssl::standin

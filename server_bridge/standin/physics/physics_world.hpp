@@ -1,0 +1,104 @@
+#pragma once
+// The stand-in's physics: ODE with the real server's settings (protocol.md 13.1): gravity, CFM
+// 1e-5, ERP 0.2, auto-disable with ODE's default thresholds, contact surface layer 1 mm,
+// dWorldStep (not QuickStep), exactly one 0.02 s step per cycle, the field plane, walls, goals,
+// the ball and the robots.
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include <deque>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "server_bridge/robot/robot_model.hpp"
+#include "server_bridge/standin/physics/materials.hpp"
+#include "server_bridge/standin/physics/robot_body.hpp"
+
+namespace ssl::standin {
+
+inline constexpr double kStepS = 0.02;
+inline constexpr double kBallRadiusM = 0.042;
+inline constexpr double kBallMassKg = 0.026;
+
+struct BodyPose {
+  Eigen::Vector3d position_m = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
+};
+
+class PhysicsWorld {
+ public:
+  PhysicsWorld();
+  ~PhysicsWorld();
+  PhysicsWorld(const PhysicsWorld&) = delete;
+  PhysicsWorld& operator=(const PhysicsWorld&) = delete;
+
+  // A new robot in its spawn pose: every body axis-aligned, all joint angles 0, the torso at
+  // `torso_m`. Returns its handle.
+  int add_robot(const server_bridge::RobotModel& model, const Eigen::Vector3d& torso_m);
+  void remove_robot(int robot);
+  bool has_robot(int robot) const;
+
+  // One cycle: drag, accelerometer, collision, dWorldStep(0.02), sensor read-out.
+  void step();
+
+  // The hinge effector (protocol.md 13.5): clamp to the joint's max speed, write the velocity
+  // only while the angle is strictly inside its stops (else the old one stays), and wake the
+  // child body for any non-zero command.
+  void command_joint(int robot, server_bridge::JointId joint, double velocity_rad_s);
+  std::optional<double> joint_angle_rad(int robot, server_bridge::JointId joint) const;
+  void set_frozen(int robot, server_bridge::JointId joint, bool frozen);
+
+  // Teleports. move_robot sets the torso upright facing `yaw_rad` about +z (of the robot frame,
+  // whose forward is +y) and carries every body rigidly with it; translate_robot keeps the
+  // orientation. Both zero all velocities and, as the real server, do not wake the bodies.
+  void move_robot(int robot, const Eigen::Vector3d& torso_m, double yaw_rad);
+  void translate_robot(int robot, const Eigen::Vector3d& torso_m);
+
+  BodyPose body_pose(int robot, int body) const;
+  BodyPose torso_pose(int robot) const { return body_pose(robot, 0); }
+  Eigen::Vector3d gyro_rad_s(int robot) const;  // torso frame
+  Eigen::Vector3d accelerometer_m_s2(int robot) const { return robots_.at(robot)->accelerometer_m_s2; }
+  const std::vector<TouchSensorState>& touch_sensors(int robot) const { return robots_.at(robot)->touch; }
+  bool touched_ball(int robot) const { return robots_.at(robot)->touched_ball; }
+  const server_bridge::RobotModel& model(int robot) const { return *robots_.at(robot)->model; }
+
+  // Trainer semantics (protocol.md 13.7): setting the position keeps the velocity; setting the
+  // velocity zeroes the spin; both wake the ball. place_ball is the referee's: zero velocities.
+  void set_ball_position(const Eigen::Vector3d& p);
+  void set_ball_velocity(const Eigen::Vector3d& v);
+  void place_ball(const Eigen::Vector3d& p);
+  Eigen::Vector3d ball_position() const;
+  Eigen::Vector3d ball_velocity() const;
+
+  double time_s() const { return time_s_; }
+  std::size_t contacts_last_step() const { return contacts_last_step_; }
+
+ private:
+  struct GeomInfo;
+  static void near_callback(void* data, dGeomID a, dGeomID b);
+  void collide_pair(dGeomID a, dGeomID b);
+  void make_static_box(const Eigen::Vector3d& centre, const Eigen::Vector3d& size);
+  GeomInfo* info(dGeomID g) const;
+
+  dWorldID world_ = nullptr;
+  dSpaceID space_ = nullptr;
+  dJointGroupID contacts_ = nullptr;
+  dBodyID ball_ = nullptr;
+  std::vector<std::unique_ptr<RobotBody>> robots_;  // null where removed
+  std::deque<GeomInfo> geom_infos_;                 // stable addresses for dGeomSetData
+  // Joint feedback of this step's foot contacts; a deque keeps the addresses ODE holds.
+  std::deque<dJointFeedback> feedback_;
+  struct FootFeedback {
+    int robot;
+    int sensor;
+    bool foot_is_body1;
+    dJointFeedback* feedback;
+    Eigen::Vector3d point_m;
+  };
+  std::vector<FootFeedback> foot_feedback_;
+  double time_s_ = 0;
+  std::size_t contacts_last_step_ = 0;
+};
+
+}  // namespace ssl::standin

@@ -1,0 +1,47 @@
+#pragma once
+// One NAO in the ODE world, built from its robot model (protocol.md 13.4-13.5): a body per part
+// with a uniform-solid mass, colliders on the parts that have them, a hinge per joint attached
+// as (child, parent) with the real server's motor and stop parameters.
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include <array>
+#include <optional>
+#include <vector>
+
+#include "server_bridge/robot/robot_model.hpp"
+#include "server_bridge/standin/physics/ode_handles.hpp"
+
+namespace ssl::standin {
+
+struct FootContactSample {
+  Eigen::Vector3d force_n = Eigen::Vector3d::Zero();   // world, on the foot
+  Eigen::Vector3d point_m = Eigen::Vector3d::Zero();   // world contact position
+};
+
+struct TouchSensorState {
+  int body = -1;
+  int contacts = 0;  // contact points this step
+  // What the last step measured, in the foot frame; kept when a step's force sums to zero.
+  Eigen::Vector3d centre_m = Eigen::Vector3d::Zero();
+  Eigen::Vector3d force_n = Eigen::Vector3d::Zero();
+  bool measured = false;
+};
+
+struct RobotBody {
+  const server_bridge::RobotModel* model = nullptr;
+  dSpaceID space = nullptr;
+  std::vector<dBodyID> bodies;  // as model->bodies
+  std::vector<dGeomID> geoms;   // as model->bodies; null where the part has no collider
+  std::array<dJointID, server_bridge::kJointCount> joints{};  // null where the type lacks the joint
+  std::array<double, server_bridge::kJointCount> commanded_rad_s{};
+  std::array<bool, server_bridge::kJointCount> frozen{};  // self-collision freeze (rules)
+  std::vector<TouchSensorState> touch;                    // as model->touch_sensors
+  Eigen::Vector3d previous_torso_velocity = Eigen::Vector3d::Zero();
+  Eigen::Vector3d accelerometer_m_s2{0, 0, 9.81};  // torso frame, computed before each step
+  bool touched_ball = false;                       // a contact with the ball in the last step
+
+  dBodyID torso() const { return bodies.front(); }
+};
+
+}  // namespace ssl::standin
