@@ -52,7 +52,16 @@ std::int64_t SharedParameters::apply(std::span<const float> grad, ParamRange ran
 
 AdamSnapshot SharedParameters::snapshot() const {
   std::lock_guard lock(mutex_);
-  return {params_, m_, v_, step_.load()};
+  if (mode_ == SharingMode::kLocked) return {params_, m_, v_, step_.load()};
+  // Hogwild workers may be writing while a checkpoint is taken: read element by element through
+  // atomic_ref as they write (the snapshot is then as consistent as Hogwild itself).
+  auto copy = [](const std::vector<float>& from) {
+    std::vector<float> to(from.size());
+    auto* p = const_cast<float*>(from.data());
+    for (std::size_t i = 0; i < to.size(); ++i) to[i] = std::atomic_ref<float>(p[i]).load(std::memory_order_relaxed);
+    return to;
+  };
+  return {copy(params_), copy(m_), copy(v_), step_.load()};
 }
 
 void SharedParameters::restore(const AdamSnapshot& s) {

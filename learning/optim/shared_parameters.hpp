@@ -41,7 +41,8 @@ class SharedParameters {
   // One Adam update of [range] with `grad` (grad.size() == range.size); returns its step t.
   std::int64_t apply(std::span<const float> grad, ParamRange range);
 
-  // For checkpoints: a copy of everything, and its restoration (not concurrent with training).
+  // For checkpoints: a copy of everything (safe while workers train), and its restoration
+  // (before the workers start).
   AdamSnapshot snapshot() const;
   void restore(const AdamSnapshot& s);
 

@@ -13,3 +13,12 @@ ssl_add_test(learning_a3c3_tests
     a3c3_net_test.cpp
     message_credit_test.cpp
   LIBS ssl_learning)
+
+ssl_add_test(learning_training_tests
+  SOURCES
+    checkpoint_test.cpp
+    experiment_test.cpp
+    trainer_test.cpp
+    commands_test.cpp
+  LIBS ssl_learning ssl_envs_poc)
+target_compile_definitions(learning_training_tests PRIVATE SSL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
