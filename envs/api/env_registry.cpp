@@ -1,6 +1,7 @@
 #include "envs/api/env_registry.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 #include <utility>
 
 #include "envs/api/env_error.hpp"
@@ -48,7 +49,20 @@ ResolvedParams EnvRegistry::resolve(const std::string& name, const EnvParams& pa
 
 std::unique_ptr<MultiAgentEnv> EnvRegistry::make(const std::string& name,
                                                  const EnvParams& params) const {
-  return entry(name).make_env(resolve(name, params));
+  return build(name, resolve(name, params));
+}
+
+std::unique_ptr<MultiAgentEnv> EnvRegistry::build(const std::string& name,
+                                                  const ResolvedParams& params) const {
+  try {
+    return entry(name).make_env(params);
+  } catch (const EnvError&) {
+    throw;
+  } catch (const std::invalid_argument& e) {
+    // A combination the per-parameter ranges could not rule out (e.g. a window wider than
+    // the map): reported like any other bad parameter.
+    throw EnvError("environment '" + name + "': " + e.what());
+  }
 }
 
 std::vector<std::unique_ptr<MultiAgentEnv>> EnvRegistry::make_many(const std::string& name,
@@ -58,7 +72,7 @@ std::vector<std::unique_ptr<MultiAgentEnv>> EnvRegistry::make_many(const std::st
   const ResolvedParams resolved = resolve(name, params);
   std::vector<std::unique_ptr<MultiAgentEnv>> out;
   out.reserve(static_cast<std::size_t>(count));
-  for (int i = 0; i < count; ++i) out.push_back(entry(name).make_env(resolved));
+  for (int i = 0; i < count; ++i) out.push_back(build(name, resolved));
   return out;
 }
 

@@ -44,6 +44,8 @@ class EnvRegistry {
                                               const EnvParams& params = {}) const;
 
  private:
+  std::unique_ptr<MultiAgentEnv> build(const std::string& name, const ResolvedParams& params) const;
+
   std::vector<EnvEntry> entries_;
 };
 

@@ -53,6 +53,9 @@ class MultiAgentEnv {
   virtual void on_step(std::span<const int> actions, TimeStep& out) = 0;
 
   Rng& rng() { return rng_; }
+  // For an env that lets a caller place its state mid-episode (hand-worked tests, replays):
+  // it rewrites the observations of the running step in place.
+  TimeStep& current() { return current_; }
 
  private:
   void check_actions(std::span<const int> actions) const;

@@ -1,0 +1,98 @@
+// The hand-written controllers are the bar A3C3 must reach (paper, POC results), so they
+// must be clearly better than chance: mean team return over 200 seeded episodes each.
+#include <gtest/gtest.h>
+
+#include "envs/api/episode_rollout.hpp"
+#include "envs/api/random_policy.hpp"
+#include "envs/poc/navigation_heuristic.hpp"
+#include "envs/poc/poc_registry.hpp"
+#include "envs/poc/pursuit.hpp"
+#include "envs/poc/traffic_heuristic.hpp"
+
+namespace ssl::envs::poc {
+namespace {
+
+constexpr int kEpisodes = 200;
+constexpr std::uint64_t kFirstSeed = 1000;
+
+struct Means {
+  double heuristic;
+  double random;
+};
+
+Means compare(const std::string& name) {
+  const EnvRegistry registry = poc_registry();
+  auto env = registry.make(name);
+  auto heuristic = registry.make_heuristic(name);
+  RandomPolicy random(env->spec().num_actions);
+  return {mean_return(*env, *heuristic, kEpisodes, kFirstSeed),
+          mean_return(*env, random, kEpisodes, kFirstSeed)};
+}
+
+TEST(Heuristics, HiddenRewardSweepAndGather) {
+  const Means m = compare("poc/hidden_reward");
+  // Gathering all 4 agents pays 16 a step; chance finds the target alone, late.
+  EXPECT_GT(m.heuristic, 80.0);
+  EXPECT_LT(m.random, 10.0);
+}
+
+TEST(Heuristics, NavigationAssignmentCoversEveryLandmarkEveryTime) {
+  const EnvRegistry registry = poc_registry();
+  auto env = registry.make("poc/navigation");
+  auto heuristic = registry.make_heuristic("poc/navigation");
+  for (int e = 0; e < kEpisodes; ++e) {
+    const EpisodeResult r = run_episode(*env, *heuristic, kFirstSeed + static_cast<std::uint64_t>(e));
+    ASSERT_DOUBLE_EQ(r.episode_return, 2.0) << "episode " << e;
+    ASSERT_TRUE(r.terminated);
+    ASSERT_LE(r.steps, 14);  // at most 7 + 7 torus steps away
+  }
+  const Means m = compare("poc/navigation");
+  EXPECT_LT(m.random, 0.5);
+}
+
+TEST(Heuristics, NavigationAssignmentMinimisesTheLongestWalk) {
+  // Agent 0 is next to landmark 1 and agent 1 next to landmark 0: the crossed assignment.
+  const std::vector<int> goals = NavigationHeuristic::assign(
+      {Cell{0, 0}, Cell{10, 10}}, {Cell{10, 11}, Cell{1, 0}}, 15);
+  EXPECT_EQ(goals, (std::vector<int>{1, 0}));
+}
+
+TEST(Heuristics, PursuitCornersThePrey) {
+  const EnvRegistry registry = poc_registry();
+  auto env = registry.make("poc/pursuit");
+  auto heuristic = registry.make_heuristic("poc/pursuit");
+  RandomPolicy random(5);
+  double h_steps = 0;
+  double r_captures = 0;
+  double h_return = 0;
+  double r_return = 0;
+  for (int e = 0; e < kEpisodes; ++e) {
+    const auto seed = kFirstSeed + static_cast<std::uint64_t>(e);
+    const EpisodeResult h = run_episode(*env, *heuristic, seed);
+    const EpisodeResult r = run_episode(*env, random, seed);
+    h_steps += h.steps;
+    h_return += h.episode_return;
+    r_return += r.episode_return;
+    r_captures += r.metrics[Pursuit::kCaptures];
+  }
+  // Chance almost never clears the map within the 500-step cap; the heuristic usually does.
+  EXPECT_LT(h_steps / kEpisodes, 260.0);
+  EXPECT_GT(h_return / kEpisodes, r_return / kEpisodes + 100.0);
+  EXPECT_LT(r_captures / kEpisodes, 4.0);
+}
+
+TEST(Heuristics, TrafficRuleAndQueueAwareness) {
+  const Means m = compare("poc/traffic");
+  EXPECT_GT(m.heuristic, 100.0);
+  EXPECT_LT(m.random, -200.0);
+  // The original's rule alone is good; looking down the queue is better still.
+  const EnvRegistry registry = poc_registry();
+  auto env = registry.make("poc/traffic");
+  TrafficHeuristic rule_only(40, false);
+  const double rule = mean_return(*env, rule_only, kEpisodes, kFirstSeed);
+  EXPECT_GT(rule, 80.0);
+  EXPECT_GT(m.heuristic, rule);
+}
+
+}  // namespace
+}  // namespace ssl::envs::poc
