@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "learning/a3c3/team_actor.hpp"
+#include "learning/nn/aligned_vector.hpp"
 
 namespace ssl::learning {
 
@@ -18,6 +19,7 @@ void summarize(EvaluationResult& r) {
 
 EvaluationResult evaluate_policy(const A3c3Model& model, const A3c3Config& config, std::span<const float> params,
                                  envs::MultiAgentEnv& env, int episodes, std::uint64_t seed, bool greedy) {
+  const AlignedFloats local(params.begin(), params.end());  // a fixed alignment: see aligned_vector.hpp
   TeamActor actor(model, env.spec().num_agents, {config.comm_noise, config.delivery_failure, config.jumble});
   EvaluationResult result;
   for (int k = 0; k < episodes; ++k) {
@@ -28,7 +30,7 @@ EvaluationResult evaluate_policy(const A3c3Model& model, const A3c3Config& confi
     double ret = 0.0;
     int steps = 0;
     while (true) {
-      actor.act(params, *ts, rng, greedy, false);
+      actor.act(local, *ts, rng, greedy, false);
       ts = &env.step(actor.actions());
       ret += static_cast<double>(ts->team_reward);
       ++steps;

@@ -61,9 +61,9 @@ class A3c3Worker {
   int id_;
   std::uint64_t seed_;
   int agents_;
-  std::vector<float> local_;
-  std::vector<float> grad_;
-  std::vector<float> pooled_;
+  AlignedFloats local_;
+  AlignedFloats grad_;
+  AlignedFloats pooled_;
   TeamActor actor_;
   A3c3Net<float> learner_;
   Segment<float> segment_;

@@ -7,7 +7,7 @@
 namespace ssl::learning {
 
 SharedParameters::SharedParameters(std::vector<float> initial, AdamConfig config, SharingMode mode)
-    : config_(config), mode_(mode), params_(std::move(initial)), m_(params_.size(), 0.0f), v_(params_.size(), 0.0f) {}
+    : config_(config), mode_(mode), params_(initial.begin(), initial.end()), m_(params_.size(), 0.0f), v_(params_.size(), 0.0f) {}
 
 void SharedParameters::copy_to(std::span<float> local) const {
   if (local.size() != params_.size()) throw std::invalid_argument("SharedParameters::copy_to: size mismatch");
@@ -52,10 +52,11 @@ std::int64_t SharedParameters::apply(std::span<const float> grad, ParamRange ran
 
 AdamSnapshot SharedParameters::snapshot() const {
   std::lock_guard lock(mutex_);
-  if (mode_ == SharingMode::kLocked) return {params_, m_, v_, step_.load()};
+  auto plain = [](const AlignedFloats& from) { return std::vector<float>(from.begin(), from.end()); };
+  if (mode_ == SharingMode::kLocked) return {plain(params_), plain(m_), plain(v_), step_.load()};
   // Hogwild workers may be writing while a checkpoint is taken: read element by element through
   // atomic_ref as they write (the snapshot is then as consistent as Hogwild itself).
-  auto copy = [](const std::vector<float>& from) {
+  auto copy = [](const AlignedFloats& from) {
     std::vector<float> to(from.size());
     auto* p = const_cast<float*>(from.data());
     for (std::size_t i = 0; i < to.size(); ++i) to[i] = std::atomic_ref<float>(p[i]).load(std::memory_order_relaxed);
@@ -69,9 +70,9 @@ void SharedParameters::restore(const AdamSnapshot& s) {
     throw std::invalid_argument("SharedParameters::restore: snapshot of a different network");
   }
   std::lock_guard lock(mutex_);
-  params_ = s.params;
-  m_ = s.m;
-  v_ = s.v;
+  params_.assign(s.params.begin(), s.params.end());
+  m_.assign(s.m.begin(), s.m.end());
+  v_.assign(s.v.begin(), s.v.end());
   step_.store(s.step);
 }
 

@@ -15,6 +15,7 @@
 #include <span>
 #include <vector>
 
+#include "learning/nn/aligned_vector.hpp"
 #include "learning/optim/adam.hpp"
 
 namespace ssl::learning {
@@ -49,9 +50,9 @@ class SharedParameters {
  private:
   AdamConfig config_;
   SharingMode mode_;
-  std::vector<float> params_;
-  std::vector<float> m_;
-  std::vector<float> v_;
+  AlignedFloats params_;
+  AlignedFloats m_;
+  AlignedFloats v_;
   std::atomic<std::int64_t> step_{0};
   mutable std::mutex mutex_;
 };
