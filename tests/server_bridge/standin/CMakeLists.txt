@@ -1,0 +1,10 @@
+# The stand-in's library is declared in server_bridge/standin/; until server_bridge/ adds that
+# folder itself, bring it in from here so its tests can build.
+if(NOT TARGET ssl_server_bridge_standin)
+  add_subdirectory(${PROJECT_SOURCE_DIR}/server_bridge/standin ${CMAKE_BINARY_DIR}/server_bridge/standin)
+endif()
+
+ssl_add_test(standin_sense_tests
+  SOURCES
+    agent_message_writer_test.cpp
+  LIBS ssl_server_bridge_standin)
