@@ -15,6 +15,7 @@
 #include <span>
 #include <vector>
 
+#include "learning/nn/aligned_vector.hpp"
 #include "learning/optim/adam.hpp"
 
 namespace ssl::learning {
@@ -41,16 +42,17 @@ class SharedParameters {
   // One Adam update of [range] with `grad` (grad.size() == range.size); returns its step t.
   std::int64_t apply(std::span<const float> grad, ParamRange range);
 
-  // For checkpoints: a copy of everything, and its restoration (not concurrent with training).
+  // For checkpoints: a copy of everything (safe while workers train), and its restoration
+  // (before the workers start).
   AdamSnapshot snapshot() const;
   void restore(const AdamSnapshot& s);
 
  private:
   AdamConfig config_;
   SharingMode mode_;
-  std::vector<float> params_;
-  std::vector<float> m_;
-  std::vector<float> v_;
+  AlignedFloats params_;
+  AlignedFloats m_;
+  AlignedFloats v_;
   std::atomic<std::int64_t> step_{0};
   mutable std::mutex mutex_;
 };

@@ -3,4 +3,5 @@ ssl_add_layer(server_bridge/standin
     physics/materials.cpp
     physics/ode_handles.cpp
     physics/physics_world.cpp
+    sense/agent_message_writer.cpp
   PUBLIC_LIBS ssl_server_bridge ssl_core PkgConfig::ODE)

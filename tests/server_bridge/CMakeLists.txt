@@ -18,3 +18,4 @@ ssl_add_fuzzer(frame_fuzz SOURCES frame_fuzz.cpp LIBS ssl_server_bridge SEEDS ${
 ssl_add_fuzzer(sexp_fuzz SOURCES sexp_fuzz.cpp LIBS ssl_server_bridge SEEDS ${_seeds})
 ssl_add_fuzzer(percept_fuzz SOURCES percept_fuzz.cpp LIBS ssl_server_bridge SEEDS ${_seeds})
 add_subdirectory(conformance)
+add_subdirectory(standin)
