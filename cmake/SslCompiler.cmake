@@ -19,7 +19,10 @@ if(SSL_ARCH)
     SSL_HOST_RUNS_${SSL_ARCH})
   unset(CMAKE_REQUIRED_FLAGS)
   if(SSL_HOST_RUNS_${SSL_ARCH})
-    target_compile_options(ssl_compile_options INTERFACE -march=${SSL_ARCH})
+    # Global, not per target: Eigen's types change layout and vectorisation with the ISA, so
+    # every translation unit that includes Eigen (libraries, tests, benchmarks, tools) must be
+    # compiled for the same one, or objects disagree about each other's memory.
+    add_compile_options(-march=${SSL_ARCH})
   else()
     message(WARNING "This host cannot run -march=${SSL_ARCH} code; building for the compiler default")
   endif()

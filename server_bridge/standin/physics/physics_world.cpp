@@ -299,6 +299,11 @@ void PhysicsWorld::collide_pair(dGeomID a, dGeomID b) {
   const bool a_static = ia->kind == GeomInfo::Kind::kStatic || ia->kind == GeomInfo::Kind::kField;
   const bool b_static = ib->kind == GeomInfo::Kind::kStatic || ib->kind == GeomInfo::Kind::kField;
   if (a_static && b_static) return;
+  if (ia->kind == GeomInfo::Kind::kRobot && ib->kind == GeomInfo::Kind::kRobot &&
+      (!robots_[static_cast<std::size_t>(ia->robot)]->collides_with_robots ||
+       !robots_[static_cast<std::size_t>(ib->robot)]->collides_with_robots)) {
+    return;
+  }
   // Moving geoms come first against static ones, as ODE's hash space passes them against the
   // plane; this is what makes the foot the contact's first body on the ground (13.2).
   if (a_static) {

@@ -38,8 +38,11 @@ struct RobotBody {
   std::array<bool, server_bridge::kJointCount> frozen{};  // self-collision freeze (rules)
   std::vector<TouchSensorState> touch;                    // as model->touch_sensors
   Eigen::Vector3d previous_torso_velocity = Eigen::Vector3d::Zero();
-  Eigen::Vector3d accelerometer_m_s2{0, 0, 9.81};  // torso frame, computed before each step
+  Eigen::Vector3d accelerometer_m_s2 = Eigen::Vector3d::Zero();  // torso frame, computed before each step
   bool touched_ball = false;                       // a contact with the ball in the last step
+  // Robots spawn on top of each other until init places them; colliding them then would lock
+  // the solver (the real server jams exactly so when agents join at once).
+  bool collides_with_robots = false;
 
   dBodyID torso() const { return bodies.front(); }
 };

@@ -1,3 +1,7 @@
 ssl_add_test(standin_conformance_tests
   SOURCES physics_conformance_test.cpp
   LIBS ssl_server_bridge_standin)
+
+ssl_add_test(standin_server_tests
+  SOURCES server_test.cpp
+  LIBS ssl_server_bridge_standin)

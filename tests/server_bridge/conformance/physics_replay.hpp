@@ -1,7 +1,7 @@
 #pragma once
 // Replays a real-server trace's commands on the stand-in's physics alone, with the real server's
-// timing: a command sent after percept k takes effect in the step that produces percept k+2
-// (fixtures traces/README.md). Beam noise is off, which the trace removes with a trainer move.
+// timing: a command sent after percept k is realized before the step that percept k+2 is the
+// first to show (fixtures traces/README.md). Beam noise is off, which the trace removes with a trainer move.
 #include <Eigen/Core>
 
 #include <array>
@@ -38,8 +38,9 @@ class PhysicsReplay {
 
   std::vector<Sample> run(std::size_t percepts) {
     std::vector<Sample> out;
+    // Percept k is sampled before the cycle's step (sense, act, step), so percept 0 shows the
+    // robot as it was created and percept k the state after k steps.
     robot_ = world_.add_robot(model_, {0, -1, 1.5});
-    world_.step();
     out.push_back(sample());
     for (std::size_t p = 1; p < percepts; ++p) {
       apply(static_cast<int>(p) - 2);

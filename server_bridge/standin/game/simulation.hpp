@@ -1,0 +1,106 @@
+#pragma once
+// The stand-in's game: the physics world, the connected agents with their robots and teams, the
+// play mode and the clock, and what each agent and monitor is told every cycle. It knows
+// nothing of sockets: the server feeds it messages and sends what it produces, so the whole
+// game can be stepped and tested in-process, and is deterministic for a seed.
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <random>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "server_bridge/percept/play_mode.hpp"
+#include "server_bridge/standin/game/agent_commands.hpp"
+#include "server_bridge/standin/game/scene_graph_writer.hpp"
+#include "server_bridge/standin/physics/physics_world.hpp"
+#include "server_bridge/standin/sense/sense_frame.hpp"
+
+namespace ssl::standin {
+
+struct SimulationOptions {
+  std::uint64_t seed = 0;
+  bool noise = true;          // vision and beam noise (protocol.md 5.1, 6.3)
+  bool ground_truth = false;  // mypos / myorien / ballpos in See
+  bool referee = true;        // false: hold whatever play mode the trainer sets
+};
+
+struct TeamSlot {
+  std::string name;
+  std::vector<int> unums;  // in use
+};
+
+class Simulation {
+ public:
+  explicit Simulation(SimulationOptions options);
+  ~Simulation();
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
+
+  // A client connected to the agent port; it has no robot until it sends (scene ...).
+  int add_client();
+  // The client's connection closed: its robot leaves the field.
+  void remove_client(int client);
+  // One message from a client, realized at the start of the next step. Returns the number of
+  // (syn) it carried. Malformed messages are logged and ignored.
+  int receive(int client, std::string_view payload);
+  // Trainer commands from the monitor port, realized at the start of the next step.
+  void receive_trainer(std::string_view payload);
+
+  // One cycle: realize what arrived, step the physics, run the referee, sample the perceptors.
+  void step();
+
+  // What the client is told at the start of the next cycle; empty when nothing (no robot yet).
+  const std::string& percept(int client) const;
+  bool has_robot(int client) const;
+
+  std::string monitor_header() const;
+  // The periodic monitor message: changed game items, and the scene graph, whole when its
+  // structure changed since the last call (or `full`), else only the transforms that moved.
+  std::string monitor_update(bool full);
+
+  double time_s() const { return time_s_; }
+  double game_time_s() const { return game_time_s_; }
+  server_bridge::PlayMode play_mode() const { return play_mode_; }
+  int score_left() const { return score_left_; }
+  int score_right() const { return score_right_; }
+  const PhysicsWorld& world() const { return world_; }
+  std::size_t robot_count() const;
+  bool quit_requested() const { return quit_requested_; }
+
+ private:
+  struct Client;
+  struct SceneCache;
+  void realize(Client& c, const AgentCommands& cmd);
+  void apply_trainer(std::string_view payload);
+  void sense(Client& c);
+  void set_play_mode(server_bridge::PlayMode mode);
+  Client* find_robot(server_bridge::Side side, int unum);
+  SceneSnapshot snapshot() const;
+
+  SimulationOptions options_;
+  PhysicsWorld world_;
+  std::mt19937_64 rng_;
+  std::vector<std::unique_ptr<Client>> clients_;  // null after removal
+  std::array<TeamSlot, 2> teams_;
+  std::vector<std::string> pending_trainer_;
+  double time_s_ = 0;
+  double game_time_s_ = 0;
+  int half_ = 1;
+  int score_left_ = 0;
+  int score_right_ = 0;
+  server_bridge::PlayMode play_mode_ = server_bridge::PlayMode::kBeforeKickOff;
+  bool quit_requested_ = false;
+  bool scene_changed_ = true;
+  std::unique_ptr<SceneCache> scene_cache_;
+  struct Reported {
+    server_bridge::PlayMode play_mode = server_bridge::PlayMode::kUnknown;
+    int score_left = -1;
+    int score_right = -1;
+    int half = -1;
+    std::string team_left, team_right;
+  } reported_;
+};
+
+}  // namespace ssl::standin
