@@ -1,6 +1,8 @@
 #include "envs/poc/hidden_reward_heuristic.hpp"
 
+#include <cstdint>
 #include <limits>
+#include <stdexcept>
 
 namespace ssl::envs::poc {
 
@@ -10,7 +12,12 @@ HiddenRewardHeuristic::HiddenRewardHeuristic(int grid_size, int num_agents)
       visited_(static_cast<std::size_t>(grid_size * grid_size), false),
       positions_(static_cast<std::size_t>(num_agents)),
       goals_(static_cast<std::size_t>(num_agents)),
-      cell_taken_(static_cast<std::size_t>(grid_size * grid_size), false) {}
+      cell_taken_(static_cast<std::size_t>(grid_size * grid_size), false) {
+  // The assignment marks agents in a 32-bit mask.
+  if (num_agents < 1 || num_agents > 32 || grid_size < 1) {
+    throw std::invalid_argument("HiddenRewardHeuristic: 1..32 agents on a positive grid");
+  }
+}
 
 void HiddenRewardHeuristic::reset(std::uint64_t /*seed*/) {
   visited_.assign(visited_.size(), false);
@@ -41,7 +48,7 @@ void HiddenRewardHeuristic::act(const TimeStep& step, std::span<int> actions) {
   // fan out to different cells instead of chasing the same one.
   cell_taken_.assign(cell_taken_.size(), false);
   int assigned = 0;
-  unsigned agent_done = 0;  // bit i: agent i has a goal (num_agents is at most 16)
+  std::uint32_t agent_done = 0;  // bit i: agent i has a goal
   while (assigned < num_agents_) {
     int best = std::numeric_limits<int>::max();
     int best_agent = -1;
