@@ -1,4 +1,7 @@
 ssl_add_layer(server_bridge/standin
   SOURCES
     sense/agent_message_writer.cpp
+    sense/field_markings.cpp
+    sense/view_geometry.cpp
+    sense/vision_sensor.cpp
   PUBLIC_LIBS ssl_server_bridge ssl_core)
