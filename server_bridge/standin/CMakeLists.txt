@@ -4,4 +4,5 @@ ssl_add_layer(server_bridge/standin
     sense/field_markings.cpp
     sense/view_geometry.cpp
     sense/vision_sensor.cpp
+    sense/hearing_router.cpp
   PUBLIC_LIBS ssl_server_bridge ssl_core)

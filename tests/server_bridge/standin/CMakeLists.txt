@@ -8,4 +8,5 @@ ssl_add_test(standin_sense_tests
   SOURCES
     agent_message_writer_test.cpp
     vision_sensor_test.cpp
+    hearing_router_test.cpp
   LIBS ssl_server_bridge_standin)
