@@ -1,0 +1,20 @@
+ssl_add_layer(agent
+  SOURCES
+    kinematics/forward_kinematics.cpp
+    imu/orientation_filter.cpp
+    imu/fall_state.cpp
+    field/field_geometry.cpp
+    vision/egocentric.cpp
+    localization/field_sightings.cpp
+    localization/landmark_pose.cpp
+    localization/self_localizer.cpp
+    ball/ball_roll_model.cpp
+    ball/ball_filter.cpp
+    comm/bit_packer.cpp
+    comm/team_message.cpp
+    players/player_tracker.cpp
+    world/game_state_tracker.cpp
+    world/world_model.cpp
+    decision/decision.cpp
+    decision/observation.cpp
+  PUBLIC_LIBS ssl_server_bridge ssl_core Eigen3::Eigen)
