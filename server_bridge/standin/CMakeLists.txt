@@ -5,4 +5,8 @@ ssl_add_layer(server_bridge/standin
     sense/view_geometry.cpp
     sense/vision_sensor.cpp
     sense/hearing_router.cpp
+    rules/referee.cpp
+    rules/referee_placement.cpp
+    rules/referee_pass_mode.cpp
+    rules/referee_fouls.cpp
   PUBLIC_LIBS ssl_server_bridge ssl_core)
