@@ -1,5 +1,7 @@
 #include "agent/ball/ball_filter.hpp"
 
+#include <Eigen/LU>
+
 namespace ssl::agent {
 
 void BallFilter::start_at(const Eigen::Vector2d& position, double sigma_m) {

@@ -12,8 +12,8 @@ namespace ssl::agent {
 enum class FallState : std::uint8_t { kUpright, kTilted, kFallenFront, kFallenBack, kFallenLeft, kFallenRight };
 
 struct FallThresholds {
-  double tilted_rad = 0.35;  // 20 deg: leaning, a walk may still recover
-  double fallen_rad = 1.05;  // 60 deg: lying, get up
+  double tilted_rad = 0.26;  // 15 deg: leaning, a walk may still recover
+  double fallen_rad = 0.70;  // 40 deg: past any recovery, lying or about to: get up
 };
 
 FallState classify_fall(const TorsoTilt& tilt, FallThresholds thresholds = {});

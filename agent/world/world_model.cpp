@@ -27,6 +27,16 @@ WorldModel::WorldModel(const server_bridge::RobotModel& model, std::string team_
 
 void WorldModel::notify_beam(const Pose2& target) {
   localizer_.reset_to(target, params_.beam_xy_sigma_m, params_.beam_heading_sigma_rad);
+  publish_pose();
+}
+
+void WorldModel::publish_pose() {
+  const auto& est = localizer_.estimate();
+  state_.self.pose = est.pose;
+  state_.self.position_sigma_m = est.position_sigma_m;
+  state_.self.heading_sigma_rad = est.heading_sigma_rad;
+  state_.self.localized = est.valid;
+  state_.self.localization_quality = est.quality;
 }
 
 const WorldState& WorldModel::update(const server_bridge::Percept& p, const Eigen::Vector2d& walk_translation_m) {
@@ -43,12 +53,7 @@ const WorldState& WorldModel::update(const server_bridge::Percept& p, const Eige
   const server_bridge::VisionPercept* vision = p.vision ? &*p.vision : nullptr;
   state_.vision_this_cycle = vision != nullptr;
   if (vision) update_vision(*vision);
-  const auto& est = localizer_.estimate();
-  state_.self.pose = est.pose;
-  state_.self.position_sigma_m = est.position_sigma_m;
-  state_.self.heading_sigma_rad = est.heading_sigma_rad;
-  state_.self.localized = est.valid;
-  state_.self.localization_quality = est.quality;
+  publish_pose();
   update_ball(vision, dt);
   update_hearing(p);
   state_.teammates = players_.teammates();

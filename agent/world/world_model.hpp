@@ -58,6 +58,7 @@ class WorldModel {
   void update_vision(const server_bridge::VisionPercept& v);
   void update_ball(const server_bridge::VisionPercept* v, double dt);
   void update_hearing(const server_bridge::Percept& p);
+  void publish_pose();
 
   WorldModelParams params_;
   std::string team_name_;

@@ -1,0 +1,15 @@
+ssl_add_test(agent_tests
+  SOURCES
+    synthetic_vision.cpp
+    forward_kinematics_test.cpp
+    orientation_filter_test.cpp
+    egocentric_test.cpp
+    landmark_pose_test.cpp
+    self_localizer_test.cpp
+    ball_filter_test.cpp
+    team_message_test.cpp
+    player_tracker_test.cpp
+    game_state_tracker_test.cpp
+    world_model_test.cpp
+    observation_test.cpp
+  LIBS ssl_agent)
