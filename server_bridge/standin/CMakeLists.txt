@@ -9,4 +9,6 @@ ssl_add_layer(server_bridge/standin
     rules/referee_placement.cpp
     rules/referee_pass_mode.cpp
     rules/referee_fouls.cpp
+    rules/beam_rule.cpp
+    rules/team_roster.cpp
   PUBLIC_LIBS ssl_server_bridge ssl_core)

@@ -10,3 +10,10 @@ ssl_add_test(standin_sense_tests
     vision_sensor_test.cpp
     hearing_router_test.cpp
   LIBS ssl_server_bridge_standin)
+
+ssl_add_test(standin_rules_tests
+  SOURCES
+    referee_test.cpp
+    beam_rule_test.cpp
+    team_roster_test.cpp
+  LIBS ssl_server_bridge_standin)
