@@ -1,5 +1,6 @@
 #include "learning/a3c3/a3c3_model.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 
@@ -40,6 +41,7 @@ A3c3Model::A3c3Model(const A3c3EnvSizes& env, const A3c3Config& config)
 template <class T>
 void A3c3Model::initialize(Rng& rng, std::span<T> params) const {
   if (params.size() != parameter_count()) throw std::invalid_argument("A3c3Model::initialize: wrong size");
+  std::fill(params.begin(), params.end(), T(0));
   init_mlp<T>(actor_trunk_, LayerInit::kXavier, rng, params.subspan(actor_trunk_offset(), actor_trunk_.parameter_count()));
   init_mlp<T>(policy_head_, LayerInit::kNormalizedPolicy, rng,
               params.subspan(policy_head_offset(), policy_head_.parameter_count()));

@@ -47,10 +47,12 @@ class A3c3Model {
   std::size_t policy_head_offset() const { return actor_trunk_.parameter_count(); }
   std::size_t critic_trunk_offset() const { return policy_head_offset() + policy_head_.parameter_count(); }
   std::size_t value_head_offset() const { return critic_trunk_offset() + critic_size_; }
-  std::size_t communicator_offset() const { return value_head_offset() + value_head_.parameter_count(); }
+  // The communicator starts on a 16-float (64-byte) boundary, so that both Adam ranges start
+  // aligned and the optimizer runs in place (see adam.hpp); the gap is never updated.
+  std::size_t communicator_offset() const { return (actor_critic_end() + 15) / 16 * 16; }
   std::size_t parameter_count() const { return communicator_offset() + comm_params_; }
 
-  ParamRange actor_critic_range() const { return {0, communicator_offset()}; }
+  ParamRange actor_critic_range() const { return {0, actor_critic_end()}; }
   ParamRange communicator_range() const { return {communicator_offset(), comm_params_}; }
 
   // Decision 11 / a3c3.md §1.1: Xavier weights and biases, 0.01-norm policy head, value head of
@@ -59,6 +61,8 @@ class A3c3Model {
   void initialize(Rng& rng, std::span<T> params) const;
 
  private:
+  std::size_t actor_critic_end() const { return value_head_offset() + value_head_.parameter_count(); }
+
   A3c3EnvSizes env_;
   int comm_size_;
   CriticKind critic_;

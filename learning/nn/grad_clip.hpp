@@ -1,6 +1,8 @@
 #pragma once
 // Gradient clipping by global norm, as tf.clip_by_global_norm (a3c3.md §1.3: norm 40): when the
-// L2 norm of the whole gradient exceeds the limit, every entry is scaled by limit / norm.
+// L2 norm of the whole gradient exceeds the limit, every entry is scaled by limit / norm. The
+// norm is summed in the gradient's own precision, as TF does, with Eigen's packet reduction.
+#include <Eigen/Core>
 #include <cmath>
 #include <span>
 
@@ -10,13 +12,9 @@ namespace ssl::learning {
 // scaled, and the caller is expected to stop).
 template <class T>
 double clip_by_global_norm(std::span<T> grad, double max_norm) {
-  double sq = 0.0;
-  for (T g : grad) sq += static_cast<double>(g) * static_cast<double>(g);
-  const double norm = std::sqrt(sq);
-  if (std::isfinite(norm) && norm > max_norm) {
-    const T scale = static_cast<T>(max_norm / norm);
-    for (T& g : grad) g *= scale;
-  }
+  Eigen::Map<Eigen::Array<T, Eigen::Dynamic, 1>> g(grad.data(), static_cast<Eigen::Index>(grad.size()));
+  const double norm = std::sqrt(static_cast<double>(g.square().sum()));
+  if (std::isfinite(norm) && norm > max_norm) g *= static_cast<T>(max_norm / norm);
   return norm;
 }
 

@@ -20,8 +20,10 @@ template <class T>
 void linear_forward(const LinearShape& s, const T* params, ConstMatRef<T> x, MatRef<T> z) {
   ConstMatMap<T> w(params, s.out, s.in);
   Eigen::Map<const Vec<T>> b(params + s.weight_count(), s.out);
-  z.noalias() = w * x;
-  z.colwise() += b;
+  // The bias is written first and the product added to it, which saves the zeroing pass that
+  // Eigen's `z = w * x` would make.
+  for (Eigen::Index c = 0; c < z.cols(); ++c) z.col(c) = b;
+  z.noalias() += w * x;
 }
 
 // Given dz = dL/dz: grad += (dL/dW, dL/db); and dx = W^T dz when dx is not null.

@@ -44,7 +44,8 @@ void mlp_forward(const MlpShape& shape, std::span<const T> params, MlpWorkspace<
   for (std::size_t i = 0; i < shape.layer_count(); ++i) {
     auto z = ws.z_[i].leftCols(batch);
     linear_forward<T>(shape.linear(i), params.data() + shape.offset(i), ws.a_[i].leftCols(batch), z);
-    activate<T>(shape.layer(i).activation, z, ws.a_[i + 1].leftCols(batch));
+    // leftCols of a column-major buffer is contiguous: the activation runs on one flat array.
+    activate<T>(shape.layer(i).activation, ws.z_[i].data(), ws.a_[i + 1].data(), z.size());
   }
 }
 
@@ -53,7 +54,7 @@ void mlp_backward(const MlpShape& shape, std::span<const T> params, MlpWorkspace
                   std::span<T> grad, bool want_input_grad) {
   for (std::size_t k = shape.layer_count(); k-- > 0;) {
     auto dz = ws.d_[k].leftCols(batch);
-    activation_backward<T>(shape.layer(k).activation, ws.z_[k].leftCols(batch), ws.a_[k + 1].leftCols(batch), dz);
+    activation_backward<T>(shape.layer(k).activation, ws.z_[k].data(), ws.a_[k + 1].data(), ws.d_[k].data(), dz.size());
     T* g = grad.empty() ? nullptr : grad.data() + shape.offset(k);
     if (k > 0) {
       MatRef<T> dx = ws.d_[k - 1].leftCols(batch);

@@ -29,6 +29,12 @@ struct ParamRange {
 // The step size of update number t (1-based) with the bias correction folded in.
 double adam_step_size(const AdamConfig& config, std::int64_t t);
 
+// The element-wise update of n <= kAdamChunk entries held in 64-byte aligned buffers. Every
+// update runs through it chunk by chunk, so that the lock-free and the locked shared
+// parameters and the plain function below compute the same bits wherever their data sits.
+inline constexpr int kAdamChunk = 64;
+void adam_chunk(const AdamConfig& config, double step_size, const float* grad, float* params, float* m, float* v, int n);
+
 // One Adam update of params[range] with the gradient grad (grad.size() == range.size), using
 // moments m, v of the whole vector, for update number t. Plain memory: the caller makes it safe.
 void adam_update(const AdamConfig& config, std::int64_t t, std::span<const float> grad, ParamRange range,

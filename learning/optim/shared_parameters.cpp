@@ -30,22 +30,26 @@ std::int64_t SharedParameters::apply(std::span<const float> grad, ParamRange ran
     adam_update(config_, t, grad, range, params_, m_, v_);
     return t;
   }
+  // Lock-free: each chunk is read through atomic_ref, updated by the same kernel as the locked
+  // path, and written back, so concurrent workers interleave at element granularity.
   const std::int64_t t = step_.fetch_add(1, std::memory_order_relaxed) + 1;
-  const float lr_t = static_cast<float>(adam_step_size(config_, t));
-  const float b1 = static_cast<float>(config_.beta1);
-  const float b2 = static_cast<float>(config_.beta2);
-  const float eps = static_cast<float>(config_.epsilon);
-  for (std::size_t i = 0; i < range.size; ++i) {
-    const std::size_t k = range.offset + i;
-    std::atomic_ref<float> pm(m_[k]);
-    std::atomic_ref<float> pv(v_[k]);
-    std::atomic_ref<float> pp(params_[k]);
-    const float g = grad[i];
-    const float m = b1 * pm.load(std::memory_order_relaxed) + (1.0f - b1) * g;
-    const float v = b2 * pv.load(std::memory_order_relaxed) + (1.0f - b2) * g * g;
-    pm.store(m, std::memory_order_relaxed);
-    pv.store(v, std::memory_order_relaxed);
-    pp.store(pp.load(std::memory_order_relaxed) - lr_t * m / (std::sqrt(v) + eps), std::memory_order_relaxed);
+  const double step = adam_step_size(config_, t);
+  alignas(64) float g[kAdamChunk], p[kAdamChunk], mm[kAdamChunk], vv[kAdamChunk];
+  for (std::size_t begin = 0; begin < range.size; begin += kAdamChunk) {
+    const int n = static_cast<int>(std::min<std::size_t>(kAdamChunk, range.size - begin));
+    const std::size_t at = range.offset + begin;
+    for (int i = 0; i < n; ++i) {
+      g[i] = grad[begin + static_cast<std::size_t>(i)];
+      p[i] = std::atomic_ref<float>(params_[at + static_cast<std::size_t>(i)]).load(std::memory_order_relaxed);
+      mm[i] = std::atomic_ref<float>(m_[at + static_cast<std::size_t>(i)]).load(std::memory_order_relaxed);
+      vv[i] = std::atomic_ref<float>(v_[at + static_cast<std::size_t>(i)]).load(std::memory_order_relaxed);
+    }
+    adam_chunk(config_, step, g, p, mm, vv, n);
+    for (int i = 0; i < n; ++i) {
+      std::atomic_ref<float>(params_[at + static_cast<std::size_t>(i)]).store(p[i], std::memory_order_relaxed);
+      std::atomic_ref<float>(m_[at + static_cast<std::size_t>(i)]).store(mm[i], std::memory_order_relaxed);
+      std::atomic_ref<float>(v_[at + static_cast<std::size_t>(i)]).store(vv[i], std::memory_order_relaxed);
+    }
   }
   return t;
 }
