@@ -22,3 +22,8 @@ ssl_add_test(learning_training_tests
     commands_test.cpp
   LIBS ssl_learning ssl_envs_poc)
 target_compile_definitions(learning_training_tests PRIVATE SSL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# A binary of its own: it replaces the global operator new to count allocations.
+ssl_add_test(learning_allocation_tests
+  SOURCES allocation_test.cpp
+  LIBS ssl_learning ssl_envs_poc)
