@@ -43,20 +43,22 @@ const std::array<LineSegment, 11> kLines{{
     {{kBoxX, -kBoxY}, {kBoxX, kBoxY}},
 }};
 
-double distance_to_segment(const Eigen::Vector2d& p, const LineSegment& s) {
-  const Eigen::Vector2d d = s.b - s.a;
-  const double t = std::clamp((p - s.a).dot(d) / d.squaredNorm(), 0.0, 1.0);
-  return (s.a + t * d - p).norm();
-}
-
 }  // namespace
 
 std::span<const LineSegment> field_lines() { return kLines; }
 
 double distance_to_nearest_line(const Eigen::Vector2d& p) {
-  double best = std::abs(p.norm() - kCentreCircleRadius);
-  for (const auto& s : kLines) best = std::min(best, distance_to_segment(p, s));
-  return best;
+  // Every straight line is axis-aligned, so a segment's squared distance needs no division
+  // (this runs for every particle and line point, self_localizer.cpp).
+  double best2 = 1e300;
+  for (const auto& s : kLines) {
+    const double lo_x = std::min(s.a.x(), s.b.x()), hi_x = std::max(s.a.x(), s.b.x());
+    const double lo_y = std::min(s.a.y(), s.b.y()), hi_y = std::max(s.a.y(), s.b.y());
+    const double dx = std::max({lo_x - p.x(), 0.0, p.x() - hi_x});
+    const double dy = std::max({lo_y - p.y(), 0.0, p.y() - hi_y});
+    best2 = std::min(best2, dx * dx + dy * dy);
+  }
+  return std::min(std::sqrt(best2), std::abs(p.norm() - kCentreCircleRadius));
 }
 
 }  // namespace ssl::agent

@@ -11,7 +11,9 @@ namespace ssl::agent {
 
 namespace {
 
-double robust_log(double z2, double floor) { return std::log(floor + std::exp(-0.5 * z2)); }
+// A Gaussian log-likelihood cut off at the outlier floor: one bad sighting cannot wipe out a
+// particle, and no exp/log is needed per sighting and particle.
+double truncated_log(double z2, double max_penalty) { return -std::min(0.5 * z2, max_penalty); }
 
 }  // namespace
 
@@ -55,23 +57,30 @@ void SelfLocalizer::predict(const Pose2& d) {
 }
 
 double SelfLocalizer::log_likelihood(const Pose2& pose, const FieldSightings& s) const {
+  const double max_penalty = -std::log(params_.outlier_floor);
+  const double c = std::cos(pose.heading_rad), sn = std::sin(pose.heading_rad);
   double ll = 0;
   for (const auto& l : s.landmarks) {
-    const Eigen::Vector2d expected = pose.to_relative(l.field);
+    // Expected relative position, then the error split into range and bearing (the bearing
+    // error is the cross product over both ranges: exact for small errors, no atan2).
+    const Eigen::Vector2d d = l.field - pose.position;
+    const Eigen::Vector2d expected(c * d.x() + sn * d.y(), -sn * d.x() + c * d.y());
     const double range = expected.norm();
-    const double er = l.relative.norm() - range;
-    const double eb = wrap_angle(std::atan2(l.relative.y(), l.relative.x()) - std::atan2(expected.y(), expected.x()));
+    const double seen = l.relative.norm();
+    const double er = seen - range;
+    const double eb = (expected.x() * l.relative.y() - expected.y() * l.relative.x()) / std::max(range * seen, 1e-6);
     const double sr = params_.landmark_range_sigma_m + params_.landmark_range_sigma_per_m * range;
     const double sb = params_.landmark_bearing_sigma_rad;
-    ll += robust_log(er * er / (sr * sr) + eb * eb / (sb * sb), params_.outlier_floor);
+    ll += truncated_log(er * er / (sr * sr) + eb * eb / (sb * sb), max_penalty);
   }
   const std::size_t n = std::min<std::size_t>(s.line_points.size(), static_cast<std::size_t>(params_.max_line_points));
   const std::size_t stride = n == 0 ? 1 : std::max<std::size_t>(1, s.line_points.size() / n);
   for (std::size_t i = 0, used = 0; i < s.line_points.size() && used < n; i += stride, ++used) {
     const Eigen::Vector2d& r = s.line_points[i];
-    const double e = distance_to_nearest_line(pose.to_field(r));
+    const Eigen::Vector2d f = pose.position + Eigen::Vector2d(c * r.x() - sn * r.y(), sn * r.x() + c * r.y());
+    const double e = distance_to_nearest_line(f);
     const double sl = params_.line_sigma_m + params_.line_sigma_per_m * r.norm();
-    ll += robust_log(e * e / (sl * sl), params_.outlier_floor);
+    ll += truncated_log(e * e / (sl * sl), max_penalty);
   }
   return ll;
 }

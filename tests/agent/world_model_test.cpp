@@ -115,7 +115,7 @@ class SyntheticAgent {
       gs.side = Side::kUnknown;
     }
     p.game_state = gs;
-    p.gyro_rad_s = Eigen::Vector3d(0, 0, (global.heading_rad - last_heading_) / 0.02);
+    p.gyro_rad_s = Eigen::Vector3d(0, 0, wrap_angle(global.heading_rad - last_heading_) / 0.02);
     last_heading_ = global.heading_rad;
     p.accel_m_s2 = Eigen::Vector3d(0, 0, 9.81);
     for (std::size_t j = 0; j < server_bridge::kJointCount - 2; ++j) p.joint_angle_rad[j] = 0.0;

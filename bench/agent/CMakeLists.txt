@@ -1,0 +1,3 @@
+add_executable(bench_world_model world_model_bench.cpp)
+target_link_libraries(bench_world_model PRIVATE ssl_agent ssl_compile_options)
+target_compile_definitions(bench_world_model PRIVATE SSL_TEST_FIXTURES="${PROJECT_SOURCE_DIR}/tests/fixtures")
