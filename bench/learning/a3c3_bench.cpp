@@ -217,7 +217,7 @@ void BM_TrainingThroughput(benchmark::State& state) {
     << "<algorithm gamma=\"" << (traffic ? "0.01" : "0.9") << "\" learning_rate=\"1e-4\" comm_size=\""
     << (traffic ? 5 : 10) << "\"/><network/><channel/><original/>"
     << "<workers count=\"" << workers << "\" sharing=\"" << (locked ? "locked" : "hogwild") << "\"/>"
-    << "<budget env_steps=\"" << (traffic ? 6000 : 30000) << "\"/>"
+    << "<budget env_steps=\"" << (traffic ? 20000 : 200000) << "\"/>"
     << "<output dir=\"" << out.string() << "\" checkpoint_every=\"0\"/></experiment>";
   const Experiment e = parse_experiment(x.str(), "bench.xml");
   double steps = 0, seconds = 0, cpu = 0;
