@@ -98,6 +98,34 @@ TEST(SelfLocalizer, TracksAWalkingRobotWithNoisyVisionAndOdometry) {
   EXPECT_EQ(loc.estimate().resets, 1);  // the first fix only: no false kidnap alarms
 }
 
+// Once fixed, the lines alone (every landmark dropped from the sightings) keep the estimate from
+// drifting away with the odometry's 10 % error.
+TEST(SelfLocalizer, LinesAloneHoldTheEstimateAgainstOdometryDrift) {
+  SelfLocalizer loc;
+  testing::SyntheticVision vision(true, 17);
+  Pose2 truth{{-10, -2}, 0};
+  for (int i = 0; i < 5; ++i) loc.correct(sightings(vision, robot_at(truth), Side::kLeft));
+  Pose2 dead_reckoning = loc.estimate().pose;
+  double max_err = 0;
+  for (int cycle = 0; cycle < 600; ++cycle) {
+    const Pose2 step{{0.008, 0.002}, 0.001};
+    truth = truth.moved(step);
+    const Pose2 measured{{step.position.x() * 1.1, step.position.y() * 0.9}, step.heading_rad * 1.1};
+    loc.predict(measured);
+    dead_reckoning = dead_reckoning.moved(measured);
+    if (cycle % 3 != 0) continue;
+    FieldSightings s = sightings(vision, robot_at(truth), Side::kLeft);
+    s.landmarks.clear();
+    loc.correct(s);
+    max_err = std::max(max_err, position_error(loc, truth.position));
+  }
+  const double drift = (dead_reckoning.position - truth.position).norm();
+  std::printf("lines only: max position error %.3f m (odometry alone drifted %.3f m)\n", max_err, drift);
+  EXPECT_GT(drift, 0.4);
+  EXPECT_LT(max_err, 0.2);
+  EXPECT_LT(heading_error(loc, truth.heading_rad), 3 * kDeg);
+}
+
 TEST(SelfLocalizer, RecoversFromAKidnap) {
   SelfLocalizer loc;
   testing::SyntheticVision vision(true, 9);

@@ -104,6 +104,11 @@ class SyntheticAgent {
     gs_.play_mode = server_bridge::PlayMode::kPlayOn;
     team_ = team;
   }
+  // Head angles and a forward lean of the torso (the synthetic robot stays balanced on it).
+  double head_yaw_rad = 0;
+  double head_pitch_rad = 0;
+  double torso_pitch_rad = 0;
+
   server_bridge::Percept cycle(const Pose2& global, const std::optional<Eigen::Vector3d>& ball,
                                const std::vector<testing::SyntheticPlayer>& players = {}) {
     server_bridge::Percept p;
@@ -117,12 +122,19 @@ class SyntheticAgent {
     p.game_state = gs;
     p.gyro_rad_s = Eigen::Vector3d(0, 0, wrap_angle(global.heading_rad - last_heading_) / 0.02);
     last_heading_ = global.heading_rad;
-    p.accel_m_s2 = Eigen::Vector3d(0, 0, 9.81);
-    for (std::size_t j = 0; j < server_bridge::kJointCount - 2; ++j) p.joint_angle_rad[j] = 0.0;
+    // Gravity reaction in the torso frame of a torso leaning forward (protocol.md 13.6).
+    TorsoTilt tilt;
+    tilt.up = Eigen::Vector3d(0, -std::sin(torso_pitch_rad), std::cos(torso_pitch_rad));
+    p.accel_m_s2 = 9.81 * tilt.up;
+    JointAngles q{};
+    q[server_bridge::index_of(server_bridge::JointId::kNeckYaw)] = head_yaw_rad;
+    q[server_bridge::index_of(server_bridge::JointId::kNeckPitch)] = head_pitch_rad;
+    for (std::size_t j = 0; j < server_bridge::kJointCount - 2; ++j) p.joint_angle_rad[j] = q[j];
     if (n_ % 3 == 0) {
       testing::SyntheticRobot r;
       r.global = global;
-      r.view.camera_in_torso = fk_.camera_pose(JointAngles{});
+      r.view.camera_in_torso = fk_.camera_pose(q);
+      r.view.level = tilt.level_rotation();
       p.vision.emplace() = vision_.see(r, ball, players);
     }
     ++n_;
@@ -168,6 +180,30 @@ TEST(WorldModelSynthetic, RightTeamTurningOnTheSpotWithGyroOdometryAndARollingBa
   EXPECT_LT((w.ball.rest_position - rest_own).norm(), 0.3);
   EXPECT_EQ(w.game.side, Side::kRight);
   EXPECT_EQ(w.game.unum, 3);
+}
+
+// Vision is in the camera frame: with the head turned and pitched and the torso leaning, the
+// kinematics and the tilt must be undone before the sightings mean anything.
+TEST(WorldModelSynthetic, HeadTurnedAndTorsoLeaning) {
+  for (auto [yaw_deg, pitch_deg, lean_deg] : {std::tuple{50.0, -25.0, 0.0}, {-70.0, 20.0, 8.0}, {0.0, -40.0, 12.0}}) {
+    WorldModel wm(server_bridge::nao_model(0), "Red");
+    SyntheticAgent agent(Side::kLeft, "Red", 5);
+    agent.head_yaw_rad = yaw_deg * kDeg;
+    agent.head_pitch_rad = pitch_deg * kDeg;
+    agent.torso_pitch_rad = lean_deg * kDeg;
+    const Pose2 truth{{-1, -4}, 30 * kDeg};
+    // Upright legs under a leaning torso: the sole is lower than 0.385 by less than a cm.
+    const Eigen::Vector3d ball(1.5, -2.5, 0.042);
+    for (int i = 0; i < 30; ++i) wm.update(agent.cycle(truth, ball));
+    const WorldState& w = wm.state();
+    ASSERT_TRUE(w.self.localized) << yaw_deg;
+    EXPECT_LT((w.self.pose.position - truth.position).norm(), 0.1) << yaw_deg << " " << pitch_deg << " " << lean_deg;
+    EXPECT_LT(heading_error(w.self.pose.heading_rad, truth.heading_rad), 1.5 * kDeg) << yaw_deg;
+    EXPECT_NEAR(w.self.tilt.pitch_rad(), lean_deg * kDeg, 1e-6);
+    if (w.ball.known) {
+      EXPECT_LT((w.ball.position - ball.head<2>()).norm(), 0.15) << yaw_deg;
+    }
+  }
 }
 
 TEST(WorldModelSynthetic, BeamRestartsLocalizationAndTeammatesAreHeard) {
