@@ -5,6 +5,7 @@ ssl_add_layer(agent
     imu/fall_state.cpp
     field/field_geometry.cpp
     vision/egocentric.cpp
+    odometry/leg_odometry.cpp
     localization/field_sightings.cpp
     localization/landmark_pose.cpp
     localization/self_localizer.cpp

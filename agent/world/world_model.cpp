@@ -21,6 +21,7 @@ WorldModel::WorldModel(const server_bridge::RobotModel& model, std::string team_
       team_name_(std::move(team_name)),
       kinematics_(model),
       orientation_(params.orientation),
+      leg_odometry_(params.leg_odometry),
       localizer_(params.localization),
       ball_(params.ball, params.roll),
       players_(params.players) {}
@@ -39,7 +40,8 @@ void WorldModel::publish_pose() {
   state_.self.localization_quality = est.quality;
 }
 
-const WorldState& WorldModel::update(const server_bridge::Percept& p, const Eigen::Vector2d& walk_translation_m) {
+const WorldState& WorldModel::update(const server_bridge::Percept& p,
+                                     const std::optional<Eigen::Vector2d>& walk_translation_m) {
   ++state_.cycle;
   game_.update(p);
   state_.game = game_.info();
@@ -48,8 +50,8 @@ const WorldState& WorldModel::update(const server_bridge::Percept& p, const Eige
     if (last_server_time_s_ >= 0) dt = std::clamp(*p.time_s - last_server_time_s_, 0.0, 10 * kCycle_s);
     last_server_time_s_ = *p.time_s;
   }
-  update_body(p, dt);
-  localizer_.predict({walk_translation_m, orientation_.vertical_rate_rad_s() * dt});
+  const Eigen::Vector2d legs = update_body(p, dt);
+  localizer_.predict({walk_translation_m.value_or(legs), orientation_.vertical_rate_rad_s() * dt});
   const server_bridge::VisionPercept* vision = p.vision ? &*p.vision : nullptr;
   state_.vision_this_cycle = vision != nullptr;
   if (vision) update_vision(*vision);
@@ -68,7 +70,7 @@ const WorldState& WorldModel::update(const server_bridge::Percept& p, const Eige
   return state_;
 }
 
-void WorldModel::update_body(const server_bridge::Percept& p, double dt) {
+Eigen::Vector2d WorldModel::update_body(const server_bridge::Percept& p, double dt) {
   SelfState& s = state_.self;
   s.joints = joint_angles_from(p.joint_angle_rad, s.joints);
   kinematics_.compute(s.joints, poses_);
@@ -86,6 +88,7 @@ void WorldModel::update_body(const server_bridge::Percept& p, double dt) {
   }
   s.torso_height_m = -lowest;
   for (std::size_t f = 0; f < server_bridge::kFootCount; ++f) s.foot_contact[f] = p.force[f].has_value();
+  return leg_odometry_.update(kinematics_, poses_, level, p.force);
 }
 
 void WorldModel::update_vision(const server_bridge::VisionPercept& v) {

@@ -4,6 +4,7 @@
 //   game state -> joint angles + kinematics -> IMU tilt and falls -> odometry + self
 //   localization -> ball filter -> players (vision, then teammates' messages).
 // No ground-truth perceptor is ever read here (protocol.md 5.1: they are off in competition).
+#include <optional>
 #include <string>
 
 #include "agent/ball/ball_filter.hpp"
@@ -12,6 +13,7 @@
 #include "agent/kinematics/forward_kinematics.hpp"
 #include "agent/localization/field_sightings.hpp"
 #include "agent/localization/self_localizer.hpp"
+#include "agent/odometry/leg_odometry.hpp"
 #include "agent/players/player_tracker.hpp"
 #include "agent/world/game_state_tracker.hpp"
 #include "agent/world/world_state.hpp"
@@ -27,6 +29,7 @@ struct WorldModelParams {
   BallRollModel roll;
   PlayerTrackerParams players;
   FallThresholds falls;
+  LegOdometryParams leg_odometry;
   CommLayout comm;                      // layout of teammates' messages
   double ball_sigma_base_m = 0.03;      // ball sighting noise: base + per_m * distance
   double ball_sigma_per_m = 0.02;
@@ -39,11 +42,11 @@ class WorldModel {
   // `team_name` is the name given in init: hear labels and seen players carry it (protocol.md 7).
   WorldModel(const server_bridge::RobotModel& model, std::string team_name, WorldModelParams params = {});
 
-  // One perception. `walk_translation_m` is the walk engine's own estimate of the torso's ground
-  // motion since the previous cycle, robot frame (x forward, y left); the heading change is
-  // measured by the gyro and added here.
+  // One perception. The torso's ground motion since the previous cycle comes from the legs
+  // (leg_odometry.hpp) unless `walk_translation_m` gives the walk engine's own estimate (robot
+  // frame, x forward, y left); the heading change is always the gyro's.
   const WorldState& update(const server_bridge::Percept& percept,
-                           const Eigen::Vector2d& walk_translation_m = Eigen::Vector2d::Zero());
+                           const std::optional<Eigen::Vector2d>& walk_translation_m = std::nullopt);
 
   // The behaviour sent (beam x y rot) in its own team frame (protocol.md 6.3): the pose is known
   // up to the beam noise, so self localization restarts there.
@@ -54,7 +57,8 @@ class WorldModel {
   const ForwardKinematics& kinematics() const { return kinematics_; }
 
  private:
-  void update_body(const server_bridge::Percept& p, double dt);
+  // Joint angles, kinematics, tilt, falls; returns the leg odometry of this cycle.
+  Eigen::Vector2d update_body(const server_bridge::Percept& p, double dt);
   void update_vision(const server_bridge::VisionPercept& v);
   void update_ball(const server_bridge::VisionPercept* v, double dt);
   void update_hearing(const server_bridge::Percept& p);
@@ -66,6 +70,7 @@ class WorldModel {
   BodyPoses poses_;
   GameStateTracker game_;
   OrientationFilter orientation_;
+  LegOdometry leg_odometry_;
   SelfLocalizer localizer_;
   BallFilter ball_;
   PlayerTracker players_;

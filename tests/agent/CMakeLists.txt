@@ -6,6 +6,7 @@ ssl_add_test(agent_tests
     egocentric_test.cpp
     landmark_pose_test.cpp
     self_localizer_test.cpp
+    leg_odometry_test.cpp
     ball_filter_test.cpp
     team_message_test.cpp
     player_tracker_test.cpp
