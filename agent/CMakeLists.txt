@@ -16,6 +16,7 @@ ssl_add_layer(agent
     players/player_tracker.cpp
     world/game_state_tracker.cpp
     world/world_model.cpp
+    world/say_message.cpp
     decision/decision.cpp
     decision/observation.cpp
   PUBLIC_LIBS ssl_server_bridge ssl_core Eigen3::Eigen)

@@ -14,3 +14,6 @@ ssl_add_test(agent_tests
     world_model_test.cpp
     observation_test.cpp
   LIBS ssl_agent)
+
+ssl_add_fuzzer(team_message_fuzz SOURCES team_message_fuzz.cpp LIBS ssl_agent
+               SEEDS ${PROJECT_SOURCE_DIR}/tests/fixtures/rcssserver3d-0.7.3/messages)

@@ -88,3 +88,37 @@ TEST(TeamMessage, RefusesWhatItCannotCarryOrRead) {
 
 }  // namespace
 }  // namespace ssl::agent
+
+#include "agent/world/say_message.hpp"
+
+namespace ssl::agent {
+namespace {
+
+TEST(SayMessage, FromTheWorldStateAndTakingTurns) {
+  WorldState w;
+  EXPECT_FALSE(say_text(w, {}));  // no unum yet
+  w.game.unum = 4;
+  w.game.game_time_s = 20;
+  w.game.server_time_s = 30.0 + 0.02 * 6;
+  w.self.pose = {{-1, 2}, 0.3};
+  w.ball.known = true;
+  w.ball.position = {3, 3};
+  w.ball.last_seen_s = 19.5;
+  const std::vector<float> comm{0.5f, -0.5f};
+  const auto text = say_text(w, {2, 8}, comm);
+  ASSERT_TRUE(text);
+  const auto m = decode_team_message(*text, {2, 8}, 20.02);
+  ASSERT_TRUE(m);
+  EXPECT_EQ(m->unum, 4);
+  ASSERT_TRUE(m->ball);
+  EXPECT_NEAR(m->comm[1], -0.5, 0.01);
+  w.ball.last_seen_s = 18.0;  // too old to repeat
+  EXPECT_FALSE(team_message_from(w).ball);
+  // 30.12 s is cycle 1506 = 22 * 68 + 10: player 6's turn, not 4's.
+  EXPECT_FALSE(is_my_turn_to_say(w));
+  w.game.unum = 6;
+  EXPECT_TRUE(is_my_turn_to_say(w));
+}
+
+}  // namespace
+}  // namespace ssl::agent
