@@ -11,9 +11,12 @@ server_bridge::Polar to_polar(const Eigen::Vector3d& p) {
   return {p.norm(), std::atan2(-p.x(), p.y()), std::atan2(p.z(), std::hypot(p.x(), p.y()))};
 }
 
+bool in_view_angles(const server_bridge::Polar& p, const ViewCone& cone) {
+  return std::abs(p.horizontal_rad) <= cone.half_horizontal_rad && std::abs(p.vertical_rad) <= cone.half_vertical_rad;
+}
+
 bool in_view(const server_bridge::Polar& p, const ViewCone& cone) {
-  return p.distance_m > cone.min_distance_m && std::abs(p.horizontal_rad) <= cone.half_horizontal_rad &&
-         std::abs(p.vertical_rad) <= cone.half_vertical_rad;
+  return p.distance_m > cone.min_distance_m && in_view_angles(p, cone);
 }
 
 std::optional<std::pair<Eigen::Vector3d, Eigen::Vector3d>> clip_segment_to_view(const Eigen::Vector3d& a,

@@ -24,6 +24,9 @@ struct ViewCone {
 // Horizontal angle positive to the left with 0 straight ahead, vertical angle positive up.
 server_bridge::Polar to_polar(const Eigen::Vector3d& p_camera);
 
+// Inside the cone by its polar angles alone.
+bool in_view_angles(const server_bridge::Polar& p, const ViewCone& cone);
+
 // Inside the cone by its polar angles and not too near. Exactly on the edge counts as inside,
 // as in the server's "> half cone" test.
 bool in_view(const server_bridge::Polar& p, const ViewCone& cone);

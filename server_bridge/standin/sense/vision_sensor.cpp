@@ -19,13 +19,14 @@ class Sensor {
   Sensor(const Camera& camera, const VisionOptions& options, std::mt19937_64& rng)
       : camera_(camera), options_(options), rng_(rng), world_to_camera_(camera.pose.inverse()) {}
 
-  // A point object (flag, post, ball, body part). The server takes the distance from the true
-  // relative position and the angles from the one shifted by the calibration error.
+  // A point object (flag, post, ball, body part). The server drops it by its true distance and
+  // reports distance and angles of the position shifted by the calibration error
+  // (DynamicAxisPercept).
   std::optional<Polar> object(const Eigen::Vector3d& world) {
     const Eigen::Vector3d local = to_camera(world);
+    if (local.norm() <= options_.cone.min_distance_m) return std::nullopt;
     Polar p = to_polar(local + calibration());
-    if (!in_view(p, options_.cone)) return std::nullopt;
-    p.distance_m = local.norm();
+    if (!in_view_angles(p, options_.cone)) return std::nullopt;
     add_noise(p);
     return p;
   }

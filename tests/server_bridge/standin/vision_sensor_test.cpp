@@ -201,7 +201,7 @@ TEST(VisionSensor, CalibrationOffsetIsConstantBoundedAndInTheCameraFrame) {
   c.calibration_offset_m = {0.005, 0, 0};
   auto v = sense_vision(c, {}, o, rng);
   EXPECT_NEAR(landmark(v, Landmark::kF1R)->horizontal_rad, std::atan2(-0.005, 10), 1e-12);
-  EXPECT_NEAR(landmark(v, Landmark::kF1R)->distance_m, 10.0, 1e-12) << "the distance stays the true one";
+  EXPECT_NEAR(landmark(v, Landmark::kF1R)->distance_m, std::hypot(10.0, 0.005), 1e-12);
   c = camera_at({-5, 10, 0}, std::numbers::pi);
   c.calibration_offset_m = {0.005, 0, 0};
   v = sense_vision(c, {}, o, rng);
