@@ -8,6 +8,16 @@ ssl_add_layer(server_bridge/standin
     game/simulation.cpp
     server/standin_server.cpp
     sense/agent_message_writer.cpp
+    sense/field_markings.cpp
+    sense/view_geometry.cpp
+    sense/vision_sensor.cpp
+    sense/hearing_router.cpp
+    rules/referee.cpp
+    rules/referee_placement.cpp
+    rules/referee_pass_mode.cpp
+    rules/referee_fouls.cpp
+    rules/beam_rule.cpp
+    rules/team_roster.cpp
   PUBLIC_LIBS ssl_server_bridge ssl_core PkgConfig::ODE Boost::headers Threads::Threads)
 
 add_executable(ssl-standin ssl_standin_main.cpp)
