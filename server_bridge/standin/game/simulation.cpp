@@ -10,7 +10,9 @@
 #include "server_bridge/codec/sexp_writer.hpp"
 #include "server_bridge/effector/action.hpp"
 #include "server_bridge/standin/game/scene_graph_writer.hpp"
+#include "server_bridge/standin/rules/beam_rule.hpp"
 #include "server_bridge/standin/sense/agent_message_writer.hpp"
+#include "server_bridge/standin/sense/vision_sensor.hpp"
 
 namespace ssl::standin {
 
@@ -20,11 +22,13 @@ using server_bridge::Side;
 struct Simulation::Client {
   std::vector<AgentCommands> pending;
   int robot = -1;
+  int robot_type = 0;
   Side side = Side::kUnknown;
-  int team = -1;
   int unum = 0;
   bool announce = false;  // the next GS carries unum and team, once (protocol.md 3.5)
   int queries = 0;        // perceptor queries; vision fires on every third (protocol.md 13.6)
+  Eigen::Vector3d calibration_m = Eigen::Vector3d::Zero();  // the camera's constant error
+  bool pass_requested = false;
   std::string percept;
 };
 
@@ -39,30 +43,27 @@ constexpr int kMaxPendingMessages = 64;  // per client and cycle; a flood beyond
 
 std::shared_ptr<spdlog::logger> log() { return core::logger("standin"); }
 
-bool beam_allowed(PlayMode m) {
-  return m == PlayMode::kBeforeKickOff || m == PlayMode::kGoalLeft || m == PlayMode::kGoalRight;
-}
+// Robot parts a camera sees others by (protocol.md 5.1), in SeenPart order.
+constexpr std::array<const char*, server_bridge::kSeenPartCount> kSeenBodies{"head", "rlowerarm", "llowerarm", "rfoot",
+                                                                             "lfoot"};
 
-// Init slots (protocol.md 13.7): a column from (∓14.2, 9.2) down in steps of 1.2 m, wrapping
-// toward the centre by 0.8 m.
-Eigen::Vector3d init_slot(Side side, int index) {
-  double x = -14.2;
-  double y = 9.2 - 1.2 * index;
-  while (y < -10) {
-    y += 19.2 + 1.2;
-    x += 0.8;
+RuleParams rule_params(const SimulationOptions& o) {
+  RuleParams p;
+  if (!o.noise) {
+    p.beam_noise_xy = 0;
+    p.beam_noise_angle_deg = 0;
   }
-  if (side == Side::kRight) x = -x;
-  return {x, y, 0.4};
+  return p;
 }
-
-// The body yaw that makes a robot face `heading_rad` (0 = +x): its forward axis is +y.
-double yaw_for_heading(double heading_rad) { return heading_rad - std::numbers::pi / 2; }
 
 }  // namespace
 
 Simulation::Simulation(SimulationOptions options)
-    : options_(options), rng_(options.seed), scene_cache_(std::make_unique<SceneCache>()) {}
+    : options_(options),
+      params_(rule_params(options)),
+      rng_(options.seed),
+      referee_(params_, options.seed ^ 0x5eed, options.referee ? RefereeMode::kOn : RefereeMode::kOff),
+      scene_cache_(std::make_unique<SceneCache>()) {}
 
 Simulation::~Simulation() = default;
 
@@ -78,9 +79,9 @@ void Simulation::remove_client(int client) {
     world_.remove_robot(c->robot);
     scene_changed_ = true;
   }
-  if (c->team >= 0) {
-    auto& unums = teams_[static_cast<std::size_t>(c->team)].unums;
-    unums.erase(std::remove(unums.begin(), unums.end(), c->unum), unums.end());
+  if (c->side != Side::kUnknown) {
+    roster_.leave(c->side, c->unum, c->robot_type);
+    hearing_.remove(c->side, c->unum);
   }
   c.reset();
 }
@@ -132,11 +133,6 @@ Simulation::Client* Simulation::find_robot(Side side, int unum) {
   return nullptr;
 }
 
-void Simulation::set_play_mode(PlayMode mode) {
-  if (mode == PlayMode::kUnknown) return;
-  play_mode_ = mode;
-}
-
 void Simulation::realize(Client& c, const AgentCommands& cmd) {
   if (cmd.scene_type) {
     if (c.robot >= 0) {
@@ -145,71 +141,40 @@ void Simulation::realize(Client& c, const AgentCommands& cmd) {
       log()->warn("(scene ...) with unknown robot type {} ignored", *cmd.scene_type);
     } else {
       c.robot = world_.add_robot(server_bridge::nao_model(*cmd.scene_type), {0, -1, 1.5});
+      c.robot_type = *cmd.scene_type;
+      VisionNoise noise;
+      noise.enabled = options_.noise;
+      c.calibration_m = draw_calibration_offset(noise, rng_);
       scene_changed_ = true;
     }
   }
-  if (cmd.init && c.robot >= 0 && c.team < 0) {
-    const auto& [unum_asked, team_name] = *cmd.init;
-    int team = -1;
-    for (int t = 0; t < 2 && team < 0; ++t) {
-      auto& slot = teams_[static_cast<std::size_t>(t)];
-      if (slot.name.empty()) slot.name = team_name;  // first name seen is Left, the second Right
-      if (slot.name == team_name) team = t;
-    }
-    if (team < 0) {
-      log()->warn("init for a third team '{}' refused", team_name);
+  if (cmd.init && c.robot >= 0 && c.side == Side::kUnknown) {
+    const auto& [unum, team] = *cmd.init;
+    const InitResult r = roster_.init(team, unum, c.robot_type);
+    if (!r.ok()) {
+      log()->warn("init of '{}' unum {} refused (reason {})", team, unum, static_cast<int>(*r.rejection));
     } else {
-      auto& unums = teams_[static_cast<std::size_t>(team)].unums;
-      int unum = unum_asked;
-      if (unum == 0) {
-        for (int u = 1; u <= 11 && unum == 0; ++u) {
-          if (std::find(unums.begin(), unums.end(), u) == unums.end()) unum = u;
-        }
-      }
-      if (unum < 1 || unum > 11 || std::find(unums.begin(), unums.end(), unum) != unums.end()) {
-        log()->warn("init refused: team '{}' has no free uniform number {}", team_name, unum_asked);
-      } else {
-        const int index = static_cast<int>(unums.size());
-        unums.push_back(unum);
-        c.team = team;
-        c.side = team == 0 ? Side::kLeft : Side::kRight;
-        c.unum = unum;
-        c.announce = true;
-        world_.move_robot(c.robot, init_slot(c.side, index), yaw_for_heading(c.side == Side::kLeft ? 0 : std::numbers::pi));
-        world_.set_collides_with_robots(c.robot, true);
-        scene_changed_ = true;
-      }
+      c.side = r.side;
+      c.unum = r.unum;
+      c.announce = true;
+      world_.move_robot(c.robot, r.torso_m, r.yaw_rad);
+      world_.set_collides_with_robots(c.robot, true);
+      scene_changed_ = true;
     }
   }
-  if (cmd.beam && c.robot >= 0 && c.side != Side::kUnknown) {
-    if (!beam_allowed(play_mode_)) {
-      log()->debug("beam refused in {}", server_bridge::play_mode_name(play_mode_));
+  if (cmd.beam && c.robot >= 0) {
+    const BeamRequest request{(*cmd.beam)[0], (*cmd.beam)[1], (*cmd.beam)[2]};
+    if (auto placed = beam_placement(request, c.side, referee_.play_mode(), params_, rng_)) {
+      world_.move_robot(c.robot, placed->torso_m, placed->yaw_rad);
     } else {
-      // protocol.md 6.3 / 13.7: own-team frame, clamped to the own half, noise, mirrored.
-      double x = std::clamp((*cmd.beam)[0], -15.0, 0.0);
-      double y = std::clamp((*cmd.beam)[1], -10.0, 10.0);
-      double rot = (*cmd.beam)[2];
-      if (options_.noise) {
-        std::uniform_real_distribution<double> u(-1, 1);
-        x += 0.05 * u(rng_);
-        y += 0.05 * u(rng_);
-        rot += 10 * u(rng_);
-      }
-      double heading = rot * kDeg;
-      if (c.side == Side::kRight) {
-        x = -x;
-        y = -y;
-        heading += std::numbers::pi;
-      }
-      world_.move_robot(c.robot, {x, y, 0.4}, yaw_for_heading(heading));
+      log()->debug("beam refused in {}", server_bridge::play_mode_name(referee_.play_mode()));
     }
   }
   if (c.robot >= 0) {
     for (const auto& [joint, v] : cmd.joints) world_.command_joint(c.robot, joint, v);
   }
-  if (cmd.say) {
-    if (auto err = server_bridge::say_error(*cmd.say)) log()->info("say dropped: {}", *err);
-  }
+  if (cmd.say && c.side != Side::kUnknown) says_.push_back({c.side, c.unum, *cmd.say});
+  if (cmd.pass) c.pass_requested = true;
 }
 
 void Simulation::apply_trainer(std::string_view payload) {
@@ -233,11 +198,15 @@ void Simulation::apply_trainer(std::string_view payload) {
     const std::string_view name = cmd.head();
     if (name == "playMode") {
       const PlayMode m = server_bridge::play_mode_from_name(cmd.child(1).atom());
-      if (m == PlayMode::kUnknown) log()->warn("trainer: unknown play mode '{}'", cmd.child(1).atom());
-      set_play_mode(m);
+      if (m == PlayMode::kUnknown) {
+        log()->warn("trainer: unknown play mode '{}'", cmd.child(1).atom());
+      } else {
+        apply(referee_.apply(trainer::SetPlayMode{m}, referee_view()));
+      }
     } else if (name == "kickOff") {
-      const Side s = side_of(cmd.child(1).atom());
-      set_play_mode(s == Side::kRight ? PlayMode::kKickOffRight : PlayMode::kKickOffLeft);
+      apply(referee_.apply(trainer::KickOff{side_of(cmd.child(1).atom())}, referee_view()));
+    } else if (name == "dropBall") {
+      apply(referee_.apply(trainer::DropBall{}, referee_view()));
     } else if (name == "ball") {
       if (auto p = vec3(cmd.find("pos"))) world_.set_ball_position(*p);
       if (auto v = vec3(cmd.find("vel"))) world_.set_ball_velocity(*v);
@@ -254,10 +223,16 @@ void Simulation::apply_trainer(std::string_view payload) {
         if (auto ang = core::parse_double(move.child(4).atom())) world_.move_robot(c->robot, *p, *ang * kDeg);
       }
     } else if (name == "time") {
-      if (auto t = core::parse_double(cmd.child(1).atom()); t && *t >= 0) game_time_s_ = *t;
+      if (auto t = core::parse_double(cmd.child(1).atom()); t && *t >= 0) {
+        apply(referee_.apply(trainer::SetTime{*t}, referee_view()));
+      }
     } else if (name == "score") {
-      if (auto l = core::parse_int(cmd.find("left").child(1).atom())) score_left_ = *l;
-      if (auto r = core::parse_int(cmd.find("right").child(1).atom())) score_right_ = *r;
+      const auto l = core::parse_int(cmd.find("left").child(1).atom());
+      const auto r = core::parse_int(cmd.find("right").child(1).atom());
+      apply(referee_.apply(trainer::SetScore{l.value_or(referee_.score_left()), r.value_or(referee_.score_right())},
+                           referee_view()));
+    } else if (name == "repos" || name == "kill" || name == "select") {
+      log()->info("trainer command '{}' is not supported by the stand-in; ignored", name);
     } else if (name == "reqfullstate") {
       scene_changed_ = true;
     } else if (name == "killsim") {
@@ -272,8 +247,12 @@ void Simulation::step() {
   // The real server's cycle order (SimulationServer::Cycle): sense, then act, then step. The
   // perceptors therefore describe the state after the previous step, and what an agent sends in
   // reply to percept k shows in percept k+2, as the captured traces measure.
-  for (auto& c : clients_) {
-    if (c && c->robot >= 0) sense(*c);
+  std::vector<std::vector<server_bridge::HeardMessage>> heard;
+  route_says(heard);
+  const VisionWorld seen = vision_world();
+  for (std::size_t i = 0; i < clients_.size(); ++i) {
+    auto& c = clients_[i];
+    if (c && c->robot >= 0) sense(*c, seen, std::move(heard[i]));
   }
   for (const auto& t : pending_trainer_) apply_trainer(t);
   pending_trainer_.clear();
@@ -282,20 +261,84 @@ void Simulation::step() {
     for (const auto& cmd : c->pending) realize(*c, cmd);
     c->pending.clear();
   }
-  if (options_.referee && play_mode_ == PlayMode::kBeforeKickOff) {
-    world_.place_ball({0, 0, kBallRadiusM});  // held at the centre until the kick-off
-  }
   world_.step();
   time_s_ += kStepS;
-  if (play_mode_ != PlayMode::kBeforeKickOff && play_mode_ != PlayMode::kGameOver) game_time_s_ += kStepS;
-  if (options_.referee && (play_mode_ == PlayMode::kKickOffLeft || play_mode_ == PlayMode::kKickOffRight)) {
-    for (auto& c : clients_) {
-      if (c && c->robot >= 0 && world_.touched_ball(c->robot)) set_play_mode(PlayMode::kPlayOn);
-    }
+  apply(referee_.step(referee_view()));
+  for (auto& c : clients_) {
+    if (c) c->pass_requested = false;
   }
 }
 
-void Simulation::sense(Client& c) {
+// What was said in the last act phase reaches the listeners (protocol.md 7).
+void Simulation::route_says(std::vector<std::vector<server_bridge::HeardMessage>>& heard) {
+  heard.assign(clients_.size(), {});
+  std::vector<HearingAgent> listeners;
+  std::vector<std::size_t> index;
+  for (std::size_t i = 0; i < clients_.size(); ++i) {
+    const auto& c = clients_[i];
+    if (!c || c->robot < 0 || c->side == Side::kUnknown) continue;
+    listeners.push_back({c->side, c->unum, roster_.team_name(c->side), world_.torso_pose(c->robot).position_m});
+    index.push_back(i);
+  }
+  const auto routed = hearing_.step(listeners, says_, referee_.game_time_s());
+  for (std::size_t k = 0; k < index.size(); ++k) heard[index[k]] = routed.heard[k];
+  for (std::size_t k = 0; k < says_.size(); ++k) {
+    if (routed.verdicts[k] != SayVerdict::kAccepted) log()->info("say '{}' dropped", says_[k].text);
+  }
+  says_.clear();
+}
+
+VisionWorld Simulation::vision_world() const {
+  VisionWorld w;
+  w.ball_m = world_.ball_position();
+  for (const auto& c : clients_) {
+    if (!c || c->robot < 0) continue;
+    VisibleRobot r;
+    if (c->side != Side::kUnknown) {
+      r.team = roster_.team_name(c->side);
+      r.unum = c->unum;
+    }
+    const auto& model = world_.model(c->robot);
+    for (std::size_t p = 0; p < server_bridge::kSeenPartCount; ++p) {
+      const int body = model.body_index(kSeenBodies[p]);
+      if (body >= 0) r.parts_m[p] = world_.body_pose(c->robot, body).position_m;
+    }
+    w.robots.push_back(std::move(r));
+  }
+  return w;
+}
+
+RefereeView Simulation::referee_view() const {
+  RefereeView v;
+  v.ball_m = world_.ball_position();
+  v.ball_velocity_m_s = world_.ball_velocity();
+  for (const auto& c : clients_) {
+    if (!c || c->robot < 0) continue;
+    ++v.agent_count;
+    if (c->side == Side::kUnknown) continue;
+    RobotView r;
+    r.side = c->side;
+    r.unum = c->unum;
+    r.torso_m = world_.torso_pose(c->robot).position_m;
+    const auto& model = world_.model(c->robot);
+    for (std::size_t b = 0; b < model.bodies.size(); ++b) {
+      r.bounds_m.extend(world_.body_pose(c->robot, static_cast<int>(b)).position_m.head<2>());
+    }
+    r.touches_ball = world_.touched_ball(c->robot);
+    v.robots.push_back(r);
+    if (c->pass_requested) v.pass_requests.push_back({c->side, c->unum});
+  }
+  return v;
+}
+
+void Simulation::apply(const RefereeActions& actions) {
+  if (actions.move_ball_m) world_.place_ball(*actions.move_ball_m);
+  for (const auto& m : actions.move_robots) {
+    if (Client* c = find_robot(m.side, m.unum)) world_.translate_robot(c->robot, m.torso_m);
+  }
+}
+
+void Simulation::sense(Client& c, const VisionWorld& seen, std::vector<server_bridge::HeardMessage> heard) {
   SenseFrame f;
   f.time_s = time_s_;
   if (c.announce) {
@@ -303,10 +346,11 @@ void Simulation::sense(Client& c) {
     f.game_state.side = c.side;
     c.announce = false;
   }
-  f.game_state.score_left = score_left_;
-  f.game_state.score_right = score_right_;
-  f.game_state.game_time_s = game_time_s_;
-  f.game_state.play_mode = play_mode_;
+  f.game_state.score_left = referee_.score_left();
+  f.game_state.score_right = referee_.score_right();
+  f.game_state.game_time_s = referee_.game_time_s();
+  f.game_state.play_mode = referee_.play_mode();
+  f.heard = std::move(heard);
   f.gyro_rad_s = world_.gyro_rad_s(c.robot);
   f.accel_m_s2 = world_.accelerometer_m_s2(c.robot);
   for (std::size_t j = 0; j < server_bridge::kJointCount; ++j) {
@@ -322,7 +366,19 @@ void Simulation::sense(Client& c) {
       }
     }
   }
-  ++c.queries;
+  // The vision perceptor's interval is 3; its counter starts at 1 on the first query.
+  if (++c.queries % 3 == 0) {
+    const BodyPose head = world_.body_pose(c.robot, model.camera_body);
+    Camera camera;
+    camera.pose.linear() = head.rotation;
+    camera.pose.translation() = head.position_m;
+    camera.side = c.side == Side::kRight ? Side::kRight : Side::kLeft;
+    camera.calibration_offset_m = c.calibration_m;
+    VisionOptions o;
+    o.noise.enabled = options_.noise;
+    o.sense_my_position = o.sense_my_orientation = o.sense_ball_position = options_.ground_truth;
+    f.vision = sense_vision(camera, seen, o, rng_);
+  }
   write_agent_message(f, c.percept);
 }
 
@@ -349,10 +405,13 @@ std::string Simulation::monitor_header() const {
     out += server_bridge::kPlayModeNames[i];
   }
   out += ")(time " + server_bridge::format_number(time_s_) + ")";
-  if (!teams_[0].name.empty()) out += "(team_left " + teams_[0].name + ")";
-  if (!teams_[1].name.empty()) out += "(team_right " + teams_[1].name + ")";
-  out += "(half " + std::to_string(half_) + ")(score_left " + std::to_string(score_left_) + ")(score_right " +
-         std::to_string(score_right_) + ")(play_mode " + std::to_string(static_cast<int>(play_mode_)) + "))";
+  const std::string& left = roster_.team_name(Side::kLeft);
+  const std::string& right = roster_.team_name(Side::kRight);
+  if (!left.empty()) out += "(team_left " + left + ")";
+  if (!right.empty()) out += "(team_right " + right + ")";
+  out += "(half " + std::to_string(referee_.half()) + ")(score_left " + std::to_string(referee_.score_left()) +
+         ")(score_right " + std::to_string(referee_.score_right()) + ")(play_mode " +
+         std::to_string(static_cast<int>(referee_.play_mode())) + "))";
   const SceneSnapshot scene = snapshot();
   SceneGraphWriter fresh;  // a header always carries the whole graph
   fresh.write(scene, true, out);
@@ -361,14 +420,17 @@ std::string Simulation::monitor_header() const {
 
 std::string Simulation::monitor_update(bool full) {
   std::string out = "((time " + server_bridge::format_number(time_s_) + ")";
-  if (reported_.play_mode != play_mode_) out += "(play_mode " + std::to_string(static_cast<int>(play_mode_)) + ")";
-  if (reported_.score_left != score_left_) out += "(score_left " + std::to_string(score_left_) + ")";
-  if (reported_.score_right != score_right_) out += "(score_right " + std::to_string(score_right_) + ")";
-  if (reported_.half != half_) out += "(half " + std::to_string(half_) + ")";
-  if (reported_.team_left != teams_[0].name && !teams_[0].name.empty()) out += "(team_left " + teams_[0].name + ")";
-  if (reported_.team_right != teams_[1].name && !teams_[1].name.empty()) out += "(team_right " + teams_[1].name + ")";
+  const PlayMode mode = referee_.play_mode();
+  const std::string& left = roster_.team_name(Side::kLeft);
+  const std::string& right = roster_.team_name(Side::kRight);
+  if (reported_.play_mode != mode) out += "(play_mode " + std::to_string(static_cast<int>(mode)) + ")";
+  if (reported_.score_left != referee_.score_left()) out += "(score_left " + std::to_string(referee_.score_left()) + ")";
+  if (reported_.score_right != referee_.score_right()) out += "(score_right " + std::to_string(referee_.score_right()) + ")";
+  if (reported_.half != referee_.half()) out += "(half " + std::to_string(referee_.half()) + ")";
+  if (reported_.team_left != left && !left.empty()) out += "(team_left " + left + ")";
+  if (reported_.team_right != right && !right.empty()) out += "(team_right " + right + ")";
   out += ')';
-  reported_ = {play_mode_, score_left_, score_right_, half_, teams_[0].name, teams_[1].name};
+  reported_ = {mode, referee_.score_left(), referee_.score_right(), referee_.half(), left, right};
   scene_cache_->writer.write(snapshot(), full || scene_changed_, out);
   scene_changed_ = false;
   return out;

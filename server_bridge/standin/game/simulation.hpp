@@ -15,7 +15,12 @@
 #include "server_bridge/standin/game/agent_commands.hpp"
 #include "server_bridge/standin/game/scene_graph_writer.hpp"
 #include "server_bridge/standin/physics/physics_world.hpp"
+#include "server_bridge/standin/rules/referee.hpp"
+#include "server_bridge/standin/rules/rule_params.hpp"
+#include "server_bridge/standin/rules/team_roster.hpp"
+#include "server_bridge/standin/sense/hearing_router.hpp"
 #include "server_bridge/standin/sense/sense_frame.hpp"
+#include "server_bridge/standin/sense/vision_sensor.hpp"
 
 namespace ssl::standin {
 
@@ -24,11 +29,6 @@ struct SimulationOptions {
   bool noise = true;          // vision and beam noise (protocol.md 5.1, 6.3)
   bool ground_truth = false;  // mypos / myorien / ballpos in See
   bool referee = true;        // false: hold whatever play mode the trainer sets
-};
-
-struct TeamSlot {
-  std::string name;
-  std::vector<int> unums;  // in use
 };
 
 class Simulation {
@@ -61,10 +61,10 @@ class Simulation {
   std::string monitor_update(bool full);
 
   double time_s() const { return time_s_; }
-  double game_time_s() const { return game_time_s_; }
-  server_bridge::PlayMode play_mode() const { return play_mode_; }
-  int score_left() const { return score_left_; }
-  int score_right() const { return score_right_; }
+  double game_time_s() const { return referee_.game_time_s(); }
+  server_bridge::PlayMode play_mode() const { return referee_.play_mode(); }
+  int score_left() const { return referee_.score_left(); }
+  int score_right() const { return referee_.score_right(); }
   const PhysicsWorld& world() const { return world_; }
   std::size_t robot_count() const;
   bool quit_requested() const { return quit_requested_; }
@@ -74,23 +74,25 @@ class Simulation {
   struct SceneCache;
   void realize(Client& c, const AgentCommands& cmd);
   void apply_trainer(std::string_view payload);
-  void sense(Client& c);
-  void set_play_mode(server_bridge::PlayMode mode);
+  void sense(Client& c, const VisionWorld& seen, std::vector<server_bridge::HeardMessage> heard);
+  void route_says(std::vector<std::vector<server_bridge::HeardMessage>>& heard);
+  void apply(const RefereeActions& actions);
+  RefereeView referee_view() const;
+  VisionWorld vision_world() const;
   Client* find_robot(server_bridge::Side side, int unum);
   SceneSnapshot snapshot() const;
 
   SimulationOptions options_;
+  RuleParams params_;
   PhysicsWorld world_;
   std::mt19937_64 rng_;
   std::vector<std::unique_ptr<Client>> clients_;  // null after removal
-  std::array<TeamSlot, 2> teams_;
+  TeamRoster roster_;
+  Referee referee_;
+  HearingRouter hearing_;
+  std::vector<SayCommand> says_;  // said in the last act phase, heard at the next sense
   std::vector<std::string> pending_trainer_;
   double time_s_ = 0;
-  double game_time_s_ = 0;
-  int half_ = 1;
-  int score_left_ = 0;
-  int score_right_ = 0;
-  server_bridge::PlayMode play_mode_ = server_bridge::PlayMode::kBeforeKickOff;
   bool quit_requested_ = false;
   bool scene_changed_ = true;
   std::unique_ptr<SceneCache> scene_cache_;

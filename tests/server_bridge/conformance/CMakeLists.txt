@@ -5,3 +5,7 @@ ssl_add_test(standin_conformance_tests
 ssl_add_test(standin_server_tests
   SOURCES server_test.cpp
   LIBS ssl_server_bridge_standin)
+
+ssl_add_test(standin_rules_via_trainer_tests
+  SOURCES rules_via_trainer_test.cpp
+  LIBS ssl_server_bridge_standin)

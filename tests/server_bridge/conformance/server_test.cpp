@@ -228,7 +228,8 @@ TEST(StandinServer, BadClientsDoNotStopTheGame) {
   ASSERT_TRUE((*garbage)->send("(((( not an s-expression"));
   ASSERT_TRUE((*garbage)->send("(lle3 nan)(unknowneffector 1)(say (nested))(syn)"));
   for (int i = 0; i < 20; ++i) a.cycle();
-  ASSERT_TRUE((*garbage)->send(std::string(100 * 1024, 'x')));  // over the agent frame limit: cut off
+  // Over the agent frame limit: the server cuts the client off (the write may already fail).
+  (void)(*garbage)->send(std::string(100 * 1024, 'x'));
   for (int i = 0; i < 20; ++i) a.cycle();
   auto gone = (*garbage)->receive(500ms);
   EXPECT_FALSE(gone);
@@ -242,13 +243,25 @@ TEST(StandinServer, BadClientsDoNotStopTheGame) {
   EXPECT_TRUE(a.percept.time_s);
 }
 
-TEST(StandinServer, SayOverTwentyCharactersIsDropped) {
+TEST(StandinServer, SayIsHeardAndOverTwentyCharactersIsDropped) {
   RunningServer server;
   Agent a(server.agent_port(), "TeamA");
+  auto heard_within = [&](int cycles) {
+    std::vector<server_bridge::HeardMessage> all;
+    for (int i = 0; i < cycles; ++i) {
+      a.cycle();
+      all.insert(all.end(), a.percept.heard.begin(), a.percept.heard.end());
+    }
+    return all;
+  };
+  a.cycle("(say hello_from_A1)");
+  auto heard = heard_within(4);
+  ASSERT_EQ(heard.size(), 1u);
+  EXPECT_TRUE(heard[0].self);
+  EXPECT_EQ(heard[0].team, "TeamA");
+  EXPECT_EQ(heard[0].text, "hello_from_A1");
   a.cycle("(say this_message_is_too_long)");
-  a.cycle();
-  a.cycle();
-  EXPECT_TRUE(a.percept.heard.empty());
+  EXPECT_TRUE(heard_within(4).empty());
 }
 
 TEST(StandinServer, ElevenAgentsJoiningAtOnce) {
