@@ -21,11 +21,11 @@ std::vector<FieldSegment> make_segments() {
   auto seg = [](double x0, double y0, double x1, double y1) {
     return FieldSegment{Eigen::Vector3d(x0, y0, 0), Eigen::Vector3d(x1, y1, 0)};
   };
-  // Order and end-point direction as in the golden See messages: halfway line, goal lines from
-  // -y to +y, sidelines from the right-hand corners towards -x, each penalty box's front line
+  // Order and end-point direction as in the golden See messages: halfway line and goal lines
+  // from -y to +y, sidelines from the right-hand corners towards -x, each penalty box's front line
   // from +y to -y and its two sides from the front line to the goal line, then the ring.
   std::vector<FieldSegment> s{
-      seg(0, kHalfWidth, 0, -kHalfWidth),
+      seg(0, -kHalfWidth, 0, kHalfWidth),
       seg(-kHalfLength, -kHalfWidth, -kHalfLength, kHalfWidth),
       seg(kHalfLength, -kHalfWidth, kHalfLength, kHalfWidth),
       seg(kHalfLength, kHalfWidth, -kHalfLength, kHalfWidth),

@@ -1,7 +1,9 @@
 #include "server_bridge/standin/sense/view_geometry.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
+#include <utility>
 
 namespace ssl::standin {
 
@@ -38,15 +40,36 @@ std::optional<std::pair<Eigen::Vector3d, Eigen::Vector3d>> clip_segment_to_view(
 
   double t0 = 0;
   double t1 = 1;
+  int enter = -1;  // the plane that cut each end, or -1
+  int leave = -1;
   for (std::size_t i = 0; i < fa.size(); ++i) {
-    const double d = fb[i] - fa[i];
     if (fa[i] < 0 && fb[i] < 0) return std::nullopt;
-    if (fa[i] < 0) t0 = std::max(t0, fa[i] / (fa[i] - fb[i]));
-    if (fb[i] < 0) t1 = std::min(t1, fa[i] / -d);
+    if (fa[i] < 0) {
+      const double t = fa[i] / (fa[i] - fb[i]);
+      if (t > t0) {
+        t0 = t;
+        enter = static_cast<int>(i);
+      }
+    }
+    if (fb[i] < 0) {
+      const double t = fa[i] / (fa[i] - fb[i]);
+      if (t < t1) {
+        t1 = t;
+        leave = static_cast<int>(i);
+      }
+    }
   }
   if (t0 >= t1) return std::nullopt;
   const Eigen::Vector3d ab = b - a;
-  return std::pair<Eigen::Vector3d, Eigen::Vector3d>{a + t0 * ab, a + t1 * ab};
+  std::pair<Eigen::Vector3d, Eigen::Vector3d> out{a + t0 * ab, a + t1 * ab};
+  // When both ends are cut at the view's edges, the server lists the two crossings in the order
+  // it tests the edges (top, bottom, left, right), not along the segment (SenseLine).
+  constexpr std::array<int, 4> kEdgeRank{2, 3, 1, 0};  // left, right, bottom, top
+  if (enter >= 0 && enter < 4 && leave >= 0 && leave < 4 &&
+      kEdgeRank[static_cast<std::size_t>(leave)] < kEdgeRank[static_cast<std::size_t>(enter)]) {
+    std::swap(out.first, out.second);
+  }
+  return out;
 }
 
 }  // namespace ssl::standin

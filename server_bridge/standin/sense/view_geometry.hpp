@@ -33,7 +33,8 @@ bool in_view(const server_bridge::Polar& p, const ViewCone& cone);
 
 // The part of a segment that the camera sees. If both end points are in view the segment is
 // kept whole; otherwise it is clipped to the view pyramid (|x| <= y tan(h/2), |z| <= y tan(v/2),
-// y >= near plane), which is how the server's SenseLine treats it. nullopt: nothing visible.
+// y >= near plane), which is how the server's SenseLine treats it; a segment cut at both ends
+// comes out in the server's edge order (top, bottom, left, right). nullopt: nothing visible.
 std::optional<std::pair<Eigen::Vector3d, Eigen::Vector3d>> clip_segment_to_view(const Eigen::Vector3d& a,
                                                                                 const Eigen::Vector3d& b,
                                                                                 const ViewCone& cone);

@@ -220,13 +220,14 @@ TEST(VisionSensor, SameSeedSameObservations) {
   EXPECT_EQ(va.lines[3].a.horizontal_rad, vb.lines[3].a.horizontal_rad);
 }
 
-// The standing robot of see_groundtruth_mypos_myorien_ballpos: head at (-5, 0, 0.54) facing +x,
-// ball at (0, 0, 0.042). Noise-free values agree with the real server's noisy ones within the
-// noise, object by object and line end by line end.
-TEST(VisionSensor, MatchesTheGoldenSeeOfAStandingRobot) {
+// Standing robots of the see_groundtruth_* captures (ground truth in the files): noise-free
+// values agree with the real server's noisy ones within the noise, object by object and line
+// end by line end, in the same order.
+void expect_matches_golden(const std::string& name, const Eigen::Vector3d& head, const Eigen::Vector3d& ball) {
+  SCOPED_TRACE(name);
   server_bridge::PerceptDecoder decoder;
   server_bridge::Percept golden;
-  ASSERT_FALSE(decoder.decode(server_bridge::testing::golden("see_groundtruth_mypos_myorien_ballpos"), golden));
+  ASSERT_FALSE(decoder.decode(server_bridge::testing::golden(name), golden));
   ASSERT_TRUE(golden.vision);
   const auto& g = *golden.vision;
 
@@ -234,8 +235,8 @@ TEST(VisionSensor, MatchesTheGoldenSeeOfAStandingRobot) {
   VisionOptions o = noise_free();
   o.sense_my_position = o.sense_my_orientation = o.sense_ball_position = true;
   VisionWorld world;
-  world.ball_m = {0, 0, 0.042};
-  const auto v = sense_vision(camera_at({-5, 0, 0.54}, 0), world, o, rng);
+  world.ball_m = ball;
+  const auto v = sense_vision(camera_at(head, 0), world, o, rng);
 
   auto near = [](const server_bridge::Polar& a, const server_bridge::Polar& b, const std::string& what) {
     EXPECT_NEAR(a.distance_m, b.distance_m, 0.1) << what;
@@ -253,9 +254,18 @@ TEST(VisionSensor, MatchesTheGoldenSeeOfAStandingRobot) {
     near(v.lines[i].a, g.lines[i].a, "line " + std::to_string(i) + " begin");
     near(v.lines[i].b, g.lines[i].b, "line " + std::to_string(i) + " end");
   }
-  EXPECT_TRUE(v.my_position_m->isApprox(*g.my_position_m, 0.01));
+  EXPECT_LT((*v.my_position_m - *g.my_position_m).norm(), 0.01);
   EXPECT_NEAR(*v.my_orientation_rad, *g.my_orientation_rad, 1e-9);
-  EXPECT_NEAR((*v.ball_position_m - *g.ball_position_m).norm(), 0, 0.005);
+  EXPECT_LT((*v.ball_position_m - *g.ball_position_m).norm(), 0.01);
+}
+
+TEST(VisionSensor, MatchesTheGoldenSeeOfAStandingRobot) {
+  expect_matches_golden("see_groundtruth_mypos_myorien_ballpos", {-5, 0, 0.54}, {0, 0, 0.042});
+}
+
+TEST(VisionSensor, MatchesTheGoldenSeeOfARobotNearTheCorner) {
+  // The ball is rolling: ballpos says (0.19, 0.00, 0.04) in this message.
+  expect_matches_golden("see_groundtruth_far_agent_ball_rolling", {-10, 8, 0.54}, {0.19, 0, 0.042});
 }
 
 TEST(FieldMarkings, HasElevenStraightLinesAndATenChordRing) {
