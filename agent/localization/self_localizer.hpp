@@ -47,7 +47,7 @@ struct PoseEstimate {
   Eigen::Vector2d position_sigma_m = Eigen::Vector2d::Constant(10);
   double heading_sigma_rad = 3;
   bool valid = false;        // initialised from sightings at least once
-  double quality = 0;        // mean per-observation likelihood of the last vision frame, 0..1
+  double quality = 0;        // mean per-sighting likelihood of the last vision frame, 0..1
   int resets = 0;            // re-initialisations so far (first fix and kidnaps)
 };
 

@@ -55,6 +55,8 @@ class WorldModel {
   const WorldState& state() const { return state_; }
   const SelfLocalizer& localizer() const { return localizer_; }
   const ForwardKinematics& kinematics() const { return kinematics_; }
+  // Every body of this cycle relative to the torso (indices of the robot model).
+  const BodyPoses& body_poses() const { return poses_; }
 
  private:
   // Joint angles, kinematics, tilt, falls; returns the leg odometry of this cycle.
