@@ -206,6 +206,23 @@ TEST(WorldModelSynthetic, HeadTurnedAndTorsoLeaning) {
   }
 }
 
+// The referee repositions a robot without telling it (protocol.md 13.7): the sightings stop
+// fitting and the world model finds itself again from the landmarks.
+TEST(WorldModelSynthetic, UnannouncedRepositioningIsRecovered) {
+  WorldModel wm(server_bridge::nao_model(0), "Red");
+  SyntheticAgent agent(Side::kLeft, "Red", 7);
+  for (int i = 0; i < 30; ++i) wm.update(agent.cycle({{-2, 6}, -0.3}, std::nullopt));
+  ASSERT_LT((wm.state().self.pose.position - Eigen::Vector2d(-2, 6)).norm(), 0.1);
+  const Pose2 moved{{-4.5, 7.5}, 0.2};
+  int cycles = 0;
+  while ((wm.state().self.pose.position - moved.position).norm() > 0.1 && cycles < 60) {
+    wm.update(agent.cycle(moved, std::nullopt));
+    ++cycles;
+  }
+  EXPECT_LE(cycles, 9);  // three vision frames
+  EXPECT_LT(heading_error(wm.state().self.pose.heading_rad, moved.heading_rad), 2 * kDeg);
+}
+
 TEST(WorldModelSynthetic, BeamRestartsLocalizationAndTeammatesAreHeard) {
   WorldModel wm(server_bridge::nao_model(0), "Red");
   SyntheticAgent agent(Side::kLeft, "Red", 2);
