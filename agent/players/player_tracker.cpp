@@ -1,6 +1,14 @@
 #include "agent/players/player_tracker.hpp"
 
+#include <algorithm>
+
 namespace ssl::agent {
+
+namespace {
+
+constexpr double kOwnBodyReach_m = 0.5;
+
+}  // namespace
 
 void PlayerTracker::observe(const server_bridge::VisionPercept& vision, const ViewGeometry& view, const Pose2& self,
                             double torso_height_m, const std::string& own_team, int own_unum, double time_s) {
@@ -8,6 +16,15 @@ void PlayerTracker::observe(const server_bridge::VisionPercept& vision, const Vi
     if (!p.unum || *p.unum < 1 || *p.unum > kTeamSize) continue;
     const bool teammate = p.team == own_team;
     if (teammate && *p.unum == own_unum) continue;
+    // Before the GS with our unum arrives, our own arms and feet (all within half a metre of the
+    // camera) would pass for a teammate.
+    if (teammate && own_unum == 0) {
+      double farthest = 0;
+      for (const auto& part : p.parts) {
+        if (part) farthest = std::max(farthest, part->distance_m);
+      }
+      if (farthest < kOwnBodyReach_m) continue;
+    }
     Eigen::Vector2d sum = Eigen::Vector2d::Zero();
     int parts = 0;
     for (const auto& part : p.parts) {

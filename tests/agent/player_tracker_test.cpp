@@ -36,6 +36,20 @@ TEST(PlayerTracker, TeammatesAndOpponentsFromVisionSkippingSelf) {
   EXPECT_EQ(t.opponents()[8].last_update_s, 12.0);
 }
 
+TEST(PlayerTracker, OwnPartsAreNotATeammateBeforeTheUnumIsKnown) {
+  // see_left_L1: our own arms at 0.18-0.19 m, labelled TeamA 1, before GS has told us we are 1.
+  server_bridge::SeenPlayer self;
+  self.team = "TeamA";
+  self.unum = 1;
+  self.parts[1] = server_bridge::Polar{0.18, -0.588, -0.403};
+  self.parts[2] = server_bridge::Polar{0.19, 0.630, -0.392};
+  server_bridge::VisionPercept v;
+  v.players.push_back(self);
+  PlayerTracker t;
+  t.observe(v, ViewGeometry{}, Pose2{}, 0.385, "TeamA", 0, 0);
+  EXPECT_FALSE(t.teammates()[0].known());
+}
+
 TEST(PlayerTracker, MessagesUpdateTeammatesUnlessOlder) {
   PlayerTracker t;
   TeamMessage m;
