@@ -75,6 +75,21 @@ TEST(WorldModelGolden, GroundTruthMessageAgreesWithTheEstimate) {
   EXPECT_NEAR(w.game.game_time_s, 0.88, 1e-9);
 }
 
+TEST(WorldModelGolden, FarAgentAndRollingBallAgreeWithTheGroundTruth) {
+  // Head at (-10, 8), facing +x, 13 m from a ball rolling at about 1.3 m/s (ball_roll trace).
+  const auto p = testing::golden_percept("see_groundtruth_far_agent_ball_rolling");
+  WorldModel wm(server_bridge::nao_model(0), "TeamA");
+  const WorldState& w = wm.update(p);
+  ASSERT_TRUE(w.self.localized);
+  const double pos_err = (w.self.pose.position - p.vision->my_position_m->head<2>()).norm();
+  const double ball_err = (w.ball.position - p.vision->ball_position_m->head<2>()).norm();
+  std::printf("far agent: position error %.3f m, heading error %.2f deg, ball error %.3f m at 13 m\n", pos_err,
+              heading_error(w.self.pose.heading_rad, *p.vision->my_orientation_rad) / kDeg, ball_err);
+  EXPECT_LT(pos_err, 0.15);
+  EXPECT_LT(heading_error(w.self.pose.heading_rad, *p.vision->my_orientation_rad), 1 * kDeg);
+  EXPECT_LT(ball_err, 0.3);
+}
+
 TEST(WorldModelGolden, SecondLeftPlayerSeesItsTeammate) {
   WorldModel wm(server_bridge::nao_model(0), "TeamA");
   auto gs = testing::golden_percept("agent_gs_unum_team_left");
