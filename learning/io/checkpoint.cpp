@@ -41,6 +41,7 @@ class Writer {
   template <class T>
   void put_vector(const std::vector<T>& v) {
     put<std::uint64_t>(v.size());
+    if (v.empty()) return;  // data() may be null
     const auto* p = reinterpret_cast<const char*>(v.data());
     out.insert(out.end(), p, p + v.size() * sizeof(T));
   }
@@ -71,7 +72,7 @@ class Reader {
     const auto n = get<std::uint64_t>();
     if (n > (end_ - pos_) / sizeof(T)) fail("a vector of " + std::to_string(n) + " entries overruns the file");
     std::vector<T> v(n);
-    std::memcpy(v.data(), data_.data() + pos_, n * sizeof(T));
+    if (n > 0) std::memcpy(v.data(), data_.data() + pos_, n * sizeof(T));
     pos_ += n * sizeof(T);
     return v;
   }
