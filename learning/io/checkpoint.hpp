@@ -25,7 +25,8 @@ class CheckpointError : public std::runtime_error {
 
 enum class CheckpointKind : std::uint32_t { kTraining = 1, kPolicy = 2 };
 
-inline constexpr std::uint32_t kCheckpointVersion = 1;
+// 2: the communicator starts on a 64-byte boundary of the parameter vector (a3c3_model.hpp).
+inline constexpr std::uint32_t kCheckpointVersion = 2;
 
 struct Checkpoint {
   CheckpointKind kind = CheckpointKind::kTraining;
