@@ -37,7 +37,11 @@ install_packages() {
 
 build() {
   cmake --preset "$preset" >/dev/null
-  cmake --build --preset "$preset"
+  if [ "$preset" = fuzz ]; then
+    cmake --build --preset fuzz --target ssl_fuzzers  # the suites themselves run in the other presets
+  else
+    cmake --build --preset "$preset"
+  fi
 }
 
 install_packages

@@ -13,12 +13,16 @@ endfunction()
 # ssl_add_fuzzer(<name> SOURCES ... LIBS ... SEEDS <dir> [SECONDS n]): a libFuzzer target (clang,
 # SSL_BUILD_FUZZERS=ON), run by CTest for a bounded time over its seed corpus.
 set(SSL_FUZZ_SECONDS 20 CACHE STRING "How long CTest runs each fuzzer")
+if(SSL_BUILD_FUZZERS)
+  add_custom_target(ssl_fuzzers)  # every fuzzer, so the fuzz preset builds only those
+endif()
 function(ssl_add_fuzzer name)
   if(NOT SSL_BUILD_FUZZERS)
     return()
   endif()
   cmake_parse_arguments(F "" "SEEDS" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${F_SOURCES})
+  add_dependencies(ssl_fuzzers ${name})
   target_link_libraries(${name} PRIVATE ${F_LIBS} ssl_compile_options)
   target_compile_options(${name} PRIVATE -fsanitize=fuzzer)
   target_link_options(${name} PRIVATE -fsanitize=fuzzer)

@@ -9,3 +9,8 @@ ssl_add_test(standin_server_tests
 ssl_add_test(standin_rules_via_trainer_tests
   SOURCES rules_via_trainer_test.cpp
   LIBS ssl_server_bridge_standin)
+
+ssl_add_fuzzer(standin_agent_input_fuzz
+  SOURCES agent_input_fuzz.cpp
+  LIBS ssl_server_bridge_standin
+  SEEDS ${PROJECT_SOURCE_DIR}/tests/fixtures/standin_agent_messages)
