@@ -36,6 +36,8 @@ install_packages() {
 }
 
 build() {
+  # Paths relative to the checkout, so that ccache hits across clones (CI builds a fresh one).
+  export CCACHE_BASEDIR="$PWD" CCACHE_NOHASHDIR=true
   cmake --preset "$preset" >/dev/null
   if [ "$preset" = fuzz ]; then
     cmake --build --preset fuzz --target ssl_fuzzers  # the suites themselves run in the other presets
