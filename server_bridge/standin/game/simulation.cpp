@@ -11,6 +11,7 @@
 #include "server_bridge/effector/action.hpp"
 #include "server_bridge/standin/game/scene_graph_writer.hpp"
 #include "server_bridge/standin/rules/beam_rule.hpp"
+#include "server_bridge/standin/rules/reposition.hpp"
 #include "server_bridge/standin/sense/agent_message_writer.hpp"
 #include "server_bridge/standin/sense/vision_sensor.hpp"
 
@@ -29,6 +30,7 @@ struct Simulation::Client {
   int queries = 0;        // perceptor queries; vision fires on every third (protocol.md 13.6)
   Eigen::Vector3d calibration_m = Eigen::Vector3d::Zero();  // the camera's constant error
   bool pass_requested = false;
+  bool killed = false;
   std::string percept;
 };
 
@@ -113,6 +115,11 @@ int Simulation::receive(int client, std::string_view payload) {
 }
 
 void Simulation::receive_trainer(std::string_view payload) { pending_trainer_.emplace_back(payload); }
+
+bool Simulation::killed(int client) const {
+  const auto& c = clients_.at(static_cast<std::size_t>(client));
+  return c && c->killed;
+}
 
 bool Simulation::has_robot(int client) const {
   const auto& c = clients_.at(static_cast<std::size_t>(client));
@@ -231,8 +238,39 @@ void Simulation::apply_trainer(std::string_view payload) {
       const auto r = core::parse_int(cmd.find("right").child(1).atom());
       apply(referee_.apply(trainer::SetScore{l.value_or(referee_.score_left()), r.value_or(referee_.score_right())},
                            referee_view()));
-    } else if (name == "repos" || name == "kill" || name == "select") {
-      log()->info("trainer command '{}' is not supported by the stand-in; ignored", name);
+    } else if (name == "select" || name == "kill" || name == "repos") {
+      // The robot named by (unum N)(team T), or else the selected one (protocol.md 10).
+      std::optional<std::pair<Side, int>> who;
+      if (const auto unum = core::parse_int(cmd.find("unum").child(1).atom())) {
+        who = std::make_pair(side_of(cmd.find("team").child(1).atom()), *unum);
+      }
+      if (name == "select") {
+        if (!who) {
+          // (select) cycles to the next robot in joining order.
+          std::vector<std::pair<Side, int>> order;
+          for (const auto& c : clients_) {
+            if (c && c->robot >= 0 && c->side != Side::kUnknown) order.emplace_back(c->side, c->unum);
+          }
+          auto at = selected_ ? std::find(order.begin(), order.end(), *selected_) : order.end();
+          selected_ = order.empty() ? std::nullopt
+                      : (at == order.end() || at + 1 == order.end()) ? std::optional(order.front())
+                                                                     : std::optional(*(at + 1));
+        } else {
+          selected_ = who->second < 0 ? std::nullopt : who;
+        }
+        continue;
+      }
+      if (!who) who = selected_;
+      Client* c = who ? find_robot(who->first, who->second) : nullptr;
+      if (!c) {
+        log()->warn("trainer: no such agent in '{}'", payload);
+        continue;
+      }
+      if (name == "kill") {
+        c->killed = true;  // the server closes the connection, and the robot leaves with it
+      } else {
+        world_.translate_robot(c->robot, reposition_outside_position(c->side, c->unum, world_.ball_position().y(), params_));
+      }
     } else if (name == "reqfullstate") {
       scene_changed_ = true;
     } else if (name == "killsim") {

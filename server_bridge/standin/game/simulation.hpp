@@ -54,6 +54,8 @@ class Simulation {
   // What the client is told at the start of the next cycle; empty when nothing (no robot yet).
   const std::string& percept(int client) const;
   bool has_robot(int client) const;
+  // A trainer (kill ...) took this client's robot off the field; the server closes it.
+  bool killed(int client) const;
 
   std::string monitor_header() const;
   // The periodic monitor message: changed game items, and the scene graph, whole when its
@@ -91,6 +93,7 @@ class Simulation {
   Referee referee_;
   HearingRouter hearing_;
   std::vector<SayCommand> says_;  // said in the last act phase, heard at the next sense
+  std::optional<std::pair<server_bridge::Side, int>> selected_;  // the trainer's (select ...)
   std::vector<std::string> pending_trainer_;
   double time_s_ = 0;
   bool quit_requested_ = false;

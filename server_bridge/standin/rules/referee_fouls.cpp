@@ -6,6 +6,7 @@
 #include <numeric>
 
 #include "server_bridge/standin/rules/referee.hpp"
+#include "server_bridge/standin/rules/reposition.hpp"
 
 namespace ssl::standin {
 
@@ -160,12 +161,7 @@ void Referee::clear_players_automatic(Cycle& c, Side side) {
       move_robot(c, *r, p);
       continue;
     }
-    // RepositionOutsidePos: x by unum on the own side, y just outside the sideline.
-    const double x_factor = side == Side::kLeft ? -0.6 : 0.6;
-    const double y_factor = c.ball.y() < 0 ? 1.0 : -1.0;
-    const Eigen::Vector3d p(x_factor * (7 - r->unum), (params_.field_width / 2 + 0.5) * y_factor,
-                            params_.agent_radius);
-    move_robot(c, *r, p);
+    move_robot(c, *r, reposition_outside_position(side, r->unum, c.ball.y(), params_));
     reset_player_fouls(f);
   }
 }

@@ -154,6 +154,7 @@ struct StandinServer::Impl {
     for (auto it = agents.begin(); it != agents.end();) {
       Session& s = **it;
       const auto now = Clock::now();
+      if (!s.closed && simulation.killed(s.client)) s.close("killed by the trainer");
       if (!s.closed && !s.spoke && now - s.connected_at > options.silent_client_timeout) {
         s.close("connected but sent nothing for " + std::to_string(options.silent_client_timeout.count()) + " ms");
       }

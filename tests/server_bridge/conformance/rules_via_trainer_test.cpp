@@ -143,3 +143,27 @@ TEST_F(TrainerScene, TimeAndScoreCommands) {
 
 }  // namespace
 }  // namespace ssl::standin
+
+namespace ssl::standin {
+namespace {
+
+TEST_F(TrainerScene, ReposMovesTheRobotOffTheFieldAwayFromTheBall) {
+  run(server_bridge::trainer::play_mode(PlayMode::kPlayOn), 3);
+  run(server_bridge::trainer::repos(1, Side::kLeft), 20);
+  const auto torso = monitor_->state().truth().robots.at(0).torso_m;
+  EXPECT_NEAR(torso.x(), -3.6, 0.05);            // -0.6 * (7 - unum)
+  EXPECT_NEAR(std::abs(torso.y()), 10.5, 0.05);  // just outside the sideline
+}
+
+TEST_F(TrainerScene, SelectedRobotCanBeKilled) {
+  run(server_bridge::trainer::select(1, Side::kLeft) + server_bridge::trainer::kill_selected(), 0);
+  bool closed = false;
+  for (int i = 0; i < 20 && !closed; ++i) {
+    if (!agent_->send("(syn)")) closed = true;
+    if (!closed && !agent_->receive_cycle()) closed = true;
+  }
+  EXPECT_TRUE(closed) << "a killed agent's connection is closed";
+}
+
+}  // namespace
+}  // namespace ssl::standin
