@@ -22,19 +22,9 @@ struct Material {
 
 const Material& material(MaterialId id);
 
-// The surface of a contact between two materials: a flag is on if either side has it; a value
-// is the mean when both have it, else the one side's.
-struct ContactSurface {
-  bool bounce = false;
-  double bounce_value = 0;
-  double bounce_velocity = 0;
-  bool soft_erp = false;
-  double erp = 0;
-  bool soft_cfm = false;
-  double cfm = 0;
-  bool slip = false;
-  double slip_value = 0;
-};
+// The surface of a contact between two materials, in the same fields: a flag is on if either
+// side has it; a value is the mean when both have it, else the one side's.
+using ContactSurface = Material;
 
 ContactSurface mix(const Material& a, const Material& b);
 

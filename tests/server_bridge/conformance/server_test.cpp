@@ -35,6 +35,12 @@ AgentConnection connect(std::uint16_t port, bool sync = true) {
   return std::move(*c);
 }
 
+core::Expected<server_bridge::MonitorClient, server_bridge::NetError> open_monitor(std::uint16_t port) {
+  server_bridge::MonitorOptions mo;
+  mo.connect.port = port;
+  return server_bridge::MonitorClient::open(mo);
+}
+
 struct Agent {
   AgentConnection connection;
   PerceptDecoder decoder;
@@ -164,9 +170,7 @@ TEST(StandinServer, TeamsUnumsAndQuotas) {
 TEST(StandinServer, TrainerPlayModeShowsTwoPerceptsLater) {
   RunningServer server;
   Agent a(server.agent_port(), "TeamA");
-  server_bridge::MonitorOptions mo;
-  mo.connect.port = server.monitor_port();
-  auto monitor = server_bridge::MonitorClient::open(mo);
+  auto monitor = open_monitor(server.monitor_port());
   ASSERT_TRUE(monitor) << monitor.error().message;
   EXPECT_EQ(monitor->state().parameter("FieldLength"), 30.0);
   for (int i = 0; i < 3; ++i) a.cycle();
@@ -181,9 +185,7 @@ TEST(StandinServer, TrainerPlayModeShowsTwoPerceptsLater) {
 TEST(StandinServer, MonitorGroundTruthFollowsTheRobot) {
   RunningServer server;
   Agent a(server.agent_port(), "TeamA");
-  server_bridge::MonitorOptions mo;
-  mo.connect.port = server.monitor_port();
-  auto monitor = server_bridge::MonitorClient::open(mo);
+  auto monitor = open_monitor(server.monitor_port());
   ASSERT_TRUE(monitor);
   a.cycle("(beam -3 2 0)");
   for (int i = 0; i < 30; ++i) a.cycle();
@@ -203,9 +205,7 @@ TEST(StandinServer, MonitorGroundTruthFollowsTheRobot) {
 TEST(StandinServer, BeamIsRefusedInPlayOn) {
   RunningServer server;
   Agent a(server.agent_port(), "TeamA");
-  server_bridge::MonitorOptions mo;
-  mo.connect.port = server.monitor_port();
-  auto monitor = server_bridge::MonitorClient::open(mo);
+  auto monitor = open_monitor(server.monitor_port());
   ASSERT_TRUE(monitor);
   ASSERT_TRUE(monitor->send(server_bridge::trainer::play_mode(PlayMode::kPlayOn)));
   std::this_thread::sleep_for(50ms);
