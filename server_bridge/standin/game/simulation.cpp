@@ -89,7 +89,8 @@ void Simulation::remove_client(int client) {
 }
 
 int Simulation::receive(int client, std::string_view payload) {
-  Client& c = *clients_.at(static_cast<std::size_t>(client));
+  if (client < 0 || static_cast<std::size_t>(client) >= clients_.size() || !clients_[static_cast<std::size_t>(client)]) return 0;
+  Client& c = *clients_[static_cast<std::size_t>(client)];
   std::string error;
   auto commands = parse_agent_commands(payload, &error);
   if (!commands) {

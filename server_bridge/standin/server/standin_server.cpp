@@ -54,6 +54,7 @@ struct Session : std::enable_shared_from_this<Session> {
   void read() {
     auto self = shared_from_this();
     socket.async_read_some(asio::buffer(buffer), [self](const boost::system::error_code& ec, std::size_t n) {
+      if (self->closed) return;  // a completion queued before the close must not reach the game
       if (ec) {
         self->close(ec == asio::error::eof ? "" : ec.message());
         return;
