@@ -149,8 +149,13 @@ namespace {
 
 TEST_F(TrainerScene, ReposMovesTheRobotOffTheFieldAwayFromTheBall) {
   run(server_bridge::trainer::play_mode(PlayMode::kPlayOn), 3);
-  run(server_bridge::trainer::repos(1, Side::kLeft), 20);
-  const auto torso = monitor_->state().truth().robots.at(0).torso_m;
+  run(server_bridge::trainer::repos(1, Side::kLeft), 5);
+  // The monitor stream trails the agent's by a few cycles; wait for it to show the move.
+  Eigen::Vector3d torso = monitor_->state().truth().robots.at(0).torso_m;
+  for (int i = 0; i < 50 && torso.x() < -10; ++i) {
+    run("", 2);
+    torso = monitor_->state().truth().robots.at(0).torso_m;
+  }
   EXPECT_NEAR(torso.x(), -3.6, 0.05);            // -0.6 * (7 - unum)
   EXPECT_NEAR(std::abs(torso.y()), 10.5, 0.05);  // just outside the sideline
 }
