@@ -1,0 +1,66 @@
+#include "behaviors/motion/joint_targets.hpp"
+
+#include <algorithm>
+
+namespace ssl::behaviors {
+
+using server_bridge::index_of;
+
+void JointTargets::overlay(const JointTargets& other) {
+  for (std::size_t i = 0; i < kJointCount; ++i)
+    if (other.angle_rad[i]) angle_rad[i] = other.angle_rad[i];
+}
+
+JointCommands p_control(const JointTargets& targets, const agent::JointAngles& current,
+                        const server_bridge::RobotModel& model, const ControlGains& gains) {
+  JointCommands out;
+  for (std::size_t i = 0; i < kJointCount; ++i) {
+    const auto* joint = model.joint(static_cast<JointId>(i));
+    if (!joint) continue;
+    if (!targets.angle_rad[i]) {
+      out.velocity_rad_s[i] = 0.0;
+      continue;
+    }
+    const double target = std::clamp(*targets.angle_rad[i], joint->min_rad, joint->max_rad);
+    const double limit = std::min(gains.max_speed_rad_s, joint->max_speed_rad_s);
+    out.velocity_rad_s[i] = std::clamp(gains.gain_per_s * (target - current[i]), -limit, limit);
+  }
+  return out;
+}
+
+void write_commands(const JointCommands& commands, const server_bridge::RobotModel& model,
+                    server_bridge::Action& action) {
+  for (std::size_t i = 0; i < kJointCount; ++i) {
+    if (!model.has_joint(static_cast<JointId>(i))) continue;
+    action.joint_velocity_rad_s[i] = commands.velocity_rad_s[i].value_or(0.0);
+  }
+}
+
+JointTargets mirrored(const JointTargets& t) {
+  // Pairs (right, left, sign): the sign is -1 for joints about the y or z axis.
+  struct Pair {
+    JointId a, b;
+    double sign;
+  };
+  static constexpr Pair kPairs[] = {
+      {JointId::kRShoulderPitch, JointId::kLShoulderPitch, 1}, {JointId::kRShoulderYaw, JointId::kLShoulderYaw, -1},
+      {JointId::kRArmRoll, JointId::kLArmRoll, -1},            {JointId::kRElbow, JointId::kLElbow, -1},
+      {JointId::kRHipYawPitch, JointId::kLHipYawPitch, 1},     {JointId::kRHipRoll, JointId::kLHipRoll, -1},
+      {JointId::kRHipPitch, JointId::kLHipPitch, 1},           {JointId::kRKnee, JointId::kLKnee, 1},
+      {JointId::kRAnklePitch, JointId::kLAnklePitch, 1},       {JointId::kRAnkleRoll, JointId::kLAnkleRoll, -1},
+      {JointId::kRToe, JointId::kLToe, 1},
+  };
+  JointTargets m;
+  auto scaled = [](const std::optional<double>& v, double s) -> std::optional<double> {
+    return v ? std::optional<double>(*v * s) : std::nullopt;
+  };
+  for (const auto& p : kPairs) {
+    m[p.a] = scaled(t[p.b], p.sign);
+    m[p.b] = scaled(t[p.a], p.sign);
+  }
+  m[JointId::kNeckYaw] = scaled(t[JointId::kNeckYaw], -1);
+  m[JointId::kNeckPitch] = t[JointId::kNeckPitch];
+  return m;
+}
+
+}  // namespace ssl::behaviors

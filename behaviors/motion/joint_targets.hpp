@@ -1,0 +1,51 @@
+#pragma once
+// What a skill asks of the joints each cycle: target angles, turned into joint velocities by a
+// per-joint P controller (v = k * (target - current), clamped), the way the scripts that
+// recorded the real-server traces drive the hinge motors (protocol.md 6.2: the effector sets a
+// velocity, the motor holds it for the step).
+#include <array>
+#include <optional>
+
+#include "agent/kinematics/forward_kinematics.hpp"
+#include "server_bridge/effector/action.hpp"
+#include "server_bridge/robot/joint_id.hpp"
+
+namespace ssl::behaviors {
+
+using server_bridge::JointId;
+using server_bridge::kJointCount;
+
+// Target angle per joint (radians); an empty slot leaves the joint free (velocity 0).
+struct JointTargets {
+  std::array<std::optional<double>, kJointCount> angle_rad{};
+
+  std::optional<double>& operator[](JointId id) { return angle_rad[server_bridge::index_of(id)]; }
+  const std::optional<double>& operator[](JointId id) const { return angle_rad[server_bridge::index_of(id)]; }
+  // Slots set in `other` overwrite ours (a sub-behaviour owning some joints).
+  void overlay(const JointTargets& other);
+};
+
+// Target joint velocities (rad/s), what an Action carries.
+struct JointCommands {
+  std::array<std::optional<double>, kJointCount> velocity_rad_s{};
+};
+
+struct ControlGains {
+  double gain_per_s = 20;        // k of v = k * error
+  double max_speed_rad_s = 6.0;  // below every type's motor limit (protocol.md 6.4)
+};
+
+// Targets are clamped into the model's joint range first, so the controller never pushes a
+// joint against its stop. Joints the type lacks are skipped.
+JointCommands p_control(const JointTargets& targets, const agent::JointAngles& current,
+                        const server_bridge::RobotModel& model, const ControlGains& gains);
+
+// Copies the commands into an Action's joint slots (velocity 0 for untargeted joints the type has).
+void write_commands(const JointCommands& commands, const server_bridge::RobotModel& model,
+                    server_bridge::Action& action);
+
+// The same motion on the other side of the body: left and right swapped, and the joints whose
+// axis is not the x axis negated (a reflection x -> -x flips rotations about y and z).
+JointTargets mirrored(const JointTargets& t);
+
+}  // namespace ssl::behaviors

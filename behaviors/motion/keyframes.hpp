@@ -1,0 +1,45 @@
+#pragma once
+// Keyframe motions (get-up, kicks): a sequence of joint poses, each reached over its duration
+// by smooth interpolation from the one before. The first frame starts from wherever the joints
+// are when the motion starts, so a motion can begin from any posture.
+#include <string>
+#include <vector>
+
+#include "behaviors/motion/joint_targets.hpp"
+
+namespace ssl::behaviors {
+
+struct Keyframe {
+  double duration_s = 0.2;
+  JointTargets pose;  // joints not named keep the previous frame's target
+};
+
+struct KeyframeSequence {
+  std::string name;
+  std::vector<Keyframe> frames;
+  double total_s() const;
+};
+
+class KeyframePlayer {
+ public:
+  // Starts `seq` from the measured `current` angles.
+  void start(const KeyframeSequence& seq, const agent::JointAngles& current);
+  // Advances by dt and returns the targets of this cycle.
+  JointTargets step(double dt);
+  bool done() const { return !seq_ || elapsed_s_ >= seq_->total_s(); }
+  double elapsed_s() const { return elapsed_s_; }
+  // Index of the frame being played (frames.size() once done).
+  std::size_t frame_index() const;
+
+ private:
+  const KeyframeSequence* seq_ = nullptr;
+  std::vector<JointTargets> resolved_;  // each frame with the carried-forward joints filled in
+  JointTargets start_;
+  double elapsed_s_ = 0;
+};
+
+// Target at `t` seconds into `seq` started from `start` (exposed for the tests).
+JointTargets interpolate(const KeyframeSequence& seq, const std::vector<JointTargets>& resolved,
+                         const JointTargets& start, double t);
+
+}  // namespace ssl::behaviors

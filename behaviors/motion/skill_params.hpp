@@ -1,0 +1,82 @@
+#pragma once
+// Every tunable number of the skills of one hetero type, read from its XML file
+// (behaviors/data/skills_typeN.xml, schema behaviors/schemas/skills.xsd, both compiled in).
+// Immutable after loading (CONVENTIONS.md: model apart from data).
+#include <filesystem>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "behaviors/motion/joint_targets.hpp"
+#include "behaviors/motion/keyframes.hpp"
+
+namespace ssl::behaviors {
+
+struct PostureParams {
+  double foot_height_m = 0.33;   // foot centre below the torso centre: the knee bend
+  double foot_forward_m = 0;     // feet ahead of the spawn position (balances the lean)
+  double foot_spread_m = 0;      // extra lateral distance of each foot
+  double torso_lean_rad = 0;     // torso pitched forward relative to flat feet
+  double arm_pitch_rad = -1.6;
+  double arm_roll_rad = 0;       // right arm; the left is mirrored
+  double elbow_rad = 0;
+};
+
+struct WalkParams {
+  double step_period_s = 0.3;
+  double double_support = 0.2;   // fraction of a step with both feet down
+  double lift_m = 0.02;
+  double sway_m = 0.02;          // lateral torso shift over the support foot
+  double max_forward_m = 0.04;   // per step
+  double max_backward_m = 0.02;
+  double max_side_m = 0.02;
+  double max_turn_rad = 0.2;
+  double step_change_m = 0.01;   // largest change of step length between steps
+  double balance_gain = 0;       // hip pitch correction per radian of torso pitch
+};
+
+struct HeadParams {
+  double scan_amplitude_rad = 1.9;
+  double scan_period_s = 4;
+  double pitch_rad = -0.4;
+};
+
+struct ApproachParams {
+  double position_tolerance_m = 0.1;
+  double heading_tolerance_rad = 0.17;
+  double slow_down_m = 0.5;
+  double turn_gain = 1.5;
+  double kick_tolerance_m = 0.04;  // ball placement error a kick accepts
+};
+
+struct KickParams {
+  std::string name;
+  double min_distance_m = 0;
+  double max_distance_m = 0;
+  double ball_forward_m = 0.17;  // ball ahead of the torso centre when the kick starts
+  double ball_side_m = 0.06;     // right of the centre, for the right foot (mirrored for the left)
+  KeyframeSequence motion;       // right-leg kick
+};
+
+struct SkillParams {
+  int type = 0;
+  ControlGains control;
+  PostureParams posture;
+  WalkParams walk;
+  HeadParams head;
+  ApproachParams approach;
+  std::vector<KickParams> kicks;  // by increasing distance
+  KeyframeSequence get_up_front;
+  KeyframeSequence get_up_back;
+
+  // The kick for a distance: the first whose range holds it, else the longest.
+  const KickParams& kick_for(double distance_m) const;
+};
+
+// Throws core::ConfigError naming file and line for a bad file.
+SkillParams load_skill_params(const std::filesystem::path& file);
+SkillParams parse_skill_params(std::string_view xml, std::string source_name);
+// The shipped parameters of hetero type 0-4 (compiled in, parsed once, thread-safe).
+const SkillParams& default_skill_params(int type);
+
+}  // namespace ssl::behaviors

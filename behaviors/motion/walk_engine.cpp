@@ -1,0 +1,163 @@
+#include "behaviors/motion/walk_engine.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace ssl::behaviors {
+
+namespace {
+
+double ease(double a) { return 0.5 - 0.5 * std::cos(std::numbers::pi * std::clamp(a, 0.0, 1.0)); }
+FootOffset lerp(const FootOffset& a, const FootOffset& b, double w) {
+  return {a.forward_m + w * (b.forward_m - a.forward_m), a.left_m + w * (b.left_m - a.left_m),
+          a.yaw_rad + w * (b.yaw_rad - a.yaw_rad)};
+}
+double toward(double from, double to, double max_change) {
+  return from + std::clamp(to - from, -max_change, max_change);
+}
+
+}  // namespace
+
+WalkEngine::WalkEngine(const agent::ForwardKinematics& fk, const SkillParams& params)
+    : ik_(fk), params_(&params), spawn_left_(ik_.spawn_foot(Leg::kLeft)), spawn_right_(ik_.spawn_foot(Leg::kRight)) {
+  reset();
+}
+
+void WalkEngine::reset() {
+  left_ = right_ = left_start_ = right_start_ = left_goal_ = right_goal_ = FootOffset{};
+  step_ = FootOffset{};
+  phase_ = 0;
+  stepping_ = false;
+  solution_.fill(0);
+  // A bent-knee start guess keeps the solver on the knee-forward branch.
+  for (auto leg : {Leg::kLeft, Leg::kRight}) {
+    const auto j = leg_joints(leg);
+    solution_[server_bridge::index_of(j[2])] = 0.4;
+    solution_[server_bridge::index_of(j[3])] = -0.8;
+    solution_[server_bridge::index_of(j[4])] = 0.4;
+  }
+}
+
+bool WalkEngine::at_rest() const {
+  auto still = [](const FootOffset& f) {
+    return std::abs(f.forward_m) < 1e-3 && std::abs(f.left_m) < 1e-3 && std::abs(f.yaw_rad) < 1e-2;
+  };
+  return !stepping_ && still(left_) && still(right_);
+}
+
+WalkCommand WalkEngine::max_speed() const {
+  const auto& w = params_->walk;
+  return {w.max_forward_m / w.step_period_s, w.max_side_m / w.step_period_s, w.max_turn_rad / w.step_period_s};
+}
+
+void WalkEngine::begin_step(const WalkCommand& c) {
+  const auto& w = params_->walk;
+  const double t = w.step_period_s;
+  FootOffset want{std::clamp(c.forward_m_s * t, -w.max_backward_m, w.max_forward_m),
+                  std::clamp(c.left_m_s * t, -w.max_side_m, w.max_side_m),
+                  std::clamp(c.turn_rad_s * t, -w.max_turn_rad, w.max_turn_rad)};
+  step_.forward_m = toward(step_.forward_m, want.forward_m, w.step_change_m);
+  step_.left_m = toward(step_.left_m, want.left_m, w.step_change_m);
+  step_.yaw_rad = toward(step_.yaw_rad, want.yaw_rad, w.max_turn_rad * 0.5);
+  // Side steps and turns open the legs first: the foot on the side of the motion swings, so
+  // the feet never cross.
+  const bool moving_left = step_.left_m > 1e-4 || (std::abs(step_.left_m) <= 1e-4 && step_.yaw_rad > 1e-4);
+  if (!stepping_) right_swings_ = !moving_left;
+  else right_swings_ = !right_swings_;
+  left_start_ = left_;
+  right_start_ = right_;
+  const FootOffset half{step_.forward_m / 2, step_.left_m / 2, step_.yaw_rad / 2};
+  const FootOffset minus{-half.forward_m, -half.left_m, -half.yaw_rad};
+  // Lateral and turn offsets are only ever opened outward by the foot on that side (the hip
+  // yaw-pitch joints turn a foot outward only), and closed again while the other foot swings:
+  // the body moves over the opened foot as it slides back to zero.
+  FootOffset swing_goal = half, support_goal = minus;
+  const bool swing_is_left = !right_swings_;
+  const bool outward = swing_is_left ? step_.left_m >= 0 : step_.left_m <= 0;
+  swing_goal.left_m = outward ? step_.left_m : 0;
+  support_goal.left_m = 0;
+  const bool turn_outward = swing_is_left ? step_.yaw_rad >= 0 : step_.yaw_rad <= 0;
+  swing_goal.yaw_rad = turn_outward ? step_.yaw_rad : 0;
+  support_goal.yaw_rad = 0;
+  if (swing_is_left) {
+    left_goal_ = swing_goal;
+    right_goal_ = support_goal;
+  } else {
+    right_goal_ = swing_goal;
+    left_goal_ = support_goal;
+  }
+  phase_ = 0;
+  stepping_ = true;
+}
+
+JointTargets WalkEngine::step(const WalkCommand& command, double dt, const agent::TorsoTilt& tilt) {
+  const auto& w = params_->walk;
+  const bool wants_motion = std::abs(command.forward_m_s) > 1e-4 || std::abs(command.left_m_s) > 1e-4 ||
+                            std::abs(command.turn_rad_s) > 1e-4;
+  if (!stepping_ && (wants_motion || !at_rest())) begin_step(command);
+  if (!stepping_) return stand_pose(tilt);
+  phase_ += dt / w.step_period_s;
+  if (phase_ >= 1) {
+    left_ = left_goal_;
+    right_ = right_goal_;
+    stepping_ = false;
+    if (wants_motion || !at_rest()) {
+      stepping_ = true;  // keeps the alternation going
+      begin_step(command);
+    } else {
+      return stand_pose(tilt);
+    }
+  }
+  const double ds = w.double_support;
+  const double single = std::clamp((phase_ - ds / 2) / (1 - ds), 0.0, 1.0);
+  const double lift = single > 0 && single < 1 ? w.lift_m * std::sin(std::numbers::pi * single) : 0.0;
+  FootOffset& swing = right_swings_ ? right_ : left_;
+  FootOffset& support = right_swings_ ? left_ : right_;
+  swing = lerp(right_swings_ ? right_start_ : left_start_, right_swings_ ? right_goal_ : left_goal_, ease(single));
+  support = lerp(right_swings_ ? left_start_ : right_start_, right_swings_ ? left_goal_ : right_goal_, phase_);
+  // The torso leans over the support foot: the left foot supports when the right swings.
+  const double sway = (right_swings_ ? 1.0 : -1.0) * w.sway_m * std::sin(std::numbers::pi * phase_);
+  return pose(left_, right_, right_swings_ ? 0.0 : lift, right_swings_ ? lift : 0.0, sway, tilt);
+}
+
+JointTargets WalkEngine::stand_pose(const agent::TorsoTilt& tilt) { return pose({}, {}, 0, 0, 0, tilt); }
+
+JointTargets WalkEngine::pose(const FootOffset& left, const FootOffset& right, double lift_left_m, double lift_right_m,
+                              double sway_m, const agent::TorsoTilt& tilt) {
+  const auto& p = params_->posture;
+  // Foot poses in a level frame at the torso (x right, y forward, z up, the torso frame of
+  // spawn), then tilted by the wanted lean into the torso frame.
+  const Eigen::Matrix3d lean(Eigen::AngleAxisd(p.torso_lean_rad, Eigen::Vector3d::UnitX()));
+  auto foot = [&](const Eigen::Isometry3d& spawn, const FootOffset& off, double side, double lift) {
+    Eigen::Vector3d pos = spawn.translation();
+    pos.x() += side * p.foot_spread_m - off.left_m + sway_m;
+    pos.y() += p.foot_forward_m + off.forward_m;
+    pos.z() = -p.foot_height_m + lift;
+    Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+    t.linear() = lean * Eigen::AngleAxisd(off.yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    t.translation() = lean * pos;
+    return t;
+  };
+  ik_.solve(Leg::kLeft, foot(spawn_left_, left, -1, lift_left_m), solution_, 8);
+  ik_.solve(Leg::kRight, foot(spawn_right_, right, 1, lift_right_m), solution_, 8);
+  JointTargets t;
+  for (auto leg : {Leg::kLeft, Leg::kRight})
+    for (auto j : leg_joints(leg)) t[j] = solution_[server_bridge::index_of(j)];
+  // Balance: a torso pitched further forward than wanted (pitch > 0 is forward) is caught by the
+  // ankles, whose positive pitch turns the shank back over a flat foot.
+  const double pitch_error = tilt.pitch_rad() - p.torso_lean_rad;
+  t[JointId::kLAnklePitch] = *t[JointId::kLAnklePitch] + params_->walk.balance_gain * pitch_error;
+  t[JointId::kRAnklePitch] = *t[JointId::kRAnklePitch] + params_->walk.balance_gain * pitch_error;
+  t[JointId::kRShoulderPitch] = p.arm_pitch_rad;
+  t[JointId::kLShoulderPitch] = p.arm_pitch_rad;
+  t[JointId::kRShoulderYaw] = p.arm_roll_rad;
+  t[JointId::kLShoulderYaw] = -p.arm_roll_rad;
+  t[JointId::kRArmRoll] = 0.0;
+  t[JointId::kLArmRoll] = 0.0;
+  t[JointId::kRElbow] = p.elbow_rad;
+  t[JointId::kLElbow] = -p.elbow_rad;
+  return t;
+}
+
+}  // namespace ssl::behaviors

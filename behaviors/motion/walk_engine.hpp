@@ -1,0 +1,64 @@
+#pragma once
+// An omnidirectional walk in foot space: each step the swing foot travels from where it was to
+// half the commanded step ahead while the support foot slides back by the other half, the torso
+// sways over the support foot (a slow, quasi-static gait: the centre of mass stays over the
+// support polygon, so it needs no dynamics model to be stable), and leg IK (leg_ik.hpp) turns
+// foot poses into joint targets. Forward, sideways and turning steps combine freely.
+#include <Eigen/Geometry>
+
+#include "agent/imu/orientation_filter.hpp"
+#include "behaviors/motion/joint_targets.hpp"
+#include "behaviors/motion/leg_ik.hpp"
+#include "behaviors/motion/skill_params.hpp"
+
+namespace ssl::behaviors {
+
+// Wanted velocity of the robot: forward (m/s), left (m/s), counter-clockwise turn (rad/s).
+struct WalkCommand {
+  double forward_m_s = 0;
+  double left_m_s = 0;
+  double turn_rad_s = 0;
+};
+
+// Foot displacement from its standing place, in the level robot frame (x forward, y left).
+struct FootOffset {
+  double forward_m = 0;
+  double left_m = 0;
+  double yaw_rad = 0;
+};
+
+class WalkEngine {
+ public:
+  WalkEngine(const agent::ForwardKinematics& fk, const SkillParams& params);
+
+  // Back to standing with both feet in place.
+  void reset();
+  // Advances the gait by dt toward `command`; returns leg and arm targets for this cycle.
+  JointTargets step(const WalkCommand& command, double dt, const agent::TorsoTilt& tilt);
+  // The standing posture (the walk's pose with feet together and no sway).
+  JointTargets stand_pose(const agent::TorsoTilt& tilt);
+
+  // Both feet back in place (after a stop command has been walked out).
+  bool at_rest() const;
+  // Largest velocities the parameters allow.
+  WalkCommand max_speed() const;
+  const WalkParams& params() const { return params_->walk; }
+
+ private:
+  JointTargets pose(const FootOffset& left, const FootOffset& right, double lift_left_m, double lift_right_m,
+                    double sway_m, const agent::TorsoTilt& tilt);
+  void begin_step(const WalkCommand& command);
+
+  LegIk ik_;
+  const SkillParams* params_;
+  Eigen::Isometry3d spawn_left_, spawn_right_;
+  agent::JointAngles solution_{};  // last IK result, the next start guess
+  FootOffset left_, right_;        // now
+  FootOffset left_start_, right_start_, left_goal_, right_goal_;
+  FootOffset step_{};              // the step being made (per step, not per second)
+  bool right_swings_ = true;
+  double phase_ = 0;               // 0..1 within the step
+  bool stepping_ = false;
+};
+
+}  // namespace ssl::behaviors

@@ -1,0 +1,40 @@
+#pragma once
+// The network side of one agent: connect, handshake (sync mode: every message carries (syn),
+// the scene included), then one Player cycle per percept until the server goes away or `stop`
+// is set. A cycle that throws is logged and answered with the player's safe action, so one bad
+// cycle never drops the connection (or stalls a sync-mode server).
+#include <atomic>
+#include <cstdint>
+#include <string>
+
+#include "behaviors/player/player.hpp"
+#include "behaviors/player/think_time.hpp"
+
+namespace ssl::behaviors {
+
+struct AgentLoopOptions {
+  std::string host = "127.0.0.1";
+  std::uint16_t port = 3100;
+  std::string team = "3dSSL";
+  int unum = 0;  // 0: the server picks
+  int type = 0;
+  bool sync = false;
+  std::uint64_t max_cycles = 0;  // 0: until the server closes
+};
+
+struct AgentLoopResult {
+  bool joined = false;
+  int unum = 0;
+  std::uint64_t cycles = 0;
+  std::uint64_t failed_cycles = 0;
+  std::uint64_t skipped_messages = 0;  // older percepts dropped behind a newer one
+  std::string end_reason;
+  ThinkTime think;
+  int kicks = 0;
+  int get_ups = 0;
+};
+
+// Runs the loop with the heuristic strategy of `formation` as the decider.
+AgentLoopResult run_agent(const AgentLoopOptions& options, const std::atomic<bool>& stop);
+
+}  // namespace ssl::behaviors

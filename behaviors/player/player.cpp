@@ -1,0 +1,37 @@
+#include "behaviors/player/player.hpp"
+
+#include "agent/world/say_message.hpp"
+
+namespace ssl::behaviors {
+
+Player::Player(int type, std::string team, const SkillParams& params, Decider decide)
+    : model_(&server_bridge::nao_model(type)),
+      params_(&params),
+      world_(*model_, std::move(team)),
+      registry_(world_.kinematics(), params),
+      decide_(std::move(decide)) {}
+
+server_bridge::Action Player::think(const server_bridge::Percept& percept) {
+  const agent::WorldState& w = world_.update(percept);
+  if (registry_.decision_point() && decide_) decision_ = decide_(w);
+  const SkillContext ctx{w, *params_, 0.02};
+  SkillOutput out = registry_.step(decision_, ctx);
+  server_bridge::Action action;
+  write_commands(p_control(out.targets, w.self.joints, *model_, params_->control), *model_, action);
+  if (out.beam) {
+    action.beam = out.beam;
+    world_.notify_beam({{out.beam->x_m, out.beam->y_m}, out.beam->rotation_rad});
+  }
+  if (agent::is_my_turn_to_say(w)) {
+    if (auto text = agent::say_text(w, agent::CommLayout{})) action.say = *text;
+  }
+  return action;
+}
+
+server_bridge::Action Player::safe_action() const {
+  server_bridge::Action action;
+  write_commands(JointCommands{}, *model_, action);
+  return action;
+}
+
+}  // namespace ssl::behaviors

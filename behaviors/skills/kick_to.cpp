@@ -1,0 +1,97 @@
+#include "behaviors/skills/kick_to.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "behaviors/skills/walk_to.hpp"
+
+namespace ssl::behaviors {
+
+KickTo::KickTo(WalkEngine& engine, const SkillParams& params, bool dribble) : engine_(&engine), dribble_(dribble) {
+  for (const auto& k : params.kicks) {
+    KeyframeSequence m{k.name + "_left", {}};
+    for (const auto& f : k.motion.frames) m.frames.push_back({f.duration_s, mirrored(f.pose)});
+    left_motions_.push_back(std::move(m));
+  }
+}
+
+void KickTo::start(const SkillContext& ctx, const agent::Decision& d) {
+  (void)ctx;
+  target_ = d.target.position;
+  phase_ = Phase::kApproach;
+  aligned_cycles_ = 0;
+}
+
+Status KickTo::approach(const SkillContext& ctx, SkillOutput& out) {
+  const auto& w = ctx.world;
+  const auto& p = ctx.params;
+  const Eigen::Vector2d ball = w.ball.position;
+  const Eigen::Vector2d to_target = target_ - ball;
+  const double distance = to_target.norm();
+  const Eigen::Vector2d dir = distance > 1e-6 ? Eigen::Vector2d(to_target / distance) : Eigen::Vector2d(1, 0);
+  const double heading = std::atan2(dir.y(), dir.x());
+  kick_ = 0;
+  for (std::size_t i = 0; i < p.kicks.size(); ++i)
+    if (&p.kicks[i] == &p.kick_for(distance)) kick_ = i;
+  const KickParams& k = p.kicks[kick_];
+  // The foot on the side the ball already lies on is the shorter way round.
+  const Eigen::Vector2d rel_ball = w.self.pose.to_relative(ball);
+  if (rel_ball.norm() > 0.5) left_foot_ = w.self.pose.to_relative(ball + dir).y() > rel_ball.y();
+  const double side = left_foot_ ? k.ball_side_m : -k.ball_side_m;
+  const Eigen::Vector2d normal(-dir.y(), dir.x());
+  const Eigen::Vector2d spot = ball - dir * k.ball_forward_m - normal * side;
+  const auto max = engine_->max_speed();
+  WalkCommand c;
+  if (dribble_) {
+    // Walk through the ball: aim at a point past it on the line to the target.
+    c = WalkTo::command_to(w.self.pose, {ball + dir * 0.3, heading}, p, max, false, nullptr);
+    out.targets = engine_->step(c, ctx.dt_s, w.self.tilt);
+    return (ball - target_).norm() < 0.3 ? Status::kDone : Status::kRunning;
+  }
+  if ((w.self.pose.position - spot).norm() > 0.35) {
+    c = WalkTo::command_to(w.self.pose, {spot, heading}, p, max, false, nullptr);
+    aligned_cycles_ = 0;
+  } else {
+    // Close: align on the ball as seen, which is more precise than the self-localized pose.
+    const Eigen::Vector2d want(k.ball_forward_m, side);
+    const Eigen::Vector2d err = w.ball.relative - want;
+    const double heading_error = agent::wrap_angle(heading - w.self.pose.heading_rad);
+    c.forward_m_s = std::clamp(2.0 * err.x(), -max.forward_m_s * 0.5, max.forward_m_s * 0.6);
+    c.left_m_s = std::clamp(2.0 * err.y(), -max.left_m_s, max.left_m_s);
+    c.turn_rad_s = std::clamp(1.0 * heading_error, -max.turn_rad_s * 0.5, max.turn_rad_s * 0.5);
+    const bool aligned = err.norm() < p.approach.kick_tolerance_m && std::abs(heading_error) < 0.25;
+    aligned_cycles_ = aligned ? aligned_cycles_ + 1 : 0;
+    if (aligned_cycles_ >= 3) phase_ = Phase::kStop;
+  }
+  out.targets = engine_->step(c, ctx.dt_s, w.self.tilt);
+  return Status::kRunning;
+}
+
+Status KickTo::step(const SkillContext& ctx, SkillOutput& out) {
+  switch (phase_) {
+    case Phase::kApproach:
+      return approach(ctx, out);
+    case Phase::kStop:
+      out.targets = engine_->step(WalkCommand{}, ctx.dt_s, ctx.world.self.tilt);
+      if (engine_->at_rest()) {
+        const auto& motion = left_foot_ ? left_motions_[kick_] : ctx.params.kicks[kick_].motion;
+        player_.start(motion, ctx.world.self.joints);
+        ++kicks_started_;
+        phase_ = Phase::kKick;
+      }
+      return Status::kRunning;
+    case Phase::kKick:
+      out.targets = player_.step(ctx.dt_s);
+      if (player_.done()) {
+        engine_->reset();
+        phase_ = Phase::kDone;
+      }
+      return Status::kRunning;
+    case Phase::kDone:
+      out.targets = engine_->stand_pose(ctx.world.self.tilt);
+      return Status::kDone;
+  }
+  return Status::kDone;
+}
+
+}  // namespace ssl::behaviors

@@ -1,0 +1,40 @@
+#pragma once
+// Kick the ball toward a field point: approach the spot behind the ball for the chosen foot
+// (WalkTo as a sub-behaviour, then fine alignment on the ball's egocentric position), stop,
+// and play the kick motion of the kick whose range holds the distance (short or long). The
+// approach is abortable; the motion is not. kDribbleTo walks through the ball instead.
+#include <vector>
+
+#include "behaviors/motion/keyframes.hpp"
+#include "behaviors/motion/walk_engine.hpp"
+#include "behaviors/skills/behaviour.hpp"
+
+namespace ssl::behaviors {
+
+class KickTo final : public Behaviour {
+ public:
+  KickTo(WalkEngine& engine, const SkillParams& params, bool dribble = false);
+  std::string_view name() const override { return dribble_ ? "dribble_to" : "kick_to"; }
+  void start(const SkillContext& ctx, const agent::Decision& d) override;
+  void retarget(const agent::Decision& d) override { target_ = d.target.position; }
+  Status step(const SkillContext& ctx, SkillOutput& out) override;
+  bool abortable() const override { return phase_ != Phase::kKick; }
+  int kicks_started() const { return kicks_started_; }
+
+ private:
+  enum class Phase { kApproach, kStop, kKick, kDone };
+  Status approach(const SkillContext& ctx, SkillOutput& out);
+
+  WalkEngine* engine_;
+  bool dribble_;
+  std::vector<KeyframeSequence> left_motions_;  // mirrored kick motions, by kick index
+  Eigen::Vector2d target_ = Eigen::Vector2d::Zero();
+  Phase phase_ = Phase::kApproach;
+  std::size_t kick_ = 0;
+  bool left_foot_ = false;
+  KeyframePlayer player_;
+  int kicks_started_ = 0;
+  int aligned_cycles_ = 0;
+};
+
+}  // namespace ssl::behaviors

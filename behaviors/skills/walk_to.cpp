@@ -1,0 +1,48 @@
+#include "behaviors/skills/walk_to.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace ssl::behaviors {
+
+void WalkTo::start(const SkillContext& ctx, const agent::Decision& d) {
+  target_ = d.target;
+  if (turn_only_) target_.position = ctx.world.self.pose.position;
+}
+
+WalkCommand WalkTo::command_to(const agent::Pose2& self, const agent::Pose2& target, const SkillParams& p,
+                               const WalkCommand& max, bool turn_only, bool* arrived) {
+  const auto& a = p.approach;
+  const Eigen::Vector2d rel = self.to_relative(target.position);
+  const double dist = turn_only ? 0.0 : rel.norm();
+  // Far away: face the way there and walk forward (the fastest direction); close: hold the
+  // wanted heading and step sideways and forward into place.
+  const double bearing = std::atan2(rel.y(), rel.x());
+  const double heading_error = agent::wrap_angle(target.heading_rad - self.heading_rad);
+  const double turn_error = dist > 0.6 ? bearing : heading_error;
+  const bool in_place = dist < a.position_tolerance_m;
+  const bool facing = std::abs(heading_error) < a.heading_tolerance_rad;
+  if (arrived) *arrived = in_place && facing;
+  WalkCommand c;
+  c.turn_rad_s = std::clamp(a.turn_gain * turn_error, -max.turn_rad_s, max.turn_rad_s);
+  if (in_place) {
+    if (facing) c.turn_rad_s = 0;
+    return c;
+  }
+  const double scale = std::min(1.0, dist / std::max(a.slow_down_m, 1e-3));
+  const Eigen::Vector2d dir = rel / std::max(dist, 1e-6);
+  // Turning a lot: mostly turn first, it is cheaper than walking a curve with the wrong heading.
+  const double straight = std::abs(turn_error) > 0.6 ? 0.2 : 1.0;
+  c.forward_m_s = dir.x() * scale * straight * (dir.x() >= 0 ? max.forward_m_s : max.forward_m_s * 0.5);
+  c.left_m_s = dir.y() * scale * straight * max.left_m_s;
+  return c;
+}
+
+Status WalkTo::step(const SkillContext& ctx, SkillOutput& out) {
+  bool arrived = false;
+  const WalkCommand c = command_to(ctx.world.self.pose, target_, ctx.params, engine_->max_speed(), turn_only_, &arrived);
+  out.targets = engine_->step(arrived ? WalkCommand{} : c, ctx.dt_s, ctx.world.self.tilt);
+  return arrived && engine_->at_rest() ? Status::kDone : Status::kRunning;
+}
+
+}  // namespace ssl::behaviors

@@ -1,0 +1,29 @@
+#pragma once
+// Walk to a field pose (kWalkTo) or turn on the spot (kTurnTo): an omnidirectional command
+// toward the target from the self-localized pose, slowing near it, turning to face the way
+// there when far and to the wanted heading when close. Also a sub-behaviour of kicks.
+#include "behaviors/motion/walk_engine.hpp"
+#include "behaviors/skills/behaviour.hpp"
+
+namespace ssl::behaviors {
+
+class WalkTo final : public Behaviour {
+ public:
+  explicit WalkTo(WalkEngine& engine, bool turn_only = false) : engine_(&engine), turn_only_(turn_only) {}
+  std::string_view name() const override { return turn_only_ ? "turn_to" : "walk_to"; }
+  void start(const SkillContext& ctx, const agent::Decision& d) override;
+  void retarget(const agent::Decision& d) override { target_ = d.target; }
+  Status step(const SkillContext& ctx, SkillOutput& out) override;
+  bool abortable() const override { return true; }
+
+  // The command that walks from `self` toward `target` (exposed for the kick's approach).
+  static WalkCommand command_to(const agent::Pose2& self, const agent::Pose2& target, const SkillParams& p,
+                                const WalkCommand& max, bool turn_only, bool* arrived);
+
+ private:
+  WalkEngine* engine_;
+  bool turn_only_;
+  agent::Pose2 target_;
+};
+
+}  // namespace ssl::behaviors

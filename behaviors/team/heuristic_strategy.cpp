@@ -1,0 +1,133 @@
+#include "behaviors/team/heuristic_strategy.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "agent/world/game_state_tracker.hpp"
+
+namespace ssl::behaviors {
+
+using agent::BehaviourId;
+using agent::Decision;
+using agent::TeamPlayMode;
+
+namespace {
+
+const Eigen::Vector2d kOpponentGoal(15.0, 0.0);
+const Eigen::Vector2d kOwnGoal(-15.0, 0.0);
+
+double face(const Eigen::Vector2d& from, const Eigen::Vector2d& to) {
+  const Eigen::Vector2d d = to - from;
+  return std::atan2(d.y(), d.x());
+}
+
+bool ours_to_play(TeamPlayMode m) {
+  switch (m) {
+    case TeamPlayMode::kOurKickOff: case TeamPlayMode::kOurKickIn: case TeamPlayMode::kOurCornerKick:
+    case TeamPlayMode::kOurGoalKick: case TeamPlayMode::kOurFreeKick: case TeamPlayMode::kOurDirectFreeKick:
+    case TeamPlayMode::kTheirOffside: case TeamPlayMode::kOurPass: case TeamPlayMode::kPlayOn:
+      return true;
+    default:
+      return false;
+  }
+}
+
+bool theirs_to_play(TeamPlayMode m) {
+  switch (m) {
+    case TeamPlayMode::kTheirKickOff: case TeamPlayMode::kTheirKickIn: case TeamPlayMode::kTheirCornerKick:
+    case TeamPlayMode::kTheirGoalKick: case TeamPlayMode::kTheirFreeKick: case TeamPlayMode::kTheirDirectFreeKick:
+    case TeamPlayMode::kOurOffside: case TeamPlayMode::kTheirPass:
+      return true;
+    default:
+      return false;
+  }
+}
+
+}  // namespace
+
+double HeuristicStrategy::ball_cost(const Eigen::Vector2d& position, const Eigen::Vector2d& ball) {
+  // Being goal-side of the ball (x smaller) means the kick toward the opponent needs no detour.
+  const double detour = position.x() > ball.x() ? 1.0 + (position.x() - ball.x()) : 0.0;
+  return (ball - position).norm() + detour;
+}
+
+bool HeuristicStrategy::is_best_placed(const agent::WorldState& w) const {
+  const Eigen::Vector2d ball = w.ball.position;
+  const double mine = ball_cost(w.self.pose.position, ball) + (w.self.fall != agent::FallState::kUpright ? 3.0 : 0.0);
+  for (int i = 0; i < agent::kTeamSize; ++i) {
+    const int unum = i + 1;
+    if (unum == w.game.unum) continue;
+    const auto& t = w.teammates[static_cast<std::size_t>(i)];
+    if (!t.known() || w.game.game_time_s - t.last_update_s > 3.0) continue;
+    if (formation_->slot(unum).role == Role::kGoalie) continue;  // the goalie only clears
+    const double theirs = ball_cost(t.position, ball) + (t.fallen ? 3.0 : 0.0);
+    if (theirs < mine - 0.2 || (std::abs(theirs - mine) <= 0.2 && unum < w.game.unum)) return false;
+  }
+  return true;
+}
+
+Eigen::Vector2d HeuristicStrategy::kick_target(const agent::WorldState& w) const {
+  const Eigen::Vector2d ball = w.ball.position;
+  if ((kOpponentGoal - ball).norm() < formation_->shoot_distance_m) return kOpponentGoal;
+  // A pass to the teammate furthest up the field that is ahead of the ball and free of
+  // nearby opponents; else up the field toward the goal.
+  Eigen::Vector2d best = kOpponentGoal;
+  double best_x = ball.x() + 2.0;
+  for (int i = 0; i < agent::kTeamSize; ++i) {
+    const auto& t = w.teammates[static_cast<std::size_t>(i)];
+    if (i + 1 == w.game.unum || !t.known() || t.fallen) continue;
+    if (t.position.x() <= best_x || (t.position - ball).norm() > 8.0) continue;
+    bool marked = false;
+    for (const auto& o : w.opponents)
+      if (o.known() && (o.position - t.position).norm() < 1.0) marked = true;
+    if (marked) continue;
+    best_x = t.position.x();
+    best = t.position + Eigen::Vector2d(1.0, 0.0);  // lead the receiver
+  }
+  return best;
+}
+
+Decision HeuristicStrategy::hold_formation(const agent::WorldState& w, bool keep_away) const {
+  const Eigen::Vector2d ball = w.ball.position;
+  Eigen::Vector2d p = formation_->position(w.game.unum, ball);
+  if (keep_away) {
+    const Eigen::Vector2d d = p - ball;
+    const double r = formation_->set_play_distance_m + 0.3;
+    if (d.norm() < r) p = ball + (d.norm() > 1e-3 ? Eigen::Vector2d(d / d.norm()) : Eigen::Vector2d(-1, 0)) * r;
+  }
+  return Decision::walk_to({p, face(p, ball)});
+}
+
+Decision HeuristicStrategy::goalie(const agent::WorldState& w) const {
+  const Eigen::Vector2d ball = w.ball.position;
+  const auto m = w.game.team_play_mode;
+  if ((ball - kOwnGoal).norm() < formation_->goalie_kick_distance_m + 1.5 && ours_to_play(m) &&
+      (ball - w.self.pose.position).norm() < formation_->goalie_kick_distance_m)
+    return Decision::kick_to({0.0, ball.y() > 0 ? 6.0 : -6.0}, 1.0);
+  // On the line from the goal centre to the ball, 1 m out, facing the ball.
+  const Eigen::Vector2d d = ball - kOwnGoal;
+  const Eigen::Vector2d p = kOwnGoal + (d.norm() > 1e-3 ? Eigen::Vector2d(d / d.norm()) : Eigen::Vector2d(1, 0)) * 1.0;
+  return Decision::walk_to({p, face(p, ball)});
+}
+
+Decision HeuristicStrategy::decide(const agent::WorldState& w) const {
+  const auto m = w.game.team_play_mode;
+  const int unum = w.game.unum;
+  if (unum == 0 || m == TeamPlayMode::kGameOver || m == TeamPlayMode::kUnknown) return Decision::stand();
+  if (m == TeamPlayMode::kBeforeKickOff || m == TeamPlayMode::kOurGoal || m == TeamPlayMode::kTheirGoal) {
+    const auto& s = formation_->slot(unum);
+    return Decision{BehaviourId::kBeam, {s.kickoff, 0.0}, 0, {}};
+  }
+  const bool is_goalie = formation_->slot(unum).role == Role::kGoalie;
+  if (!w.ball.known) return Decision{BehaviourId::kTurnTo, {w.self.pose.position, w.self.pose.heading_rad + 1.0}, 0, {}};
+  if (is_goalie) return goalie(w);
+  if (theirs_to_play(m)) return hold_formation(w, true);
+  if (m == TeamPlayMode::kOurKickOff && unum != 10 && !is_best_placed(w)) return hold_formation(w, false);
+  if (ours_to_play(m) && is_best_placed(w)) {
+    const Eigen::Vector2d target = kick_target(w);
+    return Decision::kick_to(target, std::min(1.0, (target - w.ball.position).norm() / 15.0));
+  }
+  return hold_formation(w, false);
+}
+
+}  // namespace ssl::behaviors

@@ -1,0 +1,100 @@
+// Keyframe interpolation: eased segments from the measured start, joints carried forward.
+#include <gtest/gtest.h>
+
+#include "behaviors/motion/keyframes.hpp"
+#include "behaviors/motion/skill_params.hpp"
+
+namespace ssl::behaviors {
+namespace {
+
+using server_bridge::JointId;
+
+KeyframeSequence two_frames() {
+  KeyframeSequence s{"test", {}};
+  Keyframe a{0.5, {}};
+  a.pose[JointId::kRKnee] = -1.0;
+  a.pose[JointId::kNeckYaw] = 0.5;
+  Keyframe b{1.0, {}};
+  b.pose[JointId::kRKnee] = 0.0;
+  s.frames = {a, b};
+  return s;
+}
+
+TEST(Keyframes, InterpolatesFromTheStartWithEasing) {
+  const auto seq = two_frames();
+  agent::JointAngles start{};
+  KeyframePlayer p;
+  p.start(seq, start);
+  // Half way through the first segment: cosine easing is exactly half way.
+  JointTargets t;
+  for (int i = 0; i < 5; ++i) t = p.step(0.05);
+  EXPECT_NEAR(*t[JointId::kRKnee], -0.5, 1e-9);
+  EXPECT_NEAR(*t[JointId::kNeckYaw], 0.25, 1e-9);
+  // Eased: a quarter of the time gives less than a quarter of the way.
+  KeyframePlayer q;
+  q.start(seq, start);
+  t = q.step(0.125);
+  EXPECT_LT(std::abs(*t[JointId::kRKnee]), 0.25);
+}
+
+TEST(Keyframes, CarriesJointsForwardAndEnds) {
+  const auto seq = two_frames();
+  agent::JointAngles start{};
+  KeyframePlayer p;
+  p.start(seq, start);
+  JointTargets t;
+  for (int i = 0; i < 50; ++i) t = p.step(0.02);  // 1.0 s: half of the second segment
+  EXPECT_NEAR(*t[JointId::kRKnee], -0.5, 1e-9);
+  EXPECT_NEAR(*t[JointId::kNeckYaw], 0.5, 1e-9) << "not named in frame 2: held";
+  EXPECT_EQ(p.frame_index(), 1u);
+  EXPECT_FALSE(p.done());
+  for (int i = 0; i < 26; ++i) t = p.step(0.02);
+  EXPECT_TRUE(p.done());
+  EXPECT_NEAR(*t[JointId::kRKnee], 0.0, 1e-9);
+}
+
+TEST(Keyframes, MirroringSwapsSidesAndFlipsRolls) {
+  JointTargets t;
+  t[JointId::kRHipRoll] = -0.2;
+  t[JointId::kRKnee] = -1.0;
+  t[JointId::kRShoulderYaw] = -0.3;
+  const JointTargets m = mirrored(t);
+  EXPECT_NEAR(*m[JointId::kLHipRoll], 0.2, 1e-12);
+  EXPECT_NEAR(*m[JointId::kLKnee], -1.0, 1e-12);
+  EXPECT_NEAR(*m[JointId::kLShoulderYaw], 0.3, 1e-12);
+  EXPECT_FALSE(m[JointId::kRKnee].has_value());
+}
+
+TEST(SkillParams, ShippedFilesLoadForEveryType) {
+  for (int type = 0; type < 5; ++type) {
+    const auto& p = default_skill_params(type);
+    EXPECT_EQ(p.type, type);
+    EXPECT_GE(p.kicks.size(), 2u);
+    EXPECT_FALSE(p.get_up_front.frames.empty());
+    EXPECT_EQ(&p.kick_for(2.0), &p.kicks.front());
+    EXPECT_EQ(&p.kick_for(12.0), &p.kicks.back());
+  }
+}
+
+TEST(SkillParams, BadFilesNameTheProblem) {
+  const std::string bad_joint = R"(<skills type="0"><control gain_per_s="20" max_speed_rad_s="6"/>
+<posture foot_height_m="0.35" foot_forward_m="0" foot_spread_m="0" torso_lean_deg="0" arm_pitch_deg="-90" arm_roll_deg="0" elbow_deg="0"/>
+<walk step_period_s="0.3" double_support="0.2" lift_m="0.02" sway_m="0.02" max_forward_m="0.04" max_backward_m="0.02" max_side_m="0.02" max_turn_deg="10" step_change_m="0.01" balance_gain="0"/>
+<head scan_amplitude_deg="90" scan_period_s="4" pitch_deg="-20"/>
+<approach position_tolerance_m="0.1" heading_tolerance_deg="10" slow_down_m="0.4" turn_gain="1" kick_tolerance_m="0.05"/>
+<kick name="k" min_distance_m="0" max_distance_m="5" ball_forward_m="0.2" ball_side_m="0.07"><frame duration_s="0.2"><joint name="nope" deg="1"/></frame></kick>
+<motion name="get_up_front"><frame duration_s="0.2"><joint name="rlj3" deg="1"/></frame></motion>
+<motion name="get_up_back"><frame duration_s="0.2"><joint name="rlj3" deg="1"/></frame></motion>
+</skills>)";
+  try {
+    parse_skill_params(bad_joint, "bad.xml");
+    FAIL() << "an unknown joint must be refused";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("bad.xml:6"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("nope"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(parse_skill_params("<skills type=\"0\"/>", "short.xml"), std::exception);
+}
+
+}  // namespace
+}  // namespace ssl::behaviors
