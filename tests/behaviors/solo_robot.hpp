@@ -3,7 +3,9 @@
 // setting up scenes and reading ground truth (tests only: the agent itself never sees it).
 #include <gtest/gtest.h>
 
+#include <array>
 #include <chrono>
+#include <cstdlib>
 #include <memory>
 #include <optional>
 #include <thread>
@@ -50,8 +52,17 @@ inline standin::SimulationOptions quiet_sim() {
 
 class SoloRobot {
  public:
+  // SSL_SKILLS_DIR=dir loads dir/skills_typeN.xml instead of the shipped parameters (tuning).
+  static const SkillParams& params_for(int type) {
+    static std::array<std::optional<SkillParams>, 5> loaded;
+    const char* dir = std::getenv("SSL_SKILLS_DIR");
+    if (!dir) return default_skill_params(type);
+    auto& p = loaded[static_cast<std::size_t>(type)];
+    if (!p) p = load_skill_params(std::string(dir) + "/skills_type" + std::to_string(type) + ".xml");
+    return *p;
+  }
   SoloRobot(int type, Decider decide, standin::SimulationOptions sim = quiet_sim())
-      : server_(sim), type_(type), player_(type, "Solo", default_skill_params(type), std::move(decide)) {
+      : server_(sim), type_(type), player_(type, "Solo", params_for(type), std::move(decide)) {
     server_bridge::AgentOptions o;
     o.connect.port = server_.agent_port();
     o.sync_mode = true;
