@@ -6,9 +6,12 @@
 // - kHogwild: lock-free, as the original (use_locking=False). Every element is read and written
 //   through std::atomic_ref with relaxed order, so concurrent updates may interleave element by
 //   element (that is Hogwild) but no access is a data race in the C++ sense.
-// - kLocked: one mutex around each update and each copy. It serialises workers but lets the
-//   update loop vectorise; bench/learning reports which is faster on the machine at hand.
-// With one worker both give the same numbers.
+// - kLocked: one mutex around each update and each copy. It serialises the updates but lets
+//   them run vectorised in place. It is the default: bench/learning measured clip + Adam of
+//   the Traffic networks at 3.5 µs (locked) against 15 µs (Hogwild, whose element-wise atomic
+//   copies do not vectorise) of CPU time, and training at 136k against 106k (Navigation) and
+//   11.0k against 8.2k (Traffic) env steps per CPU second, with 1 and with 2 workers alike.
+// Both run the same Adam kernel on the same alignment, so with one worker they give the same bits.
 #include <atomic>
 #include <cstdint>
 #include <mutex>

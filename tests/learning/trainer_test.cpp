@@ -44,6 +44,18 @@ TEST(Trainer, SingleWorkerRunsAreBitReproducible) {
   EXPECT_NE(ma, read_text(dir.path() / "c" / "metrics.csv"));
 }
 
+// With one worker the two ways of sharing the parameters run the same Adam kernel on the same
+// alignment: the same run to the bit.
+TEST(Trainer, SharingModesGiveTheSameSingleWorkerRun) {
+  ScratchDir dir("sharing");
+  const auto reg = test_registry();
+  train(traffic(dir.path() / "h", 6, 1, {"workers.sharing=hogwild"}), reg, {});
+  train(traffic(dir.path() / "l", 6, 1, {"workers.sharing=locked"}), reg, {});
+  EXPECT_EQ(read_text(dir.path() / "h" / "metrics.csv"), read_text(dir.path() / "l" / "metrics.csv"));
+  EXPECT_EQ(read_checkpoint(dir.path() / "h" / "policy.pol").optimizer.params,
+            read_checkpoint(dir.path() / "l" / "policy.pol").optimizer.params);
+}
+
 TEST(Trainer, ResumeFromACheckpointContinuesIdentically) {
   ScratchDir dir("resume");
   const auto reg = test_registry();
