@@ -4,6 +4,7 @@
 #include <atomic>
 #include <csignal>
 #include <cstdio>
+#include <optional>
 
 #include "behaviors/player/agent_loop.hpp"
 #include "core/logging/log_options.hpp"
@@ -22,6 +23,7 @@ int main(int argc, char** argv) {
   ssl::behaviors::AgentLoopOptions options;
   ssl::core::LogSettings log_settings;
   std::string policy;
+  std::string formation_file;
   app.add_option("--host", options.host, "server address")->capture_default_str();
   app.add_option("--port", options.port, "agent port")->capture_default_str();
   app.add_option("--team", options.team, "team name")->capture_default_str();
@@ -30,6 +32,7 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--type", options.type, "NAO hetero type 0-4")->check(CLI::Range(0, 4))->capture_default_str();
   app.add_option("--policy", policy, "trained policy file (actor + communicator)");
+  app.add_option("--formation", formation_file, "formation XML file (default: the shipped 11-player formation)");
   app.add_flag("--sync", options.sync, "sync mode: send (syn) every cycle");
   ssl::core::add_log_options(app, log_settings);
   CLI11_PARSE(app, argc, argv);
@@ -51,6 +54,11 @@ int main(int argc, char** argv) {
   std::signal(SIGTERM, on_signal);
   std::signal(SIGPIPE, SIG_IGN);
   try {
+    std::optional<ssl::behaviors::Formation> formation;
+    if (!formation_file.empty()) {
+      formation = ssl::behaviors::load_formation(formation_file);
+      options.formation = &*formation;
+    }
     const auto r = ssl::behaviors::run_agent(options, g_stop);
     if (!r.joined) {
       log->critical("{}", r.end_reason);

@@ -30,7 +30,7 @@ AgentLoopResult run_agent(const AgentLoopOptions& options, const std::atomic<boo
   }
   result.joined = true;
   result.unum = hs->unum;
-  const HeuristicStrategy strategy(default_formation());
+  const HeuristicStrategy strategy(options.formation ? *options.formation : default_formation());
   Player player(options.type, options.team, default_skill_params(options.type),
                 [&strategy](const agent::WorldState& w) { return strategy.decide(w); });
   server_bridge::Percept percept = hs->percept;

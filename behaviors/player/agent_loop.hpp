@@ -9,6 +9,7 @@
 
 #include "behaviors/player/player.hpp"
 #include "behaviors/player/think_time.hpp"
+#include "behaviors/team/formation.hpp"
 
 namespace ssl::behaviors {
 
@@ -20,6 +21,7 @@ struct AgentLoopOptions {
   int type = 0;
   bool sync = false;
   std::uint64_t max_cycles = 0;  // 0: until the server closes
+  const Formation* formation = nullptr;  // nullptr: default_formation()
 };
 
 struct AgentLoopResult {
@@ -34,7 +36,7 @@ struct AgentLoopResult {
   int get_ups = 0;
 };
 
-// Runs the loop with the heuristic strategy of `formation` as the decider.
+// Runs the loop with the heuristic strategy of the options' formation as the decider.
 AgentLoopResult run_agent(const AgentLoopOptions& options, const std::atomic<bool>& stop);
 
 }  // namespace ssl::behaviors

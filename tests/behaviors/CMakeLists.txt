@@ -9,3 +9,9 @@ ssl_add_test(behaviors_standin_tests
   SOURCES
     skills_standin_test.cpp
   LIBS ssl_behaviors ssl_server_bridge_standin)
+
+ssl_add_test(behaviors_ci_game_tests
+  SOURCES
+    ci_game_test.cpp
+  LIBS ssl_behaviors ssl_server_bridge_standin)
+target_compile_definitions(behaviors_ci_game_tests PRIVATE SSL_BEHAVIORS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
