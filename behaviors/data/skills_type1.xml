@@ -6,346 +6,434 @@
   <walk step_period_s="0.24" double_support="0.3" lift_m="0.03" sway_m="0.025" max_forward_m="0.09" max_backward_m="0.02" max_side_m="0.02" max_turn_deg="12" step_change_m="0.015" balance_gain="0.0"/>
   <head scan_amplitude_deg="100" scan_period_s="4" pitch_deg="-20"/>
   <approach position_tolerance_m="0.15" heading_tolerance_deg="12" slow_down_m="0.4" turn_gain="1.2" kick_tolerance_m="0.05"/>
-  <kick name="short" min_distance_m="0" max_distance_m="5" ball_forward_m="0.19" ball_side_m="0.07">
-      <frame duration_s="0.5">
-        <joint name="rlj3" deg="23"/>
-        <joint name="llj3" deg="23"/>
-        <joint name="rlj4" deg="-46"/>
-        <joint name="llj4" deg="-46"/>
-        <joint name="rlj5" deg="23"/>
-        <joint name="llj5" deg="23"/>
-        <joint name="rlj2" deg="-9"/>
-        <joint name="llj2" deg="-9"/>
-        <joint name="rlj6" deg="9"/>
-        <joint name="llj6" deg="9"/>
-        <joint name="rlj1" deg="0"/>
-        <joint name="llj1" deg="0"/>
-        <joint name="raj1" deg="-90"/>
-        <joint name="laj1" deg="-90"/>
-        <joint name="raj2" deg="-10"/>
-        <joint name="laj2" deg="10"/>
-        <joint name="raj3" deg="0"/>
-        <joint name="laj3" deg="0"/>
-        <joint name="raj4" deg="30"/>
-        <joint name="laj4" deg="-30"/>
-      </frame>
-      <frame duration_s="0.3">
-        <joint name="rlj3" deg="30"/>
-        <joint name="rlj4" deg="-90"/>
-        <joint name="rlj5" deg="60"/>
-        <joint name="rlj2" deg="-9"/>
-      </frame>
-      <frame duration_s="0.3">
-        <joint name="rlj3" deg="0"/>
-        <joint name="rlj4" deg="-100"/>
-        <joint name="rlj5" deg="70"/>
-      </frame>
-      <frame duration_s="0.25">
-        <joint name="rlj3" deg="45"/>
-        <joint name="rlj4" deg="-15"/>
-        <joint name="rlj5" deg="0"/>
-      </frame>
-      <frame duration_s="0.3">
-        <joint name="rlj3" deg="30"/>
-        <joint name="rlj4" deg="-70"/>
-        <joint name="rlj5" deg="40"/>
-      </frame>
-      <frame duration_s="0.4">
-        <joint name="rlj3" deg="23"/>
-        <joint name="llj3" deg="23"/>
-        <joint name="rlj4" deg="-46"/>
-        <joint name="llj4" deg="-46"/>
-        <joint name="rlj5" deg="23"/>
-        <joint name="llj5" deg="23"/>
-        <joint name="rlj2" deg="-9"/>
-        <joint name="llj2" deg="-9"/>
-        <joint name="rlj6" deg="9"/>
-        <joint name="llj6" deg="9"/>
-        <joint name="rlj1" deg="0"/>
-        <joint name="llj1" deg="0"/>
-      </frame>
-      <frame duration_s="0.4">
-        <joint name="rlj3" deg="23"/>
-        <joint name="llj3" deg="23"/>
-        <joint name="rlj4" deg="-46"/>
-        <joint name="llj4" deg="-46"/>
-        <joint name="rlj5" deg="23"/>
-        <joint name="llj5" deg="23"/>
-        <joint name="rlj2" deg="0"/>
-        <joint name="llj2" deg="0"/>
-        <joint name="rlj6" deg="0"/>
-        <joint name="llj6" deg="0"/>
-        <joint name="rlj1" deg="0"/>
-        <joint name="llj1" deg="0"/>
-      </frame>
+  <kick name="short" min_distance_m="0" max_distance_m="5" ball_forward_m="0.2" ball_side_m="0.06">
+    <frame duration_s="0.5">
+      <joint name="rlj3" deg="23"/>
+      <joint name="llj3" deg="23"/>
+      <joint name="rlj4" deg="-46"/>
+      <joint name="llj4" deg="-46"/>
+      <joint name="rlj5" deg="23"/>
+      <joint name="llj5" deg="23"/>
+      <joint name="rlj2" deg="0"/>
+      <joint name="llj2" deg="0"/>
+      <joint name="rlj6" deg="0"/>
+      <joint name="llj6" deg="0"/>
+      <joint name="rlj1" deg="0"/>
+      <joint name="llj1" deg="0"/>
+      <joint name="rlj2" deg="-10"/>
+      <joint name="llj2" deg="-10"/>
+      <joint name="rlj6" deg="10"/>
+      <joint name="llj6" deg="10"/>
+      <joint name="raj1" deg="-90"/>
+      <joint name="laj1" deg="-90"/>
+      <joint name="raj2" deg="-10"/>
+      <joint name="laj2" deg="10"/>
+      <joint name="raj3" deg="0"/>
+      <joint name="laj3" deg="0"/>
+      <joint name="raj4" deg="30"/>
+      <joint name="laj4" deg="-30"/>
+    </frame>
+    <frame duration_s="0.3">
+      <joint name="llj3" deg="23"/>
+      <joint name="llj4" deg="-46"/>
+      <joint name="llj5" deg="23"/>
+      <joint name="rlj3" deg="30"/>
+      <joint name="rlj4" deg="-90"/>
+      <joint name="rlj5" deg="60"/>
+    </frame>
+    <frame duration_s="0.3">
+      <joint name="llj3" deg="23"/>
+      <joint name="llj4" deg="-46"/>
+      <joint name="llj5" deg="23"/>
+      <joint name="rlj3" deg="0"/>
+      <joint name="rlj4" deg="-100"/>
+      <joint name="rlj5" deg="70"/>
+    </frame>
+    <frame duration_s="0.3">
+      <joint name="llj3" deg="23"/>
+      <joint name="llj4" deg="-46"/>
+      <joint name="llj5" deg="23"/>
+      <joint name="rlj3" deg="65"/>
+      <joint name="rlj4" deg="-15"/>
+      <joint name="rlj5" deg="0"/>
+    </frame>
+    <frame duration_s="0.3">
+      <joint name="llj3" deg="23"/>
+      <joint name="llj4" deg="-46"/>
+      <joint name="llj5" deg="23"/>
+      <joint name="rlj3" deg="30"/>
+      <joint name="rlj4" deg="-70"/>
+      <joint name="rlj5" deg="40"/>
+    </frame>
+    <frame duration_s="0.4">
+      <joint name="rlj3" deg="23"/>
+      <joint name="llj3" deg="23"/>
+      <joint name="rlj4" deg="-46"/>
+      <joint name="llj4" deg="-46"/>
+      <joint name="rlj5" deg="23"/>
+      <joint name="llj5" deg="23"/>
+      <joint name="rlj2" deg="0"/>
+      <joint name="llj2" deg="0"/>
+      <joint name="rlj6" deg="0"/>
+      <joint name="llj6" deg="0"/>
+      <joint name="rlj1" deg="0"/>
+      <joint name="llj1" deg="0"/>
+      <joint name="rlj2" deg="-10"/>
+      <joint name="llj2" deg="-10"/>
+      <joint name="rlj6" deg="10"/>
+      <joint name="llj6" deg="10"/>
+    </frame>
+    <frame duration_s="0.4">
+      <joint name="rlj3" deg="23"/>
+      <joint name="llj3" deg="23"/>
+      <joint name="rlj4" deg="-46"/>
+      <joint name="llj4" deg="-46"/>
+      <joint name="rlj5" deg="23"/>
+      <joint name="llj5" deg="23"/>
+      <joint name="rlj2" deg="0"/>
+      <joint name="llj2" deg="0"/>
+      <joint name="rlj6" deg="0"/>
+      <joint name="llj6" deg="0"/>
+      <joint name="rlj1" deg="0"/>
+      <joint name="llj1" deg="0"/>
+    </frame>
   </kick>
-  <kick name="long" min_distance_m="5" max_distance_m="40" ball_forward_m="0.19" ball_side_m="0.07">
-      <frame duration_s="0.5">
-        <joint name="rlj3" deg="23"/>
-        <joint name="llj3" deg="23"/>
-        <joint name="rlj4" deg="-46"/>
-        <joint name="llj4" deg="-46"/>
-        <joint name="rlj5" deg="23"/>
-        <joint name="llj5" deg="23"/>
-        <joint name="rlj2" deg="-9"/>
-        <joint name="llj2" deg="-9"/>
-        <joint name="rlj6" deg="9"/>
-        <joint name="llj6" deg="9"/>
-        <joint name="rlj1" deg="0"/>
-        <joint name="llj1" deg="0"/>
-        <joint name="raj1" deg="-90"/>
-        <joint name="laj1" deg="-90"/>
-        <joint name="raj2" deg="-10"/>
-        <joint name="laj2" deg="10"/>
-        <joint name="raj3" deg="0"/>
-        <joint name="laj3" deg="0"/>
-        <joint name="raj4" deg="30"/>
-        <joint name="laj4" deg="-30"/>
-      </frame>
-      <frame duration_s="0.3">
-        <joint name="rlj3" deg="30"/>
-        <joint name="rlj4" deg="-90"/>
-        <joint name="rlj5" deg="60"/>
-        <joint name="rlj2" deg="-9"/>
-      </frame>
-      <frame duration_s="0.3">
-        <joint name="rlj3" deg="-20"/>
-        <joint name="rlj4" deg="-100"/>
-        <joint name="rlj5" deg="70"/>
-      </frame>
-      <frame duration_s="0.15">
-        <joint name="rlj3" deg="70"/>
-        <joint name="rlj4" deg="-15"/>
-        <joint name="rlj5" deg="0"/>
-      </frame>
-      <frame duration_s="0.3">
-        <joint name="rlj3" deg="30"/>
-        <joint name="rlj4" deg="-70"/>
-        <joint name="rlj5" deg="40"/>
-      </frame>
-      <frame duration_s="0.4">
-        <joint name="rlj3" deg="23"/>
-        <joint name="llj3" deg="23"/>
-        <joint name="rlj4" deg="-46"/>
-        <joint name="llj4" deg="-46"/>
-        <joint name="rlj5" deg="23"/>
-        <joint name="llj5" deg="23"/>
-        <joint name="rlj2" deg="-9"/>
-        <joint name="llj2" deg="-9"/>
-        <joint name="rlj6" deg="9"/>
-        <joint name="llj6" deg="9"/>
-        <joint name="rlj1" deg="0"/>
-        <joint name="llj1" deg="0"/>
-      </frame>
-      <frame duration_s="0.4">
-        <joint name="rlj3" deg="23"/>
-        <joint name="llj3" deg="23"/>
-        <joint name="rlj4" deg="-46"/>
-        <joint name="llj4" deg="-46"/>
-        <joint name="rlj5" deg="23"/>
-        <joint name="llj5" deg="23"/>
-        <joint name="rlj2" deg="0"/>
-        <joint name="llj2" deg="0"/>
-        <joint name="rlj6" deg="0"/>
-        <joint name="llj6" deg="0"/>
-        <joint name="rlj1" deg="0"/>
-        <joint name="llj1" deg="0"/>
-      </frame>
+  <kick name="long" min_distance_m="5" max_distance_m="40" ball_forward_m="0.2" ball_side_m="0.06">
+    <frame duration_s="0.5">
+      <joint name="rlj3" deg="23"/>
+      <joint name="llj3" deg="23"/>
+      <joint name="rlj4" deg="-46"/>
+      <joint name="llj4" deg="-46"/>
+      <joint name="rlj5" deg="23"/>
+      <joint name="llj5" deg="23"/>
+      <joint name="rlj2" deg="0"/>
+      <joint name="llj2" deg="0"/>
+      <joint name="rlj6" deg="0"/>
+      <joint name="llj6" deg="0"/>
+      <joint name="rlj1" deg="0"/>
+      <joint name="llj1" deg="0"/>
+      <joint name="rlj2" deg="-10"/>
+      <joint name="llj2" deg="-10"/>
+      <joint name="rlj6" deg="10"/>
+      <joint name="llj6" deg="10"/>
+      <joint name="raj1" deg="-90"/>
+      <joint name="laj1" deg="-90"/>
+      <joint name="raj2" deg="-10"/>
+      <joint name="laj2" deg="10"/>
+      <joint name="raj3" deg="0"/>
+      <joint name="laj3" deg="0"/>
+      <joint name="raj4" deg="30"/>
+      <joint name="laj4" deg="-30"/>
+    </frame>
+    <frame duration_s="0.3">
+      <joint name="llj3" deg="23"/>
+      <joint name="llj4" deg="-46"/>
+      <joint name="llj5" deg="23"/>
+      <joint name="rlj3" deg="30"/>
+      <joint name="rlj4" deg="-90"/>
+      <joint name="rlj5" deg="60"/>
+    </frame>
+    <frame duration_s="0.25">
+      <joint name="llj3" deg="23"/>
+      <joint name="llj4" deg="-46"/>
+      <joint name="llj5" deg="23"/>
+      <joint name="rlj3" deg="0"/>
+      <joint name="rlj4" deg="-100"/>
+      <joint name="rlj5" deg="70"/>
+    </frame>
+    <frame duration_s="0.15">
+      <joint name="llj3" deg="23"/>
+      <joint name="llj4" deg="-46"/>
+      <joint name="llj5" deg="23"/>
+      <joint name="rlj3" deg="65"/>
+      <joint name="rlj4" deg="-15"/>
+      <joint name="rlj5" deg="0"/>
+    </frame>
+    <frame duration_s="0.3">
+      <joint name="llj3" deg="23"/>
+      <joint name="llj4" deg="-46"/>
+      <joint name="llj5" deg="23"/>
+      <joint name="rlj3" deg="30"/>
+      <joint name="rlj4" deg="-70"/>
+      <joint name="rlj5" deg="40"/>
+    </frame>
+    <frame duration_s="0.4">
+      <joint name="rlj3" deg="23"/>
+      <joint name="llj3" deg="23"/>
+      <joint name="rlj4" deg="-46"/>
+      <joint name="llj4" deg="-46"/>
+      <joint name="rlj5" deg="23"/>
+      <joint name="llj5" deg="23"/>
+      <joint name="rlj2" deg="0"/>
+      <joint name="llj2" deg="0"/>
+      <joint name="rlj6" deg="0"/>
+      <joint name="llj6" deg="0"/>
+      <joint name="rlj1" deg="0"/>
+      <joint name="llj1" deg="0"/>
+      <joint name="rlj2" deg="-10"/>
+      <joint name="llj2" deg="-10"/>
+      <joint name="rlj6" deg="10"/>
+      <joint name="llj6" deg="10"/>
+    </frame>
+    <frame duration_s="0.4">
+      <joint name="rlj3" deg="23"/>
+      <joint name="llj3" deg="23"/>
+      <joint name="rlj4" deg="-46"/>
+      <joint name="llj4" deg="-46"/>
+      <joint name="rlj5" deg="23"/>
+      <joint name="llj5" deg="23"/>
+      <joint name="rlj2" deg="0"/>
+      <joint name="llj2" deg="0"/>
+      <joint name="rlj6" deg="0"/>
+      <joint name="llj6" deg="0"/>
+      <joint name="rlj1" deg="0"/>
+      <joint name="llj1" deg="0"/>
+    </frame>
   </kick>
   <motion name="get_up_front">
-      <frame duration_s="0.3">
-        <joint name="rlj3" deg="0"/>
-        <joint name="llj3" deg="0"/>
-        <joint name="rlj4" deg="0"/>
-        <joint name="llj4" deg="0"/>
-        <joint name="rlj5" deg="0"/>
-        <joint name="llj5" deg="0"/>
-        <joint name="rlj2" deg="0"/>
-        <joint name="llj2" deg="0"/>
-        <joint name="rlj6" deg="0"/>
-        <joint name="llj6" deg="0"/>
-        <joint name="rlj1" deg="0"/>
-        <joint name="llj1" deg="0"/>
-        <joint name="raj1" deg="0"/>
-        <joint name="laj1" deg="0"/>
-        <joint name="raj2" deg="0"/>
-        <joint name="laj2" deg="0"/>
-        <joint name="raj4" deg="0"/>
-        <joint name="laj4" deg="0"/>
-      </frame>
-      <frame duration_s="0.5">
-        <joint name="rlj3" deg="100"/>
-        <joint name="llj3" deg="100"/>
-        <joint name="rlj4" deg="-130"/>
-        <joint name="llj4" deg="-130"/>
-        <joint name="rlj5" deg="70"/>
-        <joint name="llj5" deg="70"/>
-        <joint name="rlj2" deg="0"/>
-        <joint name="llj2" deg="0"/>
-        <joint name="rlj6" deg="0"/>
-        <joint name="llj6" deg="0"/>
-        <joint name="rlj1" deg="0"/>
-        <joint name="llj1" deg="0"/>
-        <joint name="raj1" deg="0"/>
-        <joint name="laj1" deg="0"/>
-      </frame>
-      <frame duration_s="0.5">
-        <joint name="rlj3" deg="100"/>
-        <joint name="llj3" deg="100"/>
-        <joint name="rlj4" deg="-130"/>
-        <joint name="llj4" deg="-130"/>
-        <joint name="rlj5" deg="70"/>
-        <joint name="llj5" deg="70"/>
-        <joint name="rlj2" deg="0"/>
-        <joint name="llj2" deg="0"/>
-        <joint name="rlj6" deg="0"/>
-        <joint name="llj6" deg="0"/>
-        <joint name="rlj1" deg="0"/>
-        <joint name="llj1" deg="0"/>
-        <joint name="raj1" deg="-120"/>
-        <joint name="laj1" deg="-120"/>
-      </frame>
-      <frame duration_s="0.6">
-        <joint name="rlj3" deg="60"/>
-        <joint name="llj3" deg="60"/>
-        <joint name="rlj4" deg="-120"/>
-        <joint name="llj4" deg="-120"/>
-        <joint name="rlj5" deg="60"/>
-        <joint name="llj5" deg="60"/>
-        <joint name="rlj2" deg="0"/>
-        <joint name="llj2" deg="0"/>
-        <joint name="rlj6" deg="0"/>
-        <joint name="llj6" deg="0"/>
-        <joint name="rlj1" deg="0"/>
-        <joint name="llj1" deg="0"/>
-        <joint name="raj1" deg="-90"/>
-        <joint name="laj1" deg="-90"/>
-        <joint name="raj2" deg="-10"/>
-        <joint name="laj2" deg="10"/>
-        <joint name="raj3" deg="0"/>
-        <joint name="laj3" deg="0"/>
-        <joint name="raj4" deg="30"/>
-        <joint name="laj4" deg="-30"/>
-      </frame>
-      <frame duration_s="0.6">
-        <joint name="rlj3" deg="23"/>
-        <joint name="llj3" deg="23"/>
-        <joint name="rlj4" deg="-46"/>
-        <joint name="llj4" deg="-46"/>
-        <joint name="rlj5" deg="23"/>
-        <joint name="llj5" deg="23"/>
-        <joint name="rlj2" deg="0"/>
-        <joint name="llj2" deg="0"/>
-        <joint name="rlj6" deg="0"/>
-        <joint name="llj6" deg="0"/>
-        <joint name="rlj1" deg="0"/>
-        <joint name="llj1" deg="0"/>
-        <joint name="raj1" deg="-90"/>
-        <joint name="laj1" deg="-90"/>
-        <joint name="raj2" deg="-10"/>
-        <joint name="laj2" deg="10"/>
-        <joint name="raj3" deg="0"/>
-        <joint name="laj3" deg="0"/>
-        <joint name="raj4" deg="30"/>
-        <joint name="laj4" deg="-30"/>
-      </frame>
+    <frame duration_s="0.3">
+      <joint name="rlj3" deg="0"/>
+      <joint name="llj3" deg="0"/>
+      <joint name="rlj4" deg="0"/>
+      <joint name="llj4" deg="0"/>
+      <joint name="rlj5" deg="0"/>
+      <joint name="llj5" deg="0"/>
+      <joint name="rlj2" deg="0"/>
+      <joint name="llj2" deg="0"/>
+      <joint name="rlj6" deg="0"/>
+      <joint name="llj6" deg="0"/>
+      <joint name="rlj1" deg="0"/>
+      <joint name="llj1" deg="0"/>
+      <joint name="raj1" deg="0"/>
+      <joint name="laj1" deg="0"/>
+      <joint name="raj2" deg="0"/>
+      <joint name="laj2" deg="0"/>
+      <joint name="raj3" deg="0"/>
+      <joint name="laj3" deg="0"/>
+      <joint name="raj4" deg="0"/>
+      <joint name="laj4" deg="0"/>
+    </frame>
+    <frame duration_s="0.5">
+      <joint name="rlj3" deg="60"/>
+      <joint name="llj3" deg="60"/>
+      <joint name="rlj4" deg="-130"/>
+      <joint name="llj4" deg="-130"/>
+      <joint name="rlj5" deg="45"/>
+      <joint name="llj5" deg="45"/>
+      <joint name="rlj2" deg="0"/>
+      <joint name="llj2" deg="0"/>
+      <joint name="rlj6" deg="0"/>
+      <joint name="llj6" deg="0"/>
+      <joint name="rlj1" deg="0"/>
+      <joint name="llj1" deg="0"/>
+      <joint name="raj1" deg="-45"/>
+      <joint name="laj1" deg="-45"/>
+      <joint name="raj2" deg="0"/>
+      <joint name="laj2" deg="0"/>
+      <joint name="raj3" deg="0"/>
+      <joint name="laj3" deg="0"/>
+      <joint name="raj4" deg="0"/>
+      <joint name="laj4" deg="0"/>
+    </frame>
+    <frame duration_s="0.5">
+      <joint name="rlj3" deg="100"/>
+      <joint name="llj3" deg="100"/>
+      <joint name="rlj4" deg="-130"/>
+      <joint name="llj4" deg="-130"/>
+      <joint name="rlj5" deg="30"/>
+      <joint name="llj5" deg="30"/>
+      <joint name="rlj2" deg="0"/>
+      <joint name="llj2" deg="0"/>
+      <joint name="rlj6" deg="0"/>
+      <joint name="llj6" deg="0"/>
+      <joint name="rlj1" deg="0"/>
+      <joint name="llj1" deg="0"/>
+      <joint name="raj1" deg="-110"/>
+      <joint name="laj1" deg="-110"/>
+      <joint name="raj2" deg="0"/>
+      <joint name="laj2" deg="0"/>
+      <joint name="raj3" deg="0"/>
+      <joint name="laj3" deg="0"/>
+      <joint name="raj4" deg="0"/>
+      <joint name="laj4" deg="0"/>
+    </frame>
+    <frame duration_s="0.3">
+      <joint name="rlj3" deg="100"/>
+      <joint name="llj3" deg="100"/>
+      <joint name="rlj4" deg="-130"/>
+      <joint name="llj4" deg="-130"/>
+      <joint name="rlj5" deg="30"/>
+      <joint name="llj5" deg="30"/>
+      <joint name="rlj2" deg="0"/>
+      <joint name="llj2" deg="0"/>
+      <joint name="rlj6" deg="0"/>
+      <joint name="llj6" deg="0"/>
+      <joint name="rlj1" deg="0"/>
+      <joint name="llj1" deg="0"/>
+      <joint name="raj1" deg="-110"/>
+      <joint name="laj1" deg="-110"/>
+      <joint name="raj2" deg="0"/>
+      <joint name="laj2" deg="0"/>
+      <joint name="raj3" deg="0"/>
+      <joint name="laj3" deg="0"/>
+      <joint name="raj4" deg="0"/>
+      <joint name="laj4" deg="0"/>
+    </frame>
+    <frame duration_s="0.7">
+      <joint name="rlj3" deg="60"/>
+      <joint name="llj3" deg="60"/>
+      <joint name="rlj4" deg="-110"/>
+      <joint name="llj4" deg="-110"/>
+      <joint name="rlj5" deg="50"/>
+      <joint name="llj5" deg="50"/>
+      <joint name="rlj2" deg="0"/>
+      <joint name="llj2" deg="0"/>
+      <joint name="rlj6" deg="0"/>
+      <joint name="llj6" deg="0"/>
+      <joint name="rlj1" deg="0"/>
+      <joint name="llj1" deg="0"/>
+      <joint name="raj1" deg="-90"/>
+      <joint name="laj1" deg="-90"/>
+      <joint name="raj2" deg="-10"/>
+      <joint name="laj2" deg="10"/>
+      <joint name="raj3" deg="0"/>
+      <joint name="laj3" deg="0"/>
+      <joint name="raj4" deg="30"/>
+      <joint name="laj4" deg="-30"/>
+    </frame>
+    <frame duration_s="0.6">
+      <joint name="rlj3" deg="23"/>
+      <joint name="llj3" deg="23"/>
+      <joint name="rlj4" deg="-46"/>
+      <joint name="llj4" deg="-46"/>
+      <joint name="rlj5" deg="23"/>
+      <joint name="llj5" deg="23"/>
+      <joint name="rlj2" deg="0"/>
+      <joint name="llj2" deg="0"/>
+      <joint name="rlj6" deg="0"/>
+      <joint name="llj6" deg="0"/>
+      <joint name="rlj1" deg="0"/>
+      <joint name="llj1" deg="0"/>
+      <joint name="raj1" deg="-90"/>
+      <joint name="laj1" deg="-90"/>
+      <joint name="raj2" deg="-10"/>
+      <joint name="laj2" deg="10"/>
+      <joint name="raj3" deg="0"/>
+      <joint name="laj3" deg="0"/>
+      <joint name="raj4" deg="30"/>
+      <joint name="laj4" deg="-30"/>
+    </frame>
   </motion>
   <motion name="get_up_back">
-      <frame duration_s="0.3">
-        <joint name="rlj3" deg="0"/>
-        <joint name="llj3" deg="0"/>
-        <joint name="rlj4" deg="0"/>
-        <joint name="llj4" deg="0"/>
-        <joint name="rlj5" deg="0"/>
-        <joint name="llj5" deg="0"/>
-        <joint name="rlj2" deg="0"/>
-        <joint name="llj2" deg="0"/>
-        <joint name="rlj6" deg="0"/>
-        <joint name="llj6" deg="0"/>
-        <joint name="rlj1" deg="0"/>
-        <joint name="llj1" deg="0"/>
-        <joint name="raj1" deg="120"/>
-        <joint name="laj1" deg="120"/>
-        <joint name="raj2" deg="0"/>
-        <joint name="laj2" deg="0"/>
-        <joint name="raj4" deg="0"/>
-        <joint name="laj4" deg="0"/>
-      </frame>
-      <frame duration_s="0.5">
-        <joint name="rlj3" deg="100"/>
-        <joint name="llj3" deg="100"/>
-        <joint name="rlj4" deg="-130"/>
-        <joint name="llj4" deg="-130"/>
-        <joint name="rlj5" deg="70"/>
-        <joint name="llj5" deg="70"/>
-        <joint name="rlj2" deg="0"/>
-        <joint name="llj2" deg="0"/>
-        <joint name="rlj6" deg="0"/>
-        <joint name="llj6" deg="0"/>
-        <joint name="rlj1" deg="0"/>
-        <joint name="llj1" deg="0"/>
-        <joint name="raj1" deg="120"/>
-        <joint name="laj1" deg="120"/>
-      </frame>
-      <frame duration_s="0.4">
-        <joint name="rlj3" deg="100"/>
-        <joint name="llj3" deg="100"/>
-        <joint name="rlj4" deg="-130"/>
-        <joint name="llj4" deg="-130"/>
-        <joint name="rlj5" deg="70"/>
-        <joint name="llj5" deg="70"/>
-        <joint name="rlj2" deg="0"/>
-        <joint name="llj2" deg="0"/>
-        <joint name="rlj6" deg="0"/>
-        <joint name="llj6" deg="0"/>
-        <joint name="rlj1" deg="0"/>
-        <joint name="llj1" deg="0"/>
-        <joint name="raj1" deg="0"/>
-        <joint name="laj1" deg="0"/>
-      </frame>
-      <frame duration_s="0.6">
-        <joint name="rlj3" deg="60"/>
-        <joint name="llj3" deg="60"/>
-        <joint name="rlj4" deg="-120"/>
-        <joint name="llj4" deg="-120"/>
-        <joint name="rlj5" deg="60"/>
-        <joint name="llj5" deg="60"/>
-        <joint name="rlj2" deg="0"/>
-        <joint name="llj2" deg="0"/>
-        <joint name="rlj6" deg="0"/>
-        <joint name="llj6" deg="0"/>
-        <joint name="rlj1" deg="0"/>
-        <joint name="llj1" deg="0"/>
-        <joint name="raj1" deg="-90"/>
-        <joint name="laj1" deg="-90"/>
-        <joint name="raj2" deg="-10"/>
-        <joint name="laj2" deg="10"/>
-        <joint name="raj3" deg="0"/>
-        <joint name="laj3" deg="0"/>
-        <joint name="raj4" deg="30"/>
-        <joint name="laj4" deg="-30"/>
-      </frame>
-      <frame duration_s="0.6">
-        <joint name="rlj3" deg="23"/>
-        <joint name="llj3" deg="23"/>
-        <joint name="rlj4" deg="-46"/>
-        <joint name="llj4" deg="-46"/>
-        <joint name="rlj5" deg="23"/>
-        <joint name="llj5" deg="23"/>
-        <joint name="rlj2" deg="0"/>
-        <joint name="llj2" deg="0"/>
-        <joint name="rlj6" deg="0"/>
-        <joint name="llj6" deg="0"/>
-        <joint name="rlj1" deg="0"/>
-        <joint name="llj1" deg="0"/>
-        <joint name="raj1" deg="-90"/>
-        <joint name="laj1" deg="-90"/>
-        <joint name="raj2" deg="-10"/>
-        <joint name="laj2" deg="10"/>
-        <joint name="raj3" deg="0"/>
-        <joint name="laj3" deg="0"/>
-        <joint name="raj4" deg="30"/>
-        <joint name="laj4" deg="-30"/>
-      </frame>
+    <frame duration_s="0.3">
+      <joint name="rlj3" deg="0"/>
+      <joint name="llj3" deg="0"/>
+      <joint name="rlj4" deg="0"/>
+      <joint name="llj4" deg="0"/>
+      <joint name="rlj5" deg="0"/>
+      <joint name="llj5" deg="0"/>
+      <joint name="rlj2" deg="0"/>
+      <joint name="llj2" deg="0"/>
+      <joint name="rlj6" deg="0"/>
+      <joint name="llj6" deg="0"/>
+      <joint name="rlj1" deg="0"/>
+      <joint name="llj1" deg="0"/>
+      <joint name="raj1" deg="-120"/>
+      <joint name="laj1" deg="-120"/>
+      <joint name="raj2" deg="0"/>
+      <joint name="laj2" deg="0"/>
+      <joint name="raj3" deg="0"/>
+      <joint name="laj3" deg="0"/>
+      <joint name="raj4" deg="0"/>
+      <joint name="laj4" deg="0"/>
+    </frame>
+    <frame duration_s="0.5">
+      <joint name="rlj3" deg="100"/>
+      <joint name="llj3" deg="100"/>
+      <joint name="rlj4" deg="-130"/>
+      <joint name="llj4" deg="-130"/>
+      <joint name="rlj5" deg="45"/>
+      <joint name="llj5" deg="45"/>
+      <joint name="rlj2" deg="0"/>
+      <joint name="llj2" deg="0"/>
+      <joint name="rlj6" deg="0"/>
+      <joint name="llj6" deg="0"/>
+      <joint name="rlj1" deg="0"/>
+      <joint name="llj1" deg="0"/>
+      <joint name="raj1" deg="-120"/>
+      <joint name="laj1" deg="-120"/>
+      <joint name="raj2" deg="0"/>
+      <joint name="laj2" deg="0"/>
+      <joint name="raj3" deg="0"/>
+      <joint name="laj3" deg="0"/>
+      <joint name="raj4" deg="0"/>
+      <joint name="laj4" deg="0"/>
+    </frame>
+    <frame duration_s="0.4">
+      <joint name="rlj3" deg="100"/>
+      <joint name="llj3" deg="100"/>
+      <joint name="rlj4" deg="-130"/>
+      <joint name="llj4" deg="-130"/>
+      <joint name="rlj5" deg="45"/>
+      <joint name="llj5" deg="45"/>
+      <joint name="rlj2" deg="0"/>
+      <joint name="llj2" deg="0"/>
+      <joint name="rlj6" deg="0"/>
+      <joint name="llj6" deg="0"/>
+      <joint name="rlj1" deg="0"/>
+      <joint name="llj1" deg="0"/>
+      <joint name="raj1" deg="-60"/>
+      <joint name="laj1" deg="-60"/>
+      <joint name="raj2" deg="0"/>
+      <joint name="laj2" deg="0"/>
+      <joint name="raj3" deg="0"/>
+      <joint name="laj3" deg="0"/>
+      <joint name="raj4" deg="0"/>
+      <joint name="laj4" deg="0"/>
+    </frame>
+    <frame duration_s="0.6">
+      <joint name="rlj3" deg="60"/>
+      <joint name="llj3" deg="60"/>
+      <joint name="rlj4" deg="-110"/>
+      <joint name="llj4" deg="-110"/>
+      <joint name="rlj5" deg="50"/>
+      <joint name="llj5" deg="50"/>
+      <joint name="rlj2" deg="0"/>
+      <joint name="llj2" deg="0"/>
+      <joint name="rlj6" deg="0"/>
+      <joint name="llj6" deg="0"/>
+      <joint name="rlj1" deg="0"/>
+      <joint name="llj1" deg="0"/>
+      <joint name="raj1" deg="-90"/>
+      <joint name="laj1" deg="-90"/>
+      <joint name="raj2" deg="-10"/>
+      <joint name="laj2" deg="10"/>
+      <joint name="raj3" deg="0"/>
+      <joint name="laj3" deg="0"/>
+      <joint name="raj4" deg="30"/>
+      <joint name="laj4" deg="-30"/>
+    </frame>
+    <frame duration_s="0.6">
+      <joint name="rlj3" deg="23"/>
+      <joint name="llj3" deg="23"/>
+      <joint name="rlj4" deg="-46"/>
+      <joint name="llj4" deg="-46"/>
+      <joint name="rlj5" deg="23"/>
+      <joint name="llj5" deg="23"/>
+      <joint name="rlj2" deg="0"/>
+      <joint name="llj2" deg="0"/>
+      <joint name="rlj6" deg="0"/>
+      <joint name="llj6" deg="0"/>
+      <joint name="rlj1" deg="0"/>
+      <joint name="llj1" deg="0"/>
+      <joint name="raj1" deg="-90"/>
+      <joint name="laj1" deg="-90"/>
+      <joint name="raj2" deg="-10"/>
+      <joint name="laj2" deg="10"/>
+      <joint name="raj3" deg="0"/>
+      <joint name="laj3" deg="0"/>
+      <joint name="raj4" deg="30"/>
+      <joint name="laj4" deg="-30"/>
+    </frame>
   </motion>
 </skills>

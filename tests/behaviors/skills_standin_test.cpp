@@ -96,3 +96,68 @@ INSTANTIATE_TEST_SUITE_P(AllTypes, SkillsOnStandin, ::testing::Values(0, 1, 2, 3
 
 }  // namespace
 }  // namespace ssl::behaviors
+
+namespace ssl::behaviors {
+namespace {
+
+// Kick toward a point: approach from behind, kick, and the ball travels toward the target.
+void kick_toward(int type, double target_distance_m, double* distance_out, double* direction_error_out, bool* fell) {
+  const Eigen::Vector2d ball0(-3.0, 0.0);
+  const Eigen::Vector2d target = ball0 + Eigen::Vector2d(target_distance_m, 0);
+  SoloRobot robot(type, constant(Decision::stand()));
+  robot.trainer(server_bridge::trainer::play_mode(server_bridge::PlayMode::kPlayOn));
+  robot.place(-3.6, 0.1, 0);
+  robot.trainer(server_bridge::trainer::ball_position({ball0.x(), ball0.y(), 0.042}));
+  robot.run(100);  // stand and look: the ball filter and self localization settle
+  robot.player().set_decider(constant(Decision::kick_to(target, 0.5)));
+  *fell = false;
+  for (int i = 0; i < 750; ++i) {
+    robot.cycle();
+    if (std::getenv("SSL_DEBUG_FALL") && i % 10 == 0) {
+      const auto& w = robot.player().world();
+      std::printf("  %.2f s: %s fall %d ball rel %.2f %.2f self %.2f %.2f %.2f\n", 0.02 * i,
+                  std::string(robot.player().registry().find(robot.player().registry().current())->name()).c_str(),
+                  static_cast<int>(w.self.fall), w.ball.relative.x(), w.ball.relative.y(), w.self.pose.position.x(),
+                  w.self.pose.position.y(), w.self.pose.heading_rad);
+    }
+    if (robot.player().world().self.fall != agent::FallState::kUpright &&
+        agent::is_fallen(robot.player().world().self.fall))
+      *fell = true;
+    if (robot.player().registry().current() == BehaviourId::kKickTo && robot.player().registry().status() == Status::kDone)
+      break;
+  }
+  robot.player().set_decider(constant(Decision::stand()));
+  robot.run(150);  // the ball rolls out
+  const auto b = robot.ball_truth();
+  const Eigen::Vector2d d = Eigen::Vector2d(b->x(), b->y()) - ball0;
+  *distance_out = d.norm();
+  *direction_error_out = std::atan2(d.y(), d.x());
+}
+
+class KickOnStandin : public ::testing::TestWithParam<int> {};
+
+TEST_P(KickOnStandin, ShortKickMovesTheBallTowardTheTarget) {
+  double dist = 0, dir = 0;
+  bool fell = false;
+  kick_toward(GetParam(), 3.0, &dist, &dir, &fell);
+  std::printf("short kick type %d: %.2f m, direction error %.1f deg%s\n", GetParam(), dist, dir * 180 / M_PI,
+              fell ? ", fell" : "");
+  EXPECT_GT(dist, 0.5);
+  EXPECT_LT(std::abs(dir), 0.6);
+}
+
+TEST_P(KickOnStandin, LongKickGoesFurtherThanTheShortOne) {
+  double short_dist = 0, long_dist = 0, dir = 0;
+  bool fell = false;
+  kick_toward(GetParam(), 3.0, &short_dist, &dir, &fell);
+  kick_toward(GetParam(), 12.0, &long_dist, &dir, &fell);
+  std::printf("long kick type %d: %.2f m (short %.2f m), direction error %.1f deg%s\n", GetParam(), long_dist,
+              short_dist, dir * 180 / M_PI, fell ? ", fell" : "");
+  EXPECT_GT(long_dist, short_dist);
+  EXPECT_LT(std::abs(dir), 0.6);
+}
+
+INSTANTIATE_TEST_SUITE_P(AllTypes, KickOnStandin, ::testing::Values(0, 1, 2, 3, 4));
+
+}  // namespace
+}  // namespace ssl::behaviors
