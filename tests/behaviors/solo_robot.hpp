@@ -1,8 +1,7 @@
 #pragma once
 // One robot of ours on an in-process stand-in in sync mode, with a trainer connection for
-// setting up scenes and reading ground truth (tests only: the agent itself never sees it).
-#include <gtest/gtest.h>
-
+// setting up scenes and reading ground truth (tests and benchmarks only: the agent itself never
+// sees it).
 #include <array>
 #include <chrono>
 #include <cstdlib>

@@ -1,0 +1,3 @@
+add_executable(bench_skills bench_skills.cpp)
+target_include_directories(bench_skills PRIVATE ${PROJECT_SOURCE_DIR}/tests/behaviors)
+target_link_libraries(bench_skills PRIVATE ssl_behaviors ssl_server_bridge_standin ssl_compile_options)

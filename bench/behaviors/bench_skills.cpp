@@ -1,0 +1,181 @@
+// Measured figures of the skills on the in-process stand-in (ground truth from the trainer
+// port): walk speeds per type, falls per minute while walking, get-up times, kick distance and
+// direction error, and think time per cycle. Prints a table; takes a minute or two.
+#include <chrono>
+#include <memory>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+#include "behaviors/motion/walk_engine.hpp"
+#include "behaviors/player/think_time.hpp"
+#include "solo_robot.hpp"
+
+namespace {
+
+using namespace ssl;
+using behaviors::testing::SoloRobot;
+using agent::Decision;
+
+behaviors::Decider constant(Decision d) {
+  return [d](const agent::WorldState&) { return d; };
+}
+
+std::unique_ptr<SoloRobot> standing_robot(int type, double x = -8, double y = 0) {
+  auto robot = std::make_unique<SoloRobot>(type, constant(Decision::stand()));
+  robot->trainer(server_bridge::trainer::play_mode(server_bridge::PlayMode::kPlayOn));
+  robot->place(x, y, 0);
+  robot->run(25);
+  return robot;
+}
+
+// Drives the walk engine directly with a fixed command; returns ground-truth displacement in
+// the start frame (forward, left) and the heading change, and counts falls.
+struct WalkRun {
+  double forward_m = 0, left_m = 0, turn_rad = 0;
+  int falls = 0;
+};
+
+WalkRun walk(int type, const behaviors::WalkCommand& cmd, double seconds) {
+  auto owner = standing_robot(type);
+  SoloRobot& robot = *owner;
+  const agent::ForwardKinematics fk(robot.player().model());
+  behaviors::WalkEngine engine(fk, behaviors::default_skill_params(type));
+  const auto& params = behaviors::default_skill_params(type);
+  const auto start = robot.truth();
+  WalkRun r;
+  bool down = false;
+  double heading = start.heading_rad, turned = 0;
+  const int cycles = static_cast<int>(seconds / 0.02);
+  for (int i = 0; i < cycles; ++i) {
+    const auto& w = robot.player().world();
+    server_bridge::Action a;
+    behaviors::write_commands(
+        behaviors::p_control(engine.step(cmd, 0.02, w.self.tilt), w.self.joints, robot.player().model(), params.control),
+        robot.player().model(), a);
+    robot.cycle(a);
+    if (i % 10 == 0) {
+      const auto t = robot.truth();
+      turned += agent::wrap_angle(t.heading_rad - heading);
+      heading = t.heading_rad;
+      const bool now_down = t.uprightness < 0.5;
+      if (now_down && !down) {
+        ++r.falls;
+        // Stand it up again where it lies, so the run goes on.
+        robot.trainer(server_bridge::trainer::agent_move(1, server_bridge::Side::kLeft,
+                                                         {t.torso_m.x(), t.torso_m.y(), 0.4}, t.heading_rad));
+        engine.reset();
+      }
+      down = now_down;
+    }
+  }
+  const auto end = robot.truth();
+  const Eigen::Vector2d d(end.torso_m.x() - start.torso_m.x(), end.torso_m.y() - start.torso_m.y());
+  const double c = std::cos(start.heading_rad), s = std::sin(start.heading_rad);
+  r.forward_m = c * d.x() + s * d.y();
+  r.left_m = -s * d.x() + c * d.y();
+  r.turn_rad = turned + agent::wrap_angle(end.heading_rad - heading);
+  return r;
+}
+
+double get_up_time(int type, bool front) {
+  auto owner = standing_robot(type, -2, 0);
+  SoloRobot& robot = *owner;
+  for (int i = 0; i < 150; ++i) {
+    server_bridge::Action a;
+    behaviors::write_commands(behaviors::JointCommands{}, robot.player().model(), a);
+    const double v = front ? 4.0 : -4.0;
+    for (auto j : {server_bridge::JointId::kLAnklePitch, server_bridge::JointId::kRAnklePitch})
+      a.joint_velocity_rad_s[server_bridge::index_of(j)] = v;
+    for (auto j : {server_bridge::JointId::kLHipPitch, server_bridge::JointId::kRHipPitch})
+      a.joint_velocity_rad_s[server_bridge::index_of(j)] = -0.75 * v;
+    robot.cycle(a);
+    if (agent::is_fallen(robot.player().world().self.fall) && robot.truth().uprightness < 0.3) break;
+  }
+  robot.run(10);
+  for (int i = 0; i < 750; ++i) {
+    robot.cycle();
+    if (robot.player().world().self.fall == agent::FallState::kUpright &&
+        robot.player().registry().current() != agent::BehaviourId::kGetUp && robot.truth().uprightness > 0.9)
+      return 0.02 * i;
+  }
+  return -1;
+}
+
+struct KickRun {
+  double distance_m = 0, direction_error_rad = 0;
+  bool fell = false;
+  bool kicked = false;
+};
+
+KickRun kick(int type, double target_distance_m, behaviors::ThinkTime& think) {
+  const Eigen::Vector2d ball0(-3.0, 0.0);
+  auto owner = standing_robot(type, -3.6, 0.1);
+  SoloRobot& robot = *owner;
+  robot.trainer(server_bridge::trainer::ball_position({ball0.x(), ball0.y(), 0.042}));
+  robot.run(100);
+  robot.player().set_decider(constant(Decision::kick_to(ball0 + Eigen::Vector2d(target_distance_m, 0), 0.5)));
+  KickRun r;
+  for (int i = 0; i < 750; ++i) {
+    const auto t0 = std::chrono::steady_clock::now();
+    robot.cycle();
+    think.add(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    if (agent::is_fallen(robot.player().world().self.fall)) r.fell = true;
+    const auto& reg = robot.player().registry();
+    if (reg.current() == agent::BehaviourId::kKickTo && reg.status() == behaviors::Status::kDone) {
+      r.kicked = true;
+      break;
+    }
+  }
+  robot.player().set_decider(constant(Decision::stand()));
+  robot.run(150);
+  const auto b = robot.ball_truth();
+  const Eigen::Vector2d d = Eigen::Vector2d(b->x(), b->y()) - ball0;
+  r.distance_m = d.norm();
+  r.direction_error_rad = std::atan2(d.y(), d.x());
+  return r;
+}
+
+}  // namespace
+
+int main() {
+  constexpr double kDeg = 180 / std::numbers::pi;
+  std::printf("bench_skills: on the in-process stand-in, ground truth from the trainer port\n\n");
+  std::printf("%-5s %10s %10s %10s %12s %10s %10s\n", "type", "fwd m/s", "side m/s", "turn deg/s", "falls/min", "getup F s",
+              "getup B s");
+  for (int type = 0; type < 5; ++type) {
+    const auto max = behaviors::WalkEngine(agent::ForwardKinematics(server_bridge::nao_model(type)),
+                                           behaviors::default_skill_params(type))
+                         .max_speed();
+    const WalkRun fwd = walk(type, {max.forward_m_s, 0, 0}, 10);
+    const WalkRun side = walk(type, {0, max.left_m_s, 0}, 10);
+    const WalkRun turn = walk(type, {0, 0, max.turn_rad_s}, 10);
+    // Falls per minute over a minute of mixed commands: forward, curve, sideways, back.
+    int falls = 0;
+    falls += walk(type, {max.forward_m_s, 0, 0.5 * max.turn_rad_s}, 20).falls;
+    falls += walk(type, {0.5 * max.forward_m_s, -max.left_m_s, 0}, 20).falls;
+    falls += walk(type, {-0.1, 0, -max.turn_rad_s}, 20).falls;
+    falls += fwd.falls + side.falls + turn.falls;
+    const double front = get_up_time(type, true), back = get_up_time(type, false);
+    auto show = [](double s) {
+      static char buf[16];
+      if (s < 0) return "failed";
+      std::snprintf(buf, sizeof buf, "%.2f", s);
+      return static_cast<const char*>(buf);
+    };
+    std::printf("%-5d %10.3f %10.3f %10.1f %12.2f %10s", type, fwd.forward_m / 10, side.left_m / 10,
+                turn.turn_rad / 10 * kDeg, falls / 1.5, show(front));
+    std::printf(" %10s\n", show(back));
+  }
+  std::printf("\n%-5s %-6s %10s %10s %12s %6s\n", "type", "kick", "target m", "dist m", "dir err deg", "fell");
+  behaviors::ThinkTime think;
+  for (int type = 0; type < 5; ++type)
+    for (double target : {3.0, 12.0}) {
+      const KickRun k = kick(type, target, think);
+      std::printf("%-5d %-6s %10.1f %10.2f %12.1f %6s%s\n", type, target < 5 ? "short" : "long", target, k.distance_m,
+                  k.direction_error_rad * kDeg, k.fell ? "yes" : "no", k.kicked ? "" : "  (kick not finished)");
+    }
+  std::printf("\nthink time per cycle (world model + decision + skills, %zu cycles): p50 %.3f ms, p99 %.3f ms\n",
+              think.count(), 1e3 * think.quantile(0.5), 1e3 * think.quantile(0.99));
+  return 0;
+}
