@@ -30,6 +30,7 @@ Status KickTo::approach(const SkillContext& ctx, SkillOutput& out) {
   const double distance = to_target.norm();
   const Eigen::Vector2d dir = distance > 1e-6 ? Eigen::Vector2d(to_target / distance) : Eigen::Vector2d(1, 0);
   const double heading = std::atan2(dir.y(), dir.x());
+  heading_ = heading;
   kick_ = 0;
   for (std::size_t i = 0; i < p.kicks.size(); ++i)
     if (&p.kicks[i] == &p.kick_for(distance)) kick_ = i;
@@ -59,9 +60,15 @@ Status KickTo::approach(const SkillContext& ctx, SkillOutput& out) {
     c.forward_m_s = std::clamp(2.0 * err.x(), -max.forward_m_s * 0.5, max.forward_m_s * 0.6);
     c.left_m_s = std::clamp(2.0 * err.y(), -max.left_m_s, max.left_m_s);
     c.turn_rad_s = std::clamp(1.0 * heading_error, -max.turn_rad_s * 0.5, max.turn_rad_s * 0.5);
-    const bool aligned = err.norm() < p.approach.kick_tolerance_m && std::abs(heading_error) < 0.25;
-    aligned_cycles_ = aligned ? aligned_cycles_ + 1 : 0;
-    if (aligned_cycles_ >= 3) phase_ = Phase::kStop;
+    // The sway moves the ball sideways in view by a few centimetres: stop when roughly in
+    // place and judge the placement standing still.
+    const bool near = err.norm() < 2.0 * p.approach.kick_tolerance_m && std::abs(heading_error) < 0.25;
+    aligned_cycles_ = near ? aligned_cycles_ + 1 : 0;
+    if (aligned_cycles_ >= 3) {
+      phase_ = Phase::kStop;
+      settled_sum_.setZero();
+      settled_cycles_ = 0;
+    }
   }
   out.targets = engine_->step(c, ctx.dt_s, w.self.tilt);
   return Status::kRunning;
@@ -71,15 +78,30 @@ Status KickTo::step(const SkillContext& ctx, SkillOutput& out) {
   switch (phase_) {
     case Phase::kApproach:
       return approach(ctx, out);
-    case Phase::kStop:
+    case Phase::kStop: {
       out.targets = engine_->step(WalkCommand{}, ctx.dt_s, ctx.world.self.tilt);
-      if (engine_->at_rest()) {
+      if (!engine_->at_rest()) return Status::kRunning;
+      if (ctx.world.ball.seen_this_cycle) {
+        settled_sum_ += ctx.world.ball.relative;
+        ++settled_cycles_;
+      }
+      if (settled_cycles_ < 8) return Status::kRunning;
+      const auto& k = ctx.params.kicks[kick_];
+      const Eigen::Vector2d want(k.ball_forward_m, left_foot_ ? k.ball_side_m : -k.ball_side_m);
+      const bool placed = (settled_sum_ / settled_cycles_ - want).norm() < ctx.params.approach.kick_tolerance_m;
+      if (!placed) {
+        phase_ = Phase::kApproach;
+        aligned_cycles_ = 0;
+        return Status::kRunning;
+      }
+      {
         const auto& motion = left_foot_ ? left_motions_[kick_] : ctx.params.kicks[kick_].motion;
         player_.start(motion, ctx.world.self.joints);
         ++kicks_started_;
         phase_ = Phase::kKick;
       }
       return Status::kRunning;
+    }
     case Phase::kKick:
       out.targets = player_.step(ctx.dt_s);
       if (player_.done()) {

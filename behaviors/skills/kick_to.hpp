@@ -35,6 +35,10 @@ class KickTo final : public Behaviour {
   KeyframePlayer player_;
   int kicks_started_ = 0;
   int aligned_cycles_ = 0;
+  // While stopped: the ball as seen, averaged, judged without the walk's sway in it.
+  Eigen::Vector2d settled_sum_ = Eigen::Vector2d::Zero();
+  int settled_cycles_ = 0;
+  double heading_ = 0;
 };
 
 }  // namespace ssl::behaviors

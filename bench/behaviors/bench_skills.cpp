@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <string_view>
 
 #include "behaviors/motion/walk_engine.hpp"
 #include "behaviors/player/think_time.hpp"
@@ -40,8 +41,8 @@ WalkRun walk(int type, const behaviors::WalkCommand& cmd, double seconds) {
   auto owner = standing_robot(type);
   SoloRobot& robot = *owner;
   const agent::ForwardKinematics fk(robot.player().model());
-  behaviors::WalkEngine engine(fk, behaviors::default_skill_params(type));
-  const auto& params = behaviors::default_skill_params(type);
+  behaviors::WalkEngine engine(fk, SoloRobot::params_for(type));
+  const auto& params = SoloRobot::params_for(type);
   const auto start = robot.truth();
   WalkRun r;
   bool down = false;
@@ -138,14 +139,16 @@ KickRun kick(int type, double target_distance_m, behaviors::ThinkTime& think) {
 
 }  // namespace
 
-int main() {
+int main(int argc, char** argv) {
+  // "walk": the walk table only (for tuning with SSL_SKILLS_DIR, see solo_robot.hpp).
+  const bool walk_only = argc > 1 && std::string_view(argv[1]) == "walk";
   constexpr double kDeg = 180 / std::numbers::pi;
   std::printf("bench_skills: on the in-process stand-in, ground truth from the trainer port\n\n");
   std::printf("%-5s %10s %10s %10s %12s %10s %10s\n", "type", "fwd m/s", "side m/s", "turn deg/s", "falls/min", "getup F s",
               "getup B s");
   for (int type = 0; type < 5; ++type) {
     const auto max = behaviors::WalkEngine(agent::ForwardKinematics(server_bridge::nao_model(type)),
-                                           behaviors::default_skill_params(type))
+                                           SoloRobot::params_for(type))
                          .max_speed();
     const WalkRun fwd = walk(type, {max.forward_m_s, 0, 0}, 10);
     const WalkRun side = walk(type, {0, max.left_m_s, 0}, 10);
@@ -156,7 +159,8 @@ int main() {
     falls += walk(type, {0.5 * max.forward_m_s, -max.left_m_s, 0}, 20).falls;
     falls += walk(type, {-0.1, 0, -max.turn_rad_s}, 20).falls;
     falls += fwd.falls + side.falls + turn.falls;
-    const double front = get_up_time(type, true), back = get_up_time(type, false);
+    const double front = walk_only ? -1 : get_up_time(type, true);
+    const double back = walk_only ? -1 : get_up_time(type, false);
     auto show = [](double s) {
       static char buf[16];
       if (s < 0) return "failed";
@@ -167,6 +171,7 @@ int main() {
                 turn.turn_rad / 10 * kDeg, falls / 1.5, show(front));
     std::printf(" %10s\n", show(back));
   }
+  if (walk_only) return 0;
   std::printf("\n%-5s %-6s %10s %10s %12s %6s\n", "type", "kick", "target m", "dist m", "dir err deg", "fell");
   behaviors::ThinkTime think;
   for (int type = 0; type < 5; ++type)
@@ -175,7 +180,7 @@ int main() {
       std::printf("%-5d %-6s %10.1f %10.2f %12.1f %6s%s\n", type, target < 5 ? "short" : "long", target, k.distance_m,
                   k.direction_error_rad * kDeg, k.fell ? "yes" : "no", k.kicked ? "" : "  (kick not finished)");
     }
-  std::printf("\nthink time per cycle (world model + decision + skills, %zu cycles): p50 %.3f ms, p99 %.3f ms\n",
+  std::printf("\nthink time per cycle (world model + decision + skills + the in-process server round trip, %zu cycles): p50 %.3f ms, p99 %.3f ms\n",
               think.count(), 1e3 * think.quantile(0.5), 1e3 * think.quantile(0.99));
   return 0;
 }
