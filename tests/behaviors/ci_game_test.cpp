@@ -53,6 +53,7 @@ TEST(CiGame, ThreeVersusThreeInSyncMode) {
   const auto wall_start = std::chrono::steady_clock::now();
   std::set<PlayMode> modes;
   bool kicked_off = false;
+  int beamed = 0;
   double max_ball_dx = 0, min_ball_x = 0, max_ball_x = 0;
   double game_time = 0;
   while (std::chrono::steady_clock::now() - wall_start < kWallBudget) {
@@ -63,6 +64,16 @@ TEST(CiGame, ThreeVersusThreeInSyncMode) {
     game_time = st.game().time_s;
     if (!kicked_off && st.truth().robots.size() == 6 && st.game().play_mode == PlayMode::kBeforeKickOff) {
       std::this_thread::sleep_for(300ms);  // let everyone beam
+      ASSERT_TRUE(monitor->poll());
+      // BeforeKickOff: every robot beamed into its own half (global frame: left team at x < 0).
+      for (const auto& r : monitor->state().truth().robots) {
+        if (r.side == server_bridge::Side::kLeft) {
+          EXPECT_LT(r.torso_m.x(), 0.0) << "left unum " << r.unum;
+        } else {
+          EXPECT_GT(r.torso_m.x(), 0.0) << "right unum " << r.unum;
+        }
+        ++beamed;
+      }
       ASSERT_TRUE(monitor->send(server_bridge::trainer::kick_off(server_bridge::Side::kLeft)));
       kicked_off = true;
     }
@@ -94,6 +105,7 @@ TEST(CiGame, ThreeVersusThreeInSyncMode) {
     kicks += r.kicks;
   }
   EXPECT_TRUE(kicked_off);
+  EXPECT_EQ(beamed, 6);
   EXPECT_TRUE(modes.count(PlayMode::kKickOffLeft));
   EXPECT_TRUE(modes.count(PlayMode::kPlayOn)) << "the kick-off was never taken";
   EXPECT_GT(game_time, 30.0) << "the game barely ran";
