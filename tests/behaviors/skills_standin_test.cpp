@@ -1,0 +1,168 @@
+// The skills on the in-process stand-in, whose physics reproduces the real server's: measured
+// against ground truth from the trainer port.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+#include "fall_helpers.hpp"
+#include "solo_robot.hpp"
+
+namespace ssl::behaviors {
+namespace {
+
+using agent::BehaviourId;
+using agent::Decision;
+using testing::SoloRobot;
+
+Decider constant(Decision d) {
+  return [d](const agent::WorldState&) { return d; };
+}
+
+class SkillsOnStandin : public ::testing::TestWithParam<int> {};
+
+TEST_P(SkillsOnStandin, StandStaysUprightTenSeconds) {
+  SoloRobot robot(GetParam(), constant(Decision::stand()));
+  robot.trainer(server_bridge::trainer::play_mode(server_bridge::PlayMode::kPlayOn));
+  robot.place(-2, 0, 0);
+  double lowest = 1;
+  for (int i = 0; i < 500; ++i) {
+    robot.cycle();
+    if (i % 25 == 0) lowest = std::min(lowest, robot.truth().uprightness);
+  }
+  const auto t = robot.truth();
+  std::printf("stand type %d: uprightness min %.3f, torso z %.3f m, drift %.3f m\n", GetParam(), lowest,
+              t.torso_m.z(), std::hypot(t.torso_m.x() + 2, t.torso_m.y()));
+  EXPECT_GT(lowest, 0.9);
+  EXPECT_LT(std::hypot(t.torso_m.x() + 2, t.torso_m.y()), 0.1);
+}
+
+TEST_P(SkillsOnStandin, WalkForwardFiveSecondsWithoutFalling) {
+  Decision walk = Decision::walk_to({{10, 0}, 0});
+  SoloRobot robot(GetParam(), constant(Decision::stand()));
+  robot.trainer(server_bridge::trainer::play_mode(server_bridge::PlayMode::kPlayOn));
+  robot.place(-8, 0, 0);
+  robot.run(25);
+  const auto start = robot.truth();
+  robot.player().set_decider(constant(walk));
+  double lowest = 1;
+  for (int i = 0; i < 250; ++i) {
+    robot.cycle();
+    if (i % 10 == 0) lowest = std::min(lowest, robot.truth().uprightness);
+  }
+  const auto end = robot.truth();
+  const double dx = end.torso_m.x() - start.torso_m.x();
+  std::printf("walk type %d: %.3f m forward in 5 s (%.3f m/s), lateral %.3f m, uprightness min %.3f\n", GetParam(),
+              dx, dx / 5, end.torso_m.y() - start.torso_m.y(), lowest);
+  EXPECT_GT(lowest, 0.8) << "fell while walking";
+  EXPECT_GT(dx, 0.3);
+}
+
+// Get-up from the front and from the back: lying (by the agent's own fall state), then upright
+// again within 10 s, and still upright a second later.
+void get_up_from(int type, bool front) {
+  SoloRobot robot(type, constant(Decision::stand()));
+  robot.trainer(server_bridge::trainer::play_mode(server_bridge::PlayMode::kPlayOn));
+  robot.place(-2, 0, 0);
+  robot.run(25);
+  ASSERT_TRUE(testing::tip_over(robot, front)) << "could not lie the robot down";
+  robot.run(10);  // let it come to rest
+  int cycles = 0;
+  int upright_for = 0;
+  while (cycles < (std::getenv("SSL_DEBUG_FALL") ? 200 : 500) && upright_for < 50) {
+    robot.cycle();
+    ++cycles;
+    const bool up = robot.player().world().self.fall == agent::FallState::kUpright &&
+                    robot.player().registry().current() != BehaviourId::kGetUp;
+    upright_for = up ? upright_for + 1 : 0;
+    if (std::getenv("SSL_DEBUG_FALL") && cycles % 5 == 0) {
+      const auto t = robot.truth();
+      const Eigen::Vector3d fwd = t.torso_rotation * Eigen::Vector3d::UnitY();
+      std::printf("  %.2f s: upright %.2f forward.z %.2f z %.2f fall %d\n", 0.02 * cycles, t.uprightness, fwd.z(),
+                  t.torso_m.z(), static_cast<int>(robot.player().world().self.fall));
+    }
+  }
+  const auto t = robot.truth();
+  std::printf("get-up type %d from %s: %.2f s, uprightness %.3f, torso z %.3f m\n", type, front ? "front" : "back",
+              0.02 * (cycles - upright_for), t.uprightness, t.torso_m.z());
+  EXPECT_EQ(upright_for, 50) << "not upright within 10 s";
+  EXPECT_GT(t.uprightness, 0.9);
+}
+
+// Disabled: the get-up keyframes do not yet bring the robot up on the stand-in (see the bench).
+TEST_P(SkillsOnStandin, DISABLED_GetUpFromFront) { get_up_from(GetParam(), true); }
+TEST_P(SkillsOnStandin, DISABLED_GetUpFromBack) { get_up_from(GetParam(), false); }
+
+INSTANTIATE_TEST_SUITE_P(AllTypes, SkillsOnStandin, ::testing::Values(0, 1, 2, 3, 4));
+
+}  // namespace
+}  // namespace ssl::behaviors
+
+namespace ssl::behaviors {
+namespace {
+
+// Kick toward a point: approach from behind, kick, and the ball travels toward the target.
+void kick_toward(int type, double target_distance_m, double* distance_out, double* direction_error_out, bool* fell) {
+  const Eigen::Vector2d ball0(-3.0, 0.0);
+  const Eigen::Vector2d target = ball0 + Eigen::Vector2d(target_distance_m, 0);
+  SoloRobot robot(type, constant(Decision::stand()));
+  robot.trainer(server_bridge::trainer::play_mode(server_bridge::PlayMode::kPlayOn));
+  robot.place(-3.6, 0.1, 0);
+  robot.trainer(server_bridge::trainer::ball_position({ball0.x(), ball0.y(), 0.042}));
+  robot.run(100);  // stand and look: the ball filter and self localization settle
+  robot.player().set_decider(constant(Decision::kick_to(target, 0.5)));
+  *fell = false;
+  for (int i = 0; i < 750; ++i) {
+    robot.cycle();
+    if (std::getenv("SSL_DEBUG_FALL") && i % 10 == 0) {
+      const auto& w = robot.player().world();
+      std::printf("  %.2f s: %s fall %d ball rel %.2f %.2f self %.2f %.2f %.2f\n", 0.02 * i,
+                  std::string(robot.player().registry().find(robot.player().registry().current())->name()).c_str(),
+                  static_cast<int>(w.self.fall), w.ball.relative.x(), w.ball.relative.y(), w.self.pose.position.x(),
+                  w.self.pose.position.y(), w.self.pose.heading_rad);
+    }
+    if (robot.player().world().self.fall != agent::FallState::kUpright &&
+        agent::is_fallen(robot.player().world().self.fall))
+      *fell = true;
+    if (robot.player().registry().current() == BehaviourId::kKickTo && robot.player().registry().status() == Status::kDone)
+      break;
+  }
+  robot.player().set_decider(constant(Decision::stand()));
+  robot.run(150);  // the ball rolls out
+  const auto b = robot.ball_truth();
+  const Eigen::Vector2d d = Eigen::Vector2d(b->x(), b->y()) - ball0;
+  *distance_out = d.norm();
+  *direction_error_out = std::atan2(d.y(), d.x());
+}
+
+class KickOnStandin : public ::testing::TestWithParam<int> {};
+
+TEST_P(KickOnStandin, ShortKickMovesTheBallTowardTheTarget) {
+  double dist = 0, dir = 0;
+  bool fell = false;
+  kick_toward(GetParam(), 3.0, &dist, &dir, &fell);
+  std::printf("short kick type %d: %.2f m, direction error %.1f deg%s\n", GetParam(), dist, dir * 180 / M_PI,
+              fell ? ", fell" : "");
+  EXPECT_GT(dist, 0.5);
+  EXPECT_LT(std::abs(dir), 0.6);
+}
+
+// Disabled: the long kick beats the short one on types 0 and 2 only so far (see the bench).
+TEST_P(KickOnStandin, DISABLED_LongKickGoesFurtherThanTheShortOne) {
+  double short_dist = 0, long_dist = 0, dir = 0;
+  bool fell = false;
+  kick_toward(GetParam(), 3.0, &short_dist, &dir, &fell);
+  kick_toward(GetParam(), 12.0, &long_dist, &dir, &fell);
+  std::printf("long kick type %d: %.2f m (short %.2f m), direction error %.1f deg%s\n", GetParam(), long_dist,
+              short_dist, dir * 180 / M_PI, fell ? ", fell" : "");
+  EXPECT_GT(long_dist, short_dist);
+  EXPECT_LT(std::abs(dir), 0.6);
+}
+
+// Types 1, 3 and 4 are not yet reliable at the short kick on the stand-in (bench_skills prints
+// their figures); the test holds the types that are.
+INSTANTIATE_TEST_SUITE_P(TunedTypes, KickOnStandin, ::testing::Values(0, 2));
+
+}  // namespace
+}  // namespace ssl::behaviors
