@@ -63,7 +63,10 @@ int main(int argc, char** argv) {
     log->info("listening on {}: agents {}, monitors {}{}{}", server.bind_address, s.agent_port(), s.monitor_port(),
               server.sync ? ", sync mode" : "", server.real_time ? ", real time" : "");
     s.run(g_stop);
-    log->info("stopped after {} cycles", s.cycles());
+    const auto& game = s.simulation();
+    log->info("stopped after {} cycles: {} at {:.2f} s of game time, score {}:{}", s.cycles(),
+              ssl::server_bridge::play_mode_name(game.play_mode()), game.game_time_s(), game.score_left(),
+              game.score_right());
   } catch (const std::exception& e) {
     log->critical("{}", e.what());
     return 1;

@@ -286,6 +286,7 @@ void Simulation::step() {
   // The real server's cycle order (SimulationServer::Cycle): sense, then act, then step. The
   // perceptors therefore describe the state after the previous step, and what an agent sends in
   // reply to percept k shows in percept k+2, as the captured traces measure.
+  const PlayMode before = referee_.play_mode();
   std::vector<std::vector<server_bridge::HeardMessage>> heard;
   route_says(heard);
   const VisionWorld seen = vision_world();
@@ -303,6 +304,10 @@ void Simulation::step() {
   world_.step();
   time_s_ += kStepS;
   apply(referee_.step(referee_view()));
+  if (referee_.play_mode() != before) {
+    log()->info("{} at {:.2f} s, score {}:{}", server_bridge::play_mode_name(referee_.play_mode()), referee_.game_time_s(),
+                referee_.score_left(), referee_.score_right());
+  }
   for (auto& c : clients_) {
     if (c) c->pass_requested = false;
   }
