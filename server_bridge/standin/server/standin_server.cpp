@@ -2,6 +2,7 @@
 
 #include <boost/asio.hpp>
 
+#include <algorithm>
 #include <deque>
 #include <list>
 
@@ -174,6 +175,10 @@ struct StandinServer::Impl {
   // or talking garbage) cannot freeze the game, though it would on the real server.
   bool waits_for(const Session& a) const { return !a.closed && simulation.has_robot(a.client); }
 
+  bool any_waited_for() const {
+    return std::any_of(agents.begin(), agents.end(), [this](const auto& a) { return waits_for(*a); });
+  }
+
   bool all_synced() const {
     for (const auto& a : agents) {
       if (waits_for(*a) && a->syn == 0) return false;
@@ -247,9 +252,9 @@ void StandinServer::run(const std::atomic<bool>& stop, std::uint64_t max_cycles)
   const auto step = std::chrono::milliseconds(20);
   while (!stop && !impl_->simulation.quit_requested() && (max_cycles == 0 || impl_->cycles < max_cycles)) {
     if (impl_->options.quit_at_game_over && impl_->simulation.play_mode() == server_bridge::PlayMode::kGameOver) break;
-    // Without agents a sync-mode server has nobody to wait for; it idles at real time instead
-    // of spinning.
-    const bool pace = impl_->options.real_time || (impl_->options.sync && impl_->agents.empty());
+    // With no robot on the field a sync-mode server has nobody to wait for; it idles at real
+    // time instead of spinning.
+    const bool pace = impl_->options.real_time || (impl_->options.sync && !impl_->any_waited_for());
     if (pace) {
       next += step;
       const auto now = Clock::now();
