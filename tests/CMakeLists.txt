@@ -1,13 +1,18 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# ssl_add_test(<name> SOURCES ... LIBS ...): one GoogleTest binary, its cases registered in CTest.
+# ssl_add_test(<name> [SERIAL] SOURCES ... LIBS ...): one GoogleTest binary, its cases registered
+# in CTest. SERIAL: a test that plays whole games in sync mode and should not share the cores.
 function(ssl_add_test name)
-  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(T "SERIAL" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main GTest::gmock ssl_compile_options)
   target_compile_definitions(${name} PRIVATE SSL_TEST_FIXTURES="${PROJECT_SOURCE_DIR}/tests/fixtures")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+  if(T_SERIAL)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+  endif()
 endfunction()
 
 # ssl_add_fuzzer(<name> SOURCES ... LIBS ... SEEDS <dir> [SECONDS n]): a libFuzzer target (clang,

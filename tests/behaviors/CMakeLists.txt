@@ -10,7 +10,7 @@ ssl_add_test(behaviors_standin_tests
     skills_standin_test.cpp
   LIBS ssl_behaviors ssl_server_bridge_standin)
 
-ssl_add_test(behaviors_ci_game_tests
+ssl_add_test(behaviors_ci_game_tests SERIAL
   SOURCES
     ci_game_test.cpp
   LIBS ssl_behaviors ssl_server_bridge_standin)
