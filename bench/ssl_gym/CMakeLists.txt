@@ -1,0 +1,2 @@
+add_executable(bench_server_pool server_pool_bench.cpp)
+target_link_libraries(bench_server_pool PRIVATE ssl_ssl_gym ssl_compile_options)
