@@ -42,6 +42,18 @@ void expect_signal_stops_servers(int signo) {
 TEST(Termination, SigtermStopsEveryServer) { expect_signal_stops_servers(SIGTERM); }
 TEST(Termination, SigintStopsEveryServer) { expect_signal_stops_servers(SIGINT); }
 
+TEST(Termination, ProgramsOwnHandlerRunsAfterTheServersAreStopped) {
+  Held h = hold_pool("own-handler");
+  ASSERT_EQ(h.servers.size(), 2u);
+  ASSERT_EQ(::kill(h.holder.pid, SIGTERM), 0);
+  const auto report = h.holder.read_lines_until("done");
+  const int status = h.holder.wait();
+  ASSERT_TRUE(WIFEXITED(status)) << "its handler, not the default action, decided";
+  EXPECT_EQ(WEXITSTATUS(status), 0);
+  EXPECT_EQ(report, (std::vector<std::string>{"servers gone", "restart refused"}));
+  for (pid_t pid : h.servers) EXPECT_TRUE(process_gone(pid));
+}
+
 TEST(Termination, ExitWithThePoolAliveStopsEveryServer) {
   Held h = hold_pool("exit");
   ASSERT_EQ(h.servers.size(), 2u);
