@@ -1,5 +1,6 @@
 // A program that holds a pool of stand-ins, for the tests of what happens to the servers when
 // their owner is signalled or exits. It prints the servers' PIDs, one a line, then "ready".
+// The second argument is the pool's log directory.
 //   pool_holder hold   wait until a signal ends it
 //   pool_holder exit   std::exit(0) with the pool still alive
 //   pool_holder own-handler   with its own SIGTERM handler installed first: once that has run,
@@ -33,6 +34,7 @@ int main(int argc, char** argv) {
   }
   ssl::gym::PoolConfig config;
   config.size = 2;
+  if (argc > 2) config.log_dir = argv[2];
   auto pool = ssl::gym::ServerPool::start(config);
   if (!pool) {
     std::fprintf(stderr, "pool_holder: %s\n", pool.error().message.c_str());

@@ -3,6 +3,7 @@
 
 #include <chrono>
 #include <csignal>
+#include <filesystem>
 #include <string>
 
 #include "process_helpers.hpp"
@@ -16,19 +17,27 @@ using testing::eventually;
 using testing::process_dead;
 using testing::process_gone;
 
+// A pool that did not stop() leaves its log directory, on purpose (README.md); the test
+// removes it.
+struct LogDir {
+  std::string path = ::testing::TempDir() + "ssl_gym_holder_logs";
+  ~LogDir() { std::filesystem::remove_all(path); }
+};
+
 struct Held {
   Child holder;
   std::vector<pid_t> servers;
 };
 
-Held hold_pool(const std::string& mode) {
-  Held h{Child::run({SSL_GYM_POOL_HOLDER, mode}), {}};
+Held hold_pool(const std::string& mode, const LogDir& logs) {
+  Held h{Child::run({SSL_GYM_POOL_HOLDER, mode, logs.path}), {}};
   for (const auto& line : h.holder.read_lines_until("ready")) h.servers.push_back(std::stoi(line));
   return h;
 }
 
 void expect_signal_stops_servers(int signo) {
-  Held h = hold_pool("hold");
+  const LogDir logs;
+  Held h = hold_pool("hold", logs);
   ASSERT_EQ(h.servers.size(), 2u);
   for (pid_t pid : h.servers) ASSERT_FALSE(process_gone(pid));
   ASSERT_EQ(::kill(h.holder.pid, signo), 0);
@@ -43,7 +52,8 @@ TEST(Termination, SigtermStopsEveryServer) { expect_signal_stops_servers(SIGTERM
 TEST(Termination, SigintStopsEveryServer) { expect_signal_stops_servers(SIGINT); }
 
 TEST(Termination, ProgramsOwnHandlerRunsAfterTheServersAreStopped) {
-  Held h = hold_pool("own-handler");
+  const LogDir logs;
+  Held h = hold_pool("own-handler", logs);
   ASSERT_EQ(h.servers.size(), 2u);
   ASSERT_EQ(::kill(h.holder.pid, SIGTERM), 0);
   const auto report = h.holder.read_lines_until("done");
@@ -55,7 +65,8 @@ TEST(Termination, ProgramsOwnHandlerRunsAfterTheServersAreStopped) {
 }
 
 TEST(Termination, ExitWithThePoolAliveStopsEveryServer) {
-  Held h = hold_pool("exit");
+  const LogDir logs;
+  Held h = hold_pool("exit", logs);
   ASSERT_EQ(h.servers.size(), 2u);
   const int status = h.holder.wait();
   ASSERT_TRUE(WIFEXITED(status));
@@ -64,7 +75,8 @@ TEST(Termination, ExitWithThePoolAliveStopsEveryServer) {
 }
 
 TEST(Termination, SigkillOfTheOwnerStillKillsItsServers) {
-  Held h = hold_pool("hold");
+  const LogDir logs;
+  Held h = hold_pool("hold", logs);
   ASSERT_EQ(h.servers.size(), 2u);
   ASSERT_EQ(::kill(h.holder.pid, SIGKILL), 0);
   h.holder.wait();
