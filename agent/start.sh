@@ -3,6 +3,8 @@
 # Hetero types within the league's quotas (at most 7 of one type, at least 3 types, at most 9 of
 # any two types combined): 1 goalie of type 0, then 4x type 0, 2x type 1, 2x type 2, 1x type 3,
 # 1x type 4. The PIDs go to agent/agents.pid (or $SSL_PID_FILE); agent/kill.sh stops them.
+# SSL_AGENT_FLAGS adds options to every player (e.g. "--sync" for a sync-mode server, or
+# "--policy FILE"); SSL_AGENT and SSL_LOG_DIR choose the binary and the log folder.
 set -euo pipefail
 HOST=${1:?usage: start.sh HOST [PORT] [TEAM]}
 PORT=${2:-3100}
@@ -27,7 +29,8 @@ TYPES=(0 0 0 0 0 1 1 2 2 3 4)
 : > "$PID_FILE"
 for unum in $(seq 1 11); do
   type=${TYPES[$((unum - 1))]}
-  "$AGENT" --host "$HOST" --port "$PORT" --team "$TEAM" --unum "$unum" --type "$type" \
+  # shellcheck disable=SC2086  # the flags are words on purpose
+  "$AGENT" --host "$HOST" --port "$PORT" --team "$TEAM" --unum "$unum" --type "$type" ${SSL_AGENT_FLAGS:-} \
     --log-file "$LOG_DIR/agent_${TEAM}_${unum}.log" >/dev/null 2>&1 &
   echo $! >> "$PID_FILE"
   sleep 0.2  # the server handles connections one at a time; a burst can time out

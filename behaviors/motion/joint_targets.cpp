@@ -6,6 +6,10 @@ namespace ssl::behaviors {
 
 using server_bridge::index_of;
 
+namespace {
+constexpr double kStopMarginRad = 0.035;  // 2 degrees
+}  // namespace
+
 void JointTargets::overlay(const JointTargets& other) {
   for (std::size_t i = 0; i < kJointCount; ++i)
     if (other.angle_rad[i]) angle_rad[i] = other.angle_rad[i];
@@ -21,7 +25,10 @@ JointCommands p_control(const JointTargets& targets, const agent::JointAngles& c
       out.velocity_rad_s[i] = 0.0;
       continue;
     }
-    const double target = std::clamp(*targets.angle_rad[i], joint->min_rad, joint->max_rad);
+    // A joint that reaches its stop ignores every later command until something external moves
+    // it off (protocol.md 6.2, the 0.7.2+ quirk), so targets stay a margin inside the range.
+    const double margin = std::min(kStopMarginRad, 0.25 * (joint->max_rad - joint->min_rad));
+    const double target = std::clamp(*targets.angle_rad[i], joint->min_rad + margin, joint->max_rad - margin);
     const double limit = std::min(gains.max_speed_rad_s, joint->max_speed_rad_s);
     out.velocity_rad_s[i] = std::clamp(gains.gain_per_s * (target - current[i]), -limit, limit);
   }

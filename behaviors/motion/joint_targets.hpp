@@ -35,8 +35,8 @@ struct ControlGains {
   double max_speed_rad_s = 6.0;  // below every type's motor limit (protocol.md 6.4)
 };
 
-// Targets are clamped into the model's joint range first, so the controller never pushes a
-// joint against its stop. Joints the type lacks are skipped.
+// Targets are clamped 2 degrees inside the model's joint range first, so the controller never
+// drives a joint onto its stop (where the server ignores commands). Joints the type lacks are skipped.
 JointCommands p_control(const JointTargets& targets, const agent::JointAngles& current,
                         const server_bridge::RobotModel& model, const ControlGains& gains);
 

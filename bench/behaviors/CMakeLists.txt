@@ -1,3 +1,12 @@
 add_executable(bench_skills bench_skills.cpp)
 target_include_directories(bench_skills PRIVATE ${PROJECT_SOURCE_DIR}/tests/behaviors)
 target_link_libraries(bench_skills PRIVATE ssl_behaviors ssl_server_bridge_standin ssl_compile_options)
+
+# Skill tuners: CMA-ES on the in-process stand-in, writing patched skills files (see each one's
+# header comment for its use).
+foreach(t tune_walk tune_get_up tune_kick)
+  add_executable(${t} ${t}.cpp)
+  target_include_directories(${t} PRIVATE ${PROJECT_SOURCE_DIR}/tests/behaviors)
+  target_link_libraries(${t} PRIVATE ssl_behaviors ssl_server_bridge_standin ssl_compile_options)
+  target_compile_definitions(${t} PRIVATE SSL_SHIPPED_SKILLS_DIR="${PROJECT_SOURCE_DIR}/behaviors/data")
+endforeach()

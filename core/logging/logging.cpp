@@ -67,6 +67,9 @@ std::shared_ptr<spdlog::logger> logger(std::string_view module) {
   if (auto existing = spdlog::get(name)) return existing;
   auto l = std::make_shared<spdlog::logger>(name, r.sinks.begin(), r.sinks.end());
   l->set_level(r.level);
+  // A log file must hold what led to a crash or a kill: info and above reach it at once (the
+  // busy debug and trace lines go with the next flush).
+  l->flush_on(spdlog::level::info);
   l->set_pattern("%Y-%m-%d %H:%M:%S.%e %^%l%$ [%n] %v");
   spdlog::register_logger(l);
   return l;

@@ -15,3 +15,9 @@ ssl_add_test(behaviors_ci_game_tests SERIAL
     ci_game_test.cpp
   LIBS ssl_behaviors ssl_server_bridge_standin)
 target_compile_definitions(behaviors_ci_game_tests PRIVATE SSL_BEHAVIORS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+
+# The league's way of starting a team: start.sh's 11 players on a sync-mode stand-in, kill.sh.
+add_test(NAME behaviors.full_team_start_kill
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/full_team_test.sh $<TARGET_FILE:ssl-standin> $<TARGET_FILE:ssl-agent>
+          ${PROJECT_SOURCE_DIR})
+set_tests_properties(behaviors.full_team_start_kill PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)

@@ -20,6 +20,24 @@ Decider constant(Decision d) {
   return [d](const agent::WorldState&) { return d; };
 }
 
+// The trainer port's ground truth keeps up with the agent (an update every 2 cycles, not held
+// back by the TCP stack): tests, tuners and the 3dSSL environments judge by it.
+TEST(MonitorOnStandin, GroundTruthKeepsUpWithTheAgent) {
+  SoloRobot robot(0, constant(Decision::stand()));
+  robot.trainer(server_bridge::trainer::play_mode(server_bridge::PlayMode::kPlayOn));
+  int updates = 0;
+  double last = -1;
+  for (int i = 0; i < 100; ++i) {
+    robot.cycle();
+    robot.truth();
+    const double t = robot.monitor().state().game().time_s;
+    if (t != last) ++updates;
+    last = t;
+  }
+  EXPECT_GE(updates, 40) << "monitor updates arrive in bursts";
+  EXPECT_EQ(robot.monitor().resyncs(), 0);
+}
+
 class SkillsOnStandin : public ::testing::TestWithParam<int> {};
 
 TEST_P(SkillsOnStandin, StandStaysUprightTenSeconds) {

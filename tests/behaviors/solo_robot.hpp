@@ -119,6 +119,7 @@ class SoloRobot {
   }
   Player& player() { return player_; }
   int type() const { return type_; }
+  server_bridge::MonitorClient& monitor() { return *monitor_; }
 
  private:
   InProcessServer server_;

@@ -49,6 +49,9 @@ struct Session : std::enable_shared_from_this<Session> {
     boost::system::error_code ec;
     const auto ep = socket.remote_endpoint(ec);
     peer = ec ? "?" : ep.address().to_string() + ":" + std::to_string(ep.port());
+    // One small message per cycle each way: Nagle's algorithm would hold a monitor update back
+    // until the client's delayed ACK, dozens of cycles in a fast sync-mode run.
+    socket.set_option(tcp::no_delay(true), ec);
     read();
   }
 

@@ -1,0 +1,261 @@
+// Kick keyframe optimisation on the in-process stand-in: CMA-ES over the middle frames of one
+// kick (both legs' pitch and roll joints and each frame's duration) and the ball's placement
+// relative to the torso, scored by ground truth: how far the ball ends up along the kick
+// direction, less its sideways error, with a fall costing more than any distance earns.
+//
+//   tune_kick TYPE NAME [--generations N] [--seed K] [--sigma S] [--trials T] [--out FILE]
+//
+// The first frame (the stance the kick starts from) and the last two (the recovery) stay as
+// they are in the file. It starts from $SSL_SKILLS_DIR/skills_typeN.xml when that is set.
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <limits>
+#include <numbers>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "behaviors/motion/keyframes.hpp"
+#include "behaviors/motion/walk_engine.hpp"
+#include "cma_es.hpp"
+#include "skills_file_patch.hpp"
+#include "solo_robot.hpp"
+
+namespace {
+
+using namespace ssl;
+using behaviors::JointTargets;
+using behaviors::KeyframeSequence;
+using behaviors::KickParams;
+using server_bridge::JointId;
+using behaviors::testing::SoloRobot;
+
+constexpr double kDeg = 180 / std::numbers::pi;
+
+struct Slot {
+  JointId joint;
+  double lo, hi;  // degrees, inside the joint limits
+};
+// The right leg kicks; the left one stands.
+constexpr Slot kSlots[] = {
+    {JointId::kRHipRoll, -40, 20},  {JointId::kRHipPitch, -23, 98}, {JointId::kRKnee, -128, -1},
+    {JointId::kRAnklePitch, -43, 73}, {JointId::kRAnkleRoll, -20, 40}, {JointId::kLHipRoll, -20, 40},
+    {JointId::kLHipPitch, -23, 98}, {JointId::kLKnee, -128, -1},    {JointId::kLAnklePitch, -43, 73},
+    {JointId::kLAnkleRoll, -40, 20},
+};
+constexpr int kSlotCount = static_cast<int>(std::size(kSlots));
+constexpr int kPerFrame = kSlotCount + 1;
+constexpr double kMinDuration = 0.04, kMaxDuration = 0.6;
+// Placement ranges: ball ahead of the torso centre and to the right of it.
+constexpr double kForwardLo = 0.08, kForwardHi = 0.24, kSideLo = 0.0, kSideHi = 0.12;
+
+double unit(double v, double lo, double hi) { return std::clamp((v - lo) / (hi - lo), 0.0, 1.0); }
+double from_unit(double u, double lo, double hi) { return lo + std::clamp(u, 0.0, 1.0) * (hi - lo); }
+
+int tuned_frames(const KickParams& k) { return std::max(0, static_cast<int>(k.motion.frames.size()) - 3); }
+
+KickParams decode(const Eigen::VectorXd& x, const KickParams& base) {
+  KickParams k = base;
+  const int n = tuned_frames(base);
+  for (int f = 0; f < n; ++f) {
+    auto& frame = k.motion.frames[static_cast<std::size_t>(f + 1)];
+    for (int s = 0; s < kSlotCount; ++s)
+      frame.pose[kSlots[s].joint] = from_unit(x[f * kPerFrame + s], kSlots[s].lo, kSlots[s].hi) / kDeg;
+    frame.duration_s = from_unit(x[f * kPerFrame + kSlotCount], kMinDuration, kMaxDuration);
+  }
+  k.ball_forward_m = from_unit(x[n * kPerFrame], kForwardLo, kForwardHi);
+  k.ball_side_m = from_unit(x[n * kPerFrame + 1], kSideLo, kSideHi);
+  return k;
+}
+
+Eigen::VectorXd encode(const KickParams& k) {
+  const int n = tuned_frames(k);
+  Eigen::VectorXd x = Eigen::VectorXd::Constant(n * kPerFrame + 2, 0.5);
+  JointTargets carried;
+  for (int f = 0; f <= n; ++f) {
+    const auto& frame = k.motion.frames[static_cast<std::size_t>(f)];
+    carried.overlay(frame.pose);
+    if (f == 0) continue;
+    for (int s = 0; s < kSlotCount; ++s)
+      if (const auto& v = carried[kSlots[s].joint])
+        x[(f - 1) * kPerFrame + s] = unit(*v * kDeg, kSlots[s].lo, kSlots[s].hi);
+    x[(f - 1) * kPerFrame + kSlotCount] = unit(frame.duration_s, kMinDuration, kMaxDuration);
+  }
+  x[n * kPerFrame] = unit(k.ball_forward_m, kForwardLo, kForwardHi);
+  x[n * kPerFrame + 1] = unit(k.ball_side_m, kSideLo, kSideHi);
+  return x;
+}
+
+struct Outcome {
+  double score = -10;
+  double distance_m = 0, side_m = 0;
+  bool fell = false;
+};
+
+// `offset` shifts the ball from the wanted placement (the approach is never exact).
+Outcome attempt(SoloRobot& robot, const behaviors::SkillParams& params, const KickParams& k,
+                const Eigen::Vector2d& offset) {
+  const Eigen::Vector2d ball(-6.0, 0.0);
+  const auto& model = robot.player().model();
+  const agent::ForwardKinematics fk(model);
+  behaviors::WalkEngine engine(fk, params);
+  auto act = [&](const JointTargets& t) {
+    server_bridge::Action a;
+    behaviors::write_commands(behaviors::p_control(t, robot.player().world().self.joints, model, params.control), model,
+                              a);
+    robot.cycle(a);
+  };
+  robot.trainer(server_bridge::trainer::ball_position({-1, 8, 0.042}));  // out of the way while settling
+  robot.place(ball.x() - k.ball_forward_m, ball.y() + k.ball_side_m, 0);
+  for (int i = 0; i < 40; ++i) act(engine.stand_pose(robot.player().world().self.tilt));
+  // The ball where the torso now really is, plus the offset.
+  const auto t0 = robot.truth();
+  const Eigen::Vector2d placed = Eigen::Vector2d(t0.torso_m.x(), t0.torso_m.y()) +
+                                 Eigen::Vector2d(k.ball_forward_m, -k.ball_side_m) + offset;
+  robot.trainer(server_bridge::trainer::ball_state({placed.x(), placed.y(), 0.042}, {0, 0, 0}));
+  behaviors::KeyframePlayer player;
+  player.start(k.motion, robot.player().world().self.joints);
+  while (!player.done()) act(player.step(0.02));
+  Outcome o;
+  Eigen::Vector3d last(placed.x(), placed.y(), 0);
+  for (int i = 0; i < 300; ++i) {
+    act(engine.stand_pose(robot.player().world().self.tilt));
+    if (i % 10 == 9) {
+      const auto b = robot.ball_truth();
+      if (!b) break;
+      const bool still = (*b - last).norm() < 0.005;
+      last = *b;
+      if (still && i > 60) break;
+    }
+  }
+  o.fell = robot.truth().uprightness < 0.6;
+  o.distance_m = last.x() - placed.x();
+  o.side_m = last.y() - placed.y();
+  o.score = o.distance_m - 0.5 * std::abs(o.side_m) - (o.fell ? 6.0 : 0.0);
+  return o;
+}
+
+std::string kick_xml(const KickParams& k, const std::string& original) {
+  // The original opening tag with the new placement, then the frames.
+  std::string open = original.substr(original.find("<kick name=\"" + k.name + "\""));
+  open = open.substr(0, open.find('>') + 1);
+  bench::set_attribute(open, "kick", "ball_forward_m", k.ball_forward_m);
+  bench::set_attribute(open, "kick", "ball_side_m", k.ball_side_m);
+  std::string x = "  " + open + "\n";
+  char buf[160];
+  for (const auto& f : k.motion.frames) {
+    std::snprintf(buf, sizeof buf, "    <frame duration_s=\"%.3f\">\n", f.duration_s);
+    x += buf;
+    for (std::size_t i = 0; i < f.pose.angle_rad.size(); ++i) {
+      if (!f.pose.angle_rad[i]) continue;
+      std::snprintf(buf, sizeof buf, "      <joint name=\"%s\" deg=\"%.1f\"/>\n",
+                    std::string(server_bridge::perceptor_name(static_cast<JointId>(i))).c_str(),
+                    *f.pose.angle_rad[i] * kDeg);
+      x += buf;
+    }
+    x += "    </frame>\n";
+  }
+  x += "  </kick>";
+  return x;
+}
+
+void write_kick(const KickParams& k, int type, const std::string& out) {
+  std::string xml = bench::read_text(bench::skills_file(type));
+  bench::set_element(xml, "<kick name=\"" + k.name + "\"", "</kick>", kick_xml(k, xml));
+  bench::write_skills(out, xml);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 3) {
+    std::fprintf(stderr, "usage: tune_kick TYPE NAME [--generations N] [--seed K] [--sigma S] [--trials T] [--out FILE]\n");
+    return 2;
+  }
+  const int type = std::atoi(argv[1]);
+  const std::string name = argv[2];
+  int generations = 60, trials = 1;
+  unsigned seed = 1;
+  double sigma = 0.15;
+  std::string out;
+  for (int i = 3; i + 1 < argc; i += 2) {
+    const std::string_view a = argv[i];
+    if (a == "--generations") generations = std::atoi(argv[i + 1]);
+    else if (a == "--seed") seed = static_cast<unsigned>(std::atoi(argv[i + 1]));
+    else if (a == "--sigma") sigma = std::atof(argv[i + 1]);
+    else if (a == "--trials") trials = std::max(1, std::atoi(argv[i + 1]));
+    else if (a == "--out") out = argv[i + 1];
+    else {
+      std::fprintf(stderr, "unknown option %s\n", argv[i]);
+      return 2;
+    }
+  }
+  if (type < 0 || type > 4) {
+    std::fprintf(stderr, "TYPE must be 0-4\n");
+    return 2;
+  }
+  const auto& params = SoloRobot::params_for(type);
+  const KickParams* base = nullptr;
+  for (const auto& k : params.kicks)
+    if (k.name == name) base = &k;
+  if (!base || tuned_frames(*base) < 1) {
+    std::fprintf(stderr, "no kick '%s' with at least 4 frames in type %d's skills\n", name.c_str(), type);
+    return 2;
+  }
+  SoloRobot robot(type, [](const agent::WorldState&) { return agent::Decision::stand(); });
+  robot.trainer(server_bridge::trainer::play_mode(server_bridge::PlayMode::kPlayOn));
+  // Placement errors the approach leaves (kick_tolerance_m): each trial uses the next one.
+  const double tol = params.approach.kick_tolerance_m;
+  const std::vector<Eigen::Vector2d> offsets = {{0, 0}, {tol * 0.6, 0}, {0, tol * 0.6}, {-tol * 0.6, -tol * 0.6}};
+  auto evaluate = [&](const KickParams& k, Outcome* first = nullptr) {
+    double sum = 0;
+    for (int t = 0; t < trials; ++t) {
+      const Outcome o = attempt(robot, params, k, offsets[static_cast<std::size_t>(t) % offsets.size()]);
+      if (first && t == 0) *first = o;
+      sum += o.score;
+    }
+    return sum / trials;
+  };
+  {
+    Outcome o;
+    const double s = evaluate(*base, &o);
+    std::printf("start: score %.3f, ball %.2f m ahead, %.2f m to the side%s\n", s, o.distance_m, o.side_m,
+                o.fell ? ", fell" : "");
+  }
+  bench::CmaEs cma(encode(*base), sigma, seed);
+  double best = -std::numeric_limits<double>::infinity();
+  Eigen::VectorXd best_x = cma.mean();
+  for (int g = 0; g < generations; ++g) {
+    const auto xs = cma.ask();
+    std::vector<double> scores;
+    for (const auto& x : xs) {
+      scores.push_back(evaluate(decode(x, *base)));
+      if (scores.back() > best) {
+        best = scores.back();
+        best_x = x;
+        if (!out.empty()) write_kick(decode(x, *base), type, out);  // a stopped run keeps its best
+      }
+    }
+    cma.tell(xs, scores);
+    std::printf("gen %3d: best of gen %.3f, best %.3f, sigma %.3f\n", g, *std::max_element(scores.begin(), scores.end()),
+                best, cma.sigma());
+    std::fflush(stdout);
+  }
+  const KickParams k = decode(best_x, *base);
+  std::printf("best: score %.3f; repeats with placement errors:\n", best);
+  for (const auto& off : offsets) {
+    const Outcome o = attempt(robot, params, k, off);
+    std::printf("  offset (%.3f, %.3f): ball %.2f m ahead, %.2f m to the side%s\n", off.x(), off.y(), o.distance_m,
+                o.side_m, o.fell ? ", fell" : "");
+  }
+  std::printf("%s\n", kick_xml(k, bench::read_text(bench::skills_file(type))).c_str());
+  if (!out.empty()) {
+    write_kick(k, type, out);
+    std::printf("written to %s\n", out.c_str());
+  }
+  return 0;
+}

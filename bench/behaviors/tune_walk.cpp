@@ -1,0 +1,241 @@
+// Walk parameter optimisation on the in-process stand-in: CMA-ES over the walk, posture and
+// control parameters of one hetero type, scored by ground-truth distance walked straight ahead
+// from standstill, with falls, drift and turning penalised. Prints the best parameters as the
+// attributes of skills_typeN.xml and, with --out, writes the patched file.
+//
+//   tune_walk TYPE [--generations N] [--seconds S] [--seed K] [--sigma S] [--out FILE]
+//
+// It starts from $SSL_SKILLS_DIR/skills_typeN.xml when that is set (see solo_robot.hpp), else
+// from the shipped file.
+//
+// Each candidate is walked twice (straight ahead, then with a curve) so that a gait that only
+// survives one exact start does not win.
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <limits>
+#include <memory>
+#include <numbers>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "behaviors/motion/walk_engine.hpp"
+#include "cma_es.hpp"
+#include "skills_file_patch.hpp"
+#include "solo_robot.hpp"
+
+namespace {
+
+using namespace ssl;
+using behaviors::SkillParams;
+using behaviors::testing::SoloRobot;
+
+constexpr double kDeg = 180 / std::numbers::pi;
+
+struct Knob {
+  const char* element;
+  const char* attribute;
+  double lo, hi;      // in the file's unit
+  double file_scale;  // file value = field * file_scale
+  double& (*field)(SkillParams&);
+};
+
+#define SSL_KNOB(e, a, lo, hi, scale, expr) Knob{e, a, lo, hi, scale, [](SkillParams& p) -> double& { return expr; }}
+const std::vector<Knob>& knobs() {
+  static const std::vector<Knob> k = {
+      SSL_KNOB("walk", "step_period_s", 0.10, 0.40, 1, p.walk.step_period_s),
+      SSL_KNOB("walk", "double_support", 0.0, 0.4, 1, p.walk.double_support),
+      SSL_KNOB("walk", "lift_m", 0.005, 0.07, 1, p.walk.lift_m),
+      SSL_KNOB("walk", "sway_m", 0.0, 0.05, 1, p.walk.sway_m),
+      SSL_KNOB("walk", "max_forward_m", 0.02, 0.20, 1, p.walk.max_forward_m),
+      SSL_KNOB("walk", "step_change_m", 0.005, 0.06, 1, p.walk.step_change_m),
+      SSL_KNOB("walk", "balance_gain", -1.0, 1.0, 1, p.walk.balance_gain),
+      SSL_KNOB("posture", "foot_height_m", 0.26, 0.38, 1, p.posture.foot_height_m),
+      SSL_KNOB("posture", "foot_forward_m", -0.04, 0.04, 1, p.posture.foot_forward_m),
+      SSL_KNOB("posture", "foot_spread_m", -0.01, 0.04, 1, p.posture.foot_spread_m),
+      SSL_KNOB("posture", "torso_lean_deg", -6, 30, kDeg, p.posture.torso_lean_rad),
+      SSL_KNOB("control", "gain_per_s", 10.0, 50.0, 1, p.control.gain_per_s),
+      SSL_KNOB("control", "max_speed_rad_s", 3.0, 7.0, 1, p.control.max_speed_rad_s),
+  };
+  return k;
+}
+#undef SSL_KNOB
+
+SkillParams decode(const SkillParams& base, const Eigen::VectorXd& x) {
+  SkillParams p = base;
+  for (std::size_t i = 0; i < knobs().size(); ++i) {
+    const auto& k = knobs()[i];
+    k.field(p) = (k.lo + std::clamp(x[static_cast<Eigen::Index>(i)], 0.0, 1.0) * (k.hi - k.lo)) / k.file_scale;
+  }
+  return p;
+}
+
+Eigen::VectorXd encode(const SkillParams& base) {
+  SkillParams p = base;
+  Eigen::VectorXd x(static_cast<Eigen::Index>(knobs().size()));
+  for (std::size_t i = 0; i < knobs().size(); ++i) {
+    const auto& k = knobs()[i];
+    x[static_cast<Eigen::Index>(i)] = std::clamp((k.field(p) * k.file_scale - k.lo) / (k.hi - k.lo), 0.0, 1.0);
+  }
+  return x;
+}
+
+struct Trial {
+  double forward_m = 0, left_m = 0, turn_rad = 0;
+  bool fell = false;
+  double seconds = 0;
+};
+
+// One walk from a settled stand at the field's left half, facing +x. `steer` holds the start
+// line the way walk_to does (turning against heading and lateral error, here from ground truth),
+// so a gait that drifts pays in speed rather than in a penalty weight.
+Trial walk(SoloRobot& robot, const SkillParams& p, const behaviors::WalkCommand& cmd, double seconds,
+           bool steer = false) {
+  const agent::ForwardKinematics fk(robot.player().model());
+  behaviors::WalkEngine engine(fk, p);
+  robot.place(-8, 0, 0);
+  auto act = [&](const behaviors::JointTargets& t) {
+    server_bridge::Action a;
+    behaviors::write_commands(behaviors::p_control(t, robot.player().world().self.joints, robot.player().model(), p.control),
+                              robot.player().model(), a);
+    robot.cycle(a);
+  };
+  // Placed twice: a robot that lay on the ground after the last run is first brought into the
+  // stand pose, so every run starts from a settled stand, as a walk in a game does.
+  for (int i = 0; i < 25; ++i) act(engine.stand_pose(robot.player().world().self.tilt));
+  robot.place(-8, 0, 0);
+  for (int i = 0; i < 40; ++i) act(engine.stand_pose(robot.player().world().self.tilt));
+  const auto start = robot.truth();
+  Trial r;
+  double heading = start.heading_rad, turned = 0;
+  const int cycles = static_cast<int>(seconds / 0.02);
+  server_bridge::RobotTruth last = start;
+  behaviors::WalkCommand command = cmd;
+  const double max_turn = engine.max_speed().turn_rad_s;
+  for (int i = 0; i < cycles; ++i) {
+    act(engine.step(command, 0.02, robot.player().world().self.tilt));
+    if (i % 10 == 9 || i == cycles - 1) {
+      last = robot.truth();
+      turned += agent::wrap_angle(last.heading_rad - heading);
+      heading = last.heading_rad;
+      if (last.uprightness < 0.6) {
+        r.fell = true;
+        r.seconds = 0.02 * (i + 1);
+        break;
+      }
+      if (steer) {
+        const double lateral = last.torso_m.y() - start.torso_m.y();  // start faces +x
+        const double heading_error = agent::wrap_angle(last.heading_rad - start.heading_rad);
+        command.turn_rad_s = std::clamp(-2.0 * heading_error - 1.0 * lateral, -max_turn, max_turn);
+      }
+    }
+  }
+  if (!r.fell) r.seconds = seconds;
+  const Eigen::Vector2d d(last.torso_m.x() - start.torso_m.x(), last.torso_m.y() - start.torso_m.y());
+  const double c = std::cos(start.heading_rad), s = std::sin(start.heading_rad);
+  r.forward_m = c * d.x() + s * d.y();
+  r.left_m = -s * d.x() + c * d.y();
+  r.turn_rad = turned;
+  return r;
+}
+
+// Higher is better: metres per second straight ahead over two runs (their start differs with
+// whatever the previous run left), then a curve; a fall costs more than any speed earns.
+double score(SoloRobot& robot, const SkillParams& p, double seconds, Trial* straight_out = nullptr) {
+  const behaviors::WalkEngine probe(agent::ForwardKinematics(robot.player().model()), p);
+  const auto max = probe.max_speed();
+  double f = 0;
+  for (int run = 0; run < 2; ++run) {
+    const Trial a = walk(robot, p, {max.forward_m_s, 0, 0}, seconds, true);
+    if (straight_out && run == 0) *straight_out = a;
+    f += 0.5 * (a.forward_m - std::abs(a.left_m)) / seconds;
+    if (a.fell) return f - 1.0 - (seconds - a.seconds) / seconds;
+  }
+  const Trial b = walk(robot, p, {max.forward_m_s, 0, 0.3 * max.turn_rad_s}, seconds / 2);
+  if (b.fell) f -= 0.7;
+  return f;
+}
+
+void write_params(const SkillParams& p, int type, const std::string& out) {
+  std::string xml = bench::read_text(bench::skills_file(type));
+  SkillParams copy = p;
+  for (const auto& k : knobs()) bench::set_attribute(xml, k.element, k.attribute, k.field(copy) * k.file_scale);
+  bench::write_skills(out, xml);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    std::fprintf(stderr, "usage: tune_walk TYPE [--generations N] [--seconds S] [--seed K] [--sigma S] [--out FILE]\n");
+    return 2;
+  }
+  const int type = std::atoi(argv[1]);
+  int generations = 40;
+  double seconds = 6;
+  unsigned seed = 1;
+  double sigma = 0.15;
+  std::string out;
+  for (int i = 2; i + 1 < argc; i += 2) {
+    const std::string_view a = argv[i];
+    if (a == "--generations") generations = std::atoi(argv[i + 1]);
+    else if (a == "--seconds") seconds = std::atof(argv[i + 1]);
+    else if (a == "--seed") seed = static_cast<unsigned>(std::atoi(argv[i + 1]));
+    else if (a == "--sigma") sigma = std::atof(argv[i + 1]);
+    else if (a == "--out") out = argv[i + 1];
+    else {
+      std::fprintf(stderr, "unknown option %s\n", argv[i]);
+      return 2;
+    }
+  }
+  if (type < 0 || type > 4) {
+    std::fprintf(stderr, "TYPE must be 0-4\n");
+    return 2;
+  }
+  const SkillParams base = SoloRobot::params_for(type);
+  SoloRobot robot(type, [](const agent::WorldState&) { return agent::Decision::stand(); });
+  robot.trainer(server_bridge::trainer::play_mode(server_bridge::PlayMode::kPlayOn));
+
+  bench::CmaEs cma(encode(base), sigma, seed);
+  double best = -std::numeric_limits<double>::infinity();
+  Eigen::VectorXd best_x = cma.mean();
+  {
+    Trial t;
+    best = score(robot, base, seconds, &t);
+    std::printf("start: score %.3f (straight %.3f m/s%s)\n", best, t.forward_m / seconds, t.fell ? ", fell" : "");
+  }
+  for (int g = 0; g < generations; ++g) {
+    const auto xs = cma.ask();
+    std::vector<double> scores;
+    for (const auto& x : xs) {
+      scores.push_back(score(robot, decode(base, x), seconds));
+      if (scores.back() > best) {
+        best = scores.back();
+        best_x = x;
+        if (!out.empty()) write_params(decode(base, x), type, out);  // a stopped run keeps its best
+      }
+    }
+    cma.tell(xs, scores);
+    std::printf("gen %3d: best of gen %.3f, best %.3f, sigma %.3f\n", g, *std::max_element(scores.begin(), scores.end()),
+                best, cma.sigma());
+    std::fflush(stdout);
+  }
+  Trial t;
+  const SkillParams p = decode(base, best_x);
+  score(robot, p, 10, &t);
+  std::printf("best: score %.3f; 10 s straight: %.3f m/s, drift %.2f m, turn %.1f deg%s\n", best, t.forward_m / 10,
+              t.left_m, t.turn_rad * kDeg, t.fell ? ", fell" : "");
+  for (const auto& k : knobs()) {
+    SkillParams copy = p;
+    std::printf("  %s@%s = %.4g\n", k.element, k.attribute, k.field(copy) * k.file_scale);
+  }
+  if (!out.empty()) {
+    write_params(p, type, out);
+    std::printf("written to %s\n", out.c_str());
+  }
+  return 0;
+}
