@@ -1,17 +1,21 @@
 # The layer map of docs/DESIGN.md, in one place: which folders may include which.
 # A folder's rule names the layers whose headers it may include (its own is always allowed).
+# learning/nn and learning/policy are the inference part of the learner (dense networks, policy
+# files): the agent layers may use them and never the trainer above them (DESIGN.md).
 # The include check (check_layering.cmake) and ssl_add_layer's link check both read it.
 set(SSL_LAYER_RULES
   "core:"
   "envs/api:core"
   "envs/poc:envs/api,core"
   "envs/kilobots:envs/api,core"
-  "learning:envs/api,core"
+  "learning/nn:core"
+  "learning/policy:learning/nn,core"
+  "learning:learning/policy,learning/nn,envs/api,core"
   "server_bridge:core"
   "server_bridge/standin:server_bridge,core"
-  "agent:server_bridge,learning,core"
-  "behaviors:agent,server_bridge,learning,core"
-  "ssl_gym:behaviors,agent,server_bridge,learning,envs/api,envs/poc,envs/kilobots,core"
+  "agent:server_bridge,learning/policy,learning/nn,core"
+  "behaviors:agent,server_bridge,learning/policy,learning/nn,core"
+  "ssl_gym:behaviors,agent,server_bridge,learning,learning/policy,learning/nn,envs/api,envs/poc,envs/kilobots,core"
 )
 
 # Every layer's library target is named ssl_<folder with / as _>.

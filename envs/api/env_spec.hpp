@@ -24,6 +24,10 @@ struct EnvSpec {
   int max_episode_steps = 0;
   // Names of the per-step counters in TimeStep::metrics (e.g. Pursuit's "time_chasing").
   std::vector<std::string> metric_names;
+  // The version of the observation's layout (order, scaling, meaning of each value), stored in
+  // policy files so that a deployment can refuse a policy trained on another layout. An env
+  // bumps it when its observation changes; 0 means undeclared.
+  int observation_version = 0;
 
   friend bool operator==(const EnvSpec&, const EnvSpec&) = default;
 };

@@ -10,6 +10,7 @@ namespace {
 EnvSpec make_spec(const HiddenRewardConfig& c) {
   EnvSpec spec;
   spec.name = "poc/hidden_reward";
+  spec.observation_version = 1;
   spec.num_agents = c.num_agents;
   spec.observation_size = 3;                     // [on target, x, y]
   spec.num_actions = kNumGridActions;

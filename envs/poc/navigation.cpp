@@ -12,6 +12,7 @@ namespace {
 EnvSpec make_spec(const NavigationConfig& c) {
   EnvSpec spec;
   spec.name = "poc/navigation";
+  spec.observation_version = 1;
   spec.num_agents = c.num_agents;
   spec.observation_size = 2 + 2 * c.num_agents;  // own (x, y), then every landmark
   spec.num_actions = kNumGridActions;

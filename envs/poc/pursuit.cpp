@@ -12,6 +12,7 @@ namespace {
 EnvSpec make_spec(const PursuitConfig& c) {
   EnvSpec spec;
   spec.name = "poc/pursuit";
+  spec.observation_version = 1;
   spec.num_agents = c.num_predators;
   spec.observation_size = c.window * c.window * 2 + 2;
   spec.num_actions = kNumGridActions;

@@ -17,6 +17,7 @@ constexpr float kBlockedTurnReward = -5.0F;
 EnvSpec make_spec(const TrafficConfig& c) {
   EnvSpec spec;
   spec.name = "poc/traffic";
+  spec.observation_version = 1;
   spec.num_agents = c.num_cars;
   spec.observation_size = 4;  // [turn*2-1, before, after, crossing] as presence flags
   spec.num_actions = 2;

@@ -18,6 +18,7 @@
 #include "learning/a3c3/worker.hpp"
 #include "learning/io/checkpoint.hpp"
 #include "learning/io/metrics_csv.hpp"
+#include "learning/io/policy_export.hpp"
 
 namespace ssl::learning {
 
@@ -121,9 +122,8 @@ TrainingReport train(const Experiment& e, const envs::EnvRegistry& registry, con
   MetricsCsv metrics(e.output_dir / "metrics.csv", state.episodes);
   const std::int64_t steps_at_start = state.env_steps;
 
-  auto checkpoint = [&](CheckpointKind kind, const std::filesystem::path& path) {
+  auto checkpoint = [&](const std::filesystem::path& path) {
     Checkpoint c;
-    c.kind = kind;
     c.experiment_xml = resolved;
     c.observation_layout = layout;
     c.episodes = state.episodes;
@@ -164,7 +164,7 @@ TrainingReport train(const Experiment& e, const envs::EnvRegistry& registry, con
         if (state.recent.size() > kWindow) state.recent.pop_front();
         metrics.write({state.episodes, worker.id(), index, state.env_steps, state.mean_recent(), s});
         if (e.checkpoint_every > 0 && state.episodes % e.checkpoint_every == 0) {
-          checkpoint(CheckpointKind::kTraining, ckpt_path);
+          checkpoint(ckpt_path);
         }
       }
     } catch (...) {
@@ -226,8 +226,15 @@ TrainingReport train(const Experiment& e, const envs::EnvRegistry& registry, con
     log->error("stopped at episode {}; {} holds the last good checkpoint", state.episodes, ckpt_path.string());
     std::rethrow_exception(state.error);
   }
-  checkpoint(CheckpointKind::kTraining, ckpt_path);
-  checkpoint(CheckpointKind::kPolicy, e.output_dir / "policy.pol");
+  checkpoint(ckpt_path);
+  {
+    const PolicyProvenance provenance{spec.name, static_cast<std::uint32_t>(spec.observation_version), resolved,
+                                      state.episodes, state.env_steps};
+    const auto trained = global.snapshot().params;
+    if (auto w = write_policy_file(e.output_dir / "policy.pol", export_policy(model, trained, provenance)); !w) {
+      throw CheckpointError(w.error().message);
+    }
+  }
   TrainingReport report{state.episodes, state.env_steps, seconds_since_start(), state.mean_recent()};
   log->info("{}: {} episodes, {} env steps in {:.1f} s, mean return over the last {} episodes {:.4g}", e.name,
             report.episodes, report.env_steps, report.seconds, state.recent.size(), report.mean_return_100);

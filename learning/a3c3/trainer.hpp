@@ -7,7 +7,7 @@
 // seed, and resuming from a checkpoint continues it identically.
 //
 // Files in the output folder: experiment.xml (resolved), metrics.csv, checkpoint.ckpt (training
-// state), policy.pol (parameters only, for ssl-eval and agents).
+// state), policy.pol (actor and communicator only, policy/policy_file.hpp, for ssl-eval and agents).
 #include <cstdint>
 #include <filesystem>
 #include <iosfwd>

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <string>
 
 #include "core/logging/log_options.hpp"
@@ -11,6 +12,7 @@
 #include "learning/a3c3/evaluation.hpp"
 #include "learning/a3c3/trainer.hpp"
 #include "learning/io/checkpoint.hpp"
+#include "learning/io/policy_export.hpp"
 
 namespace ssl::learning {
 
@@ -48,21 +50,59 @@ int eval_command(int argc, char** argv, const envs::EnvRegistry& registry) {
   }
   try {
     core::configure_logging(log_settings);
-    const Checkpoint c = read_checkpoint(checkpoint_file);
-    const Experiment e = parse_experiment(c.experiment_xml, checkpoint_file + " (embedded experiment)");
+    // A policy file (either format), else a training checkpoint.
+    std::string experiment_xml;
+    std::int64_t trained_episodes = 0;
+    std::int64_t trained_steps = 0;
+    std::optional<PolicyFile> policy_file;
+    std::optional<Checkpoint> checkpoint;
+    if (auto p = policy_from_any_file(checkpoint_file)) {
+      policy_file = std::move(*p);
+      experiment_xml = policy_file->experiment_xml;
+      trained_episodes = policy_file->episodes;
+      trained_steps = policy_file->env_steps;
+    } else if (p.error().kind == PolicyErrorKind::kWrongKind) {
+      checkpoint = read_checkpoint(checkpoint_file);
+      experiment_xml = checkpoint->experiment_xml;
+      trained_episodes = checkpoint->episodes;
+      trained_steps = checkpoint->env_steps;
+    } else {
+      throw CheckpointError(p.error().message);
+    }
+    const Experiment e = parse_experiment(experiment_xml, checkpoint_file + " (embedded experiment)");
     const auto params = env_params(e);
     auto env = registry.make(e.env_name, params);
-    if (observation_layout(env->spec()) != c.observation_layout) {
-      throw CheckpointError(checkpoint_file + ": trained for '" + c.observation_layout + "', the registry now builds '" +
-                            observation_layout(env->spec()) + "'");
-    }
     const A3c3Model model(env_sizes(env->spec()), e.a3c3);
-    if (c.optimizer.params.size() != model.parameter_count()) {
-      throw CheckpointError(checkpoint_file + ": holds " + std::to_string(c.optimizer.params.size()) +
-                            " parameters, the networks of its experiment need " + std::to_string(model.parameter_count()));
+    std::vector<float> flat;
+    if (policy_file) {
+      if (policy_file->env_name != env->spec().name || policy_file->observation_size != env->spec().observation_size ||
+          policy_file->actions != env->spec().num_actions) {
+        throw CheckpointError(checkpoint_file + ": made for " + policy_file->env_name + " (observation " +
+                              std::to_string(policy_file->observation_size) + ", " +
+                              std::to_string(policy_file->actions) + " actions), the registry now builds '" +
+                              observation_layout(env->spec()) + "'");
+      }
+      const auto version = static_cast<std::uint32_t>(env->spec().observation_version);
+      if (policy_file->observation_version != kUnknownObservationVersion && policy_file->observation_version != version) {
+        throw CheckpointError(checkpoint_file + ": observation layout version " +
+                              std::to_string(policy_file->observation_version) + ", the environment now has " +
+                              std::to_string(version));
+      }
+      flat = model_parameters(model, *policy_file, checkpoint_file);
+    } else {
+      if (observation_layout(env->spec()) != checkpoint->observation_layout) {
+        throw CheckpointError(checkpoint_file + ": trained for '" + checkpoint->observation_layout +
+                              "', the registry now builds '" + observation_layout(env->spec()) + "'");
+      }
+      if (checkpoint->optimizer.params.size() != model.parameter_count()) {
+        throw CheckpointError(checkpoint_file + ": holds " + std::to_string(checkpoint->optimizer.params.size()) +
+                              " parameters, the networks of its experiment need " +
+                              std::to_string(model.parameter_count()));
+      }
+      flat = checkpoint->optimizer.params;
     }
-    const EvaluationResult policy = evaluate_policy(model, e.a3c3, c.optimizer.params, *env, episodes, seed, greedy);
-    std::cout << e.name << " (" << e.env_name << ", trained " << c.episodes << " episodes, " << c.env_steps
+    const EvaluationResult policy = evaluate_policy(model, e.a3c3, flat, *env, episodes, seed, greedy);
+    std::cout << e.name << " (" << e.env_name << ", trained " << trained_episodes << " episodes, " << trained_steps
               << " env steps)\n";
     print("policy", policy, seed, greedy ? "greedy" : "sampled");
     EvaluationResult baseline;

@@ -1,13 +1,11 @@
 #pragma once
-// Checkpoint and policy files (DESIGN.md, "Files users touch"): one versioned, checksummed
-// binary file, written atomically (temporary file, fsync, rename, fsync of the folder), so that
-// a crash or a diverged run never leaves a half-written or corrupt file where the last good one
-// was. A checkpoint holds everything a single-worker run needs to continue identically (global
-// parameters, Adam moments and step, counters); a policy file holds the parameters only. Both
-// carry the resolved experiment they came from, which says how to rebuild env and networks.
-//
-// Layout (little-endian): "3DSSLA3C" magic, u32 format version, u32 kind, u64 payload size,
-// payload, u64 FNV-1a hash of the payload.
+// Training checkpoints (DESIGN.md, "Files users touch"), in the versioned, checksummed envelope
+// of policy/binary_file.hpp, written atomically, so that a crash or a diverged run never leaves
+// a half-written or corrupt file where the last good one was. A checkpoint holds everything a
+// single-worker run needs to continue identically (global parameters, Adam moments and step,
+// counters) and the resolved experiment it came from, which says how to rebuild env and
+// networks. Policy files have their own payload (policy/policy_file.hpp); the parameters-only
+// policy files of format 2 are still read here, as kind kPolicy.
 #include <cstdint>
 #include <filesystem>
 #include <stdexcept>
@@ -25,9 +23,6 @@ class CheckpointError : public std::runtime_error {
 
 enum class CheckpointKind : std::uint32_t { kTraining = 1, kPolicy = 2 };
 
-// 2: the communicator starts on a 64-byte boundary of the parameter vector (a3c3_model.hpp).
-inline constexpr std::uint32_t kCheckpointVersion = 2;
-
 struct Checkpoint {
   CheckpointKind kind = CheckpointKind::kTraining;
   std::string experiment_xml;      // the resolved experiment of the run
@@ -39,9 +34,11 @@ struct Checkpoint {
   AdamSnapshot optimizer;                     // params always; m, v, step only in kTraining
 };
 
-// Writes atomically; throws CheckpointError naming the path and the failing call.
+// Writes a kTraining checkpoint atomically; throws CheckpointError naming the path and the
+// failing call (and for a kPolicy value: policy files are written by write_policy_file).
 void write_checkpoint(const std::filesystem::path& path, const Checkpoint& checkpoint);
-// Throws CheckpointError on a missing, truncated, corrupt (checksum) or unknown-version file.
+// Throws CheckpointError on a missing, truncated, corrupt (checksum) or unknown-version file,
+// and on a policy file of the current format (read_policy_file reads those).
 Checkpoint read_checkpoint(const std::filesystem::path& path);
 
 }  // namespace ssl::learning

@@ -20,6 +20,8 @@ ssl_add_test(learning_training_tests
     experiment_test.cpp
     trainer_test.cpp
     commands_test.cpp
+    policy_file_test.cpp
+    policy_test.cpp
   LIBS ssl_learning ssl_envs_poc)
 target_compile_definitions(learning_training_tests PRIVATE SSL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

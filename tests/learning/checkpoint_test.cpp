@@ -41,15 +41,13 @@ TEST(Checkpoint, RoundTripsEveryField) {
   EXPECT_FALSE(fs::exists(dir.path() / "a.ckpt.tmp"));
 }
 
-TEST(Checkpoint, PolicyFilesCarryNoOptimizerState) {
+// Policy files have their own writer (policy/policy_file.hpp).
+TEST(Checkpoint, PolicyFilesAreNotWrittenAsCheckpoints) {
   ScratchDir dir("policy");
   auto c = sample();
   c.kind = CheckpointKind::kPolicy;
-  write_checkpoint(dir.path() / "p.pol", c);
-  const auto p = read_checkpoint(dir.path() / "p.pol");
-  EXPECT_EQ(p.kind, CheckpointKind::kPolicy);
-  EXPECT_EQ(p.optimizer.params.size(), 3u);
-  EXPECT_TRUE(p.optimizer.m.empty());
+  EXPECT_THROW(write_checkpoint(dir.path() / "p.pol", c), CheckpointError);
+  EXPECT_FALSE(fs::exists(dir.path() / "p.pol"));
 }
 
 // Malformed files: each is refused with a message saying what is wrong.

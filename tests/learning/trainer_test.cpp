@@ -5,6 +5,7 @@
 #include "learning/a3c3/evaluation.hpp"
 #include "learning/a3c3/training_error.hpp"
 #include "learning/io/checkpoint.hpp"
+#include "learning/io/policy_export.hpp"
 #include "tests/learning/training_fixtures.hpp"
 
 namespace ssl::learning {
@@ -37,8 +38,8 @@ TEST(Trainer, SingleWorkerRunsAreBitReproducible) {
   const auto ma = read_text(dir.path() / "a" / "metrics.csv");
   EXPECT_EQ(ma, read_text(dir.path() / "b" / "metrics.csv"));
   EXPECT_EQ(std::count(ma.begin(), ma.end(), '\n'), 13);  // header + one row per episode
-  EXPECT_EQ(read_checkpoint(dir.path() / "a" / "policy.pol").optimizer.params,
-            read_checkpoint(dir.path() / "b" / "policy.pol").optimizer.params);
+  EXPECT_EQ(read_policy_file(dir.path() / "a" / "policy.pol")->actor.params,
+            read_policy_file(dir.path() / "b" / "policy.pol")->actor.params);
   // A different seed is a different run.
   train(traffic(dir.path() / "c", 12, 1, {"seed=8"}), reg, {});
   EXPECT_NE(ma, read_text(dir.path() / "c" / "metrics.csv"));
@@ -52,8 +53,8 @@ TEST(Trainer, SharingModesGiveTheSameSingleWorkerRun) {
   train(traffic(dir.path() / "h", 6, 1, {"workers.sharing=hogwild"}), reg, {});
   train(traffic(dir.path() / "l", 6, 1, {"workers.sharing=locked"}), reg, {});
   EXPECT_EQ(read_text(dir.path() / "h" / "metrics.csv"), read_text(dir.path() / "l" / "metrics.csv"));
-  EXPECT_EQ(read_checkpoint(dir.path() / "h" / "policy.pol").optimizer.params,
-            read_checkpoint(dir.path() / "l" / "policy.pol").optimizer.params);
+  EXPECT_EQ(read_policy_file(dir.path() / "h" / "policy.pol")->actor.params,
+            read_policy_file(dir.path() / "l" / "policy.pol")->actor.params);
 }
 
 TEST(Trainer, ResumeFromACheckpointContinuesIdentically) {
@@ -145,14 +146,16 @@ TEST(Evaluation, IsReproducibleAndSeedsLikeTheHeuristicRollout) {
   const auto reg = test_registry();
   const auto e = traffic(dir.path() / "run", 3);
   train(e, reg, {});
-  const auto c = read_checkpoint(dir.path() / "run" / "policy.pol");
+  const auto c = read_policy_file(dir.path() / "run" / "policy.pol");
+  ASSERT_TRUE(c) << c.error().message;
   auto env = reg.make(e.env_name, env_params(e));
   const A3c3Model model(env_sizes(env->spec()), e.a3c3);
-  const auto a = evaluate_policy(model, e.a3c3, c.optimizer.params, *env, 5, 11, false);
-  const auto b = evaluate_policy(model, e.a3c3, c.optimizer.params, *env, 5, 11, false);
+  const auto params = model_parameters(model, *c, "policy.pol");
+  const auto a = evaluate_policy(model, e.a3c3, params, *env, 5, 11, false);
+  const auto b = evaluate_policy(model, e.a3c3, params, *env, 5, 11, false);
   EXPECT_EQ(a.returns, b.returns);
   ASSERT_EQ(a.returns.size(), 5u);
-  const auto g = evaluate_policy(model, e.a3c3, c.optimizer.params, *env, 5, 11, true);
+  const auto g = evaluate_policy(model, e.a3c3, params, *env, 5, 11, true);
   EXPECT_EQ(g.returns.size(), 5u);
 }
 
