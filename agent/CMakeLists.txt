@@ -19,4 +19,5 @@ ssl_add_layer(agent
     world/say_message.cpp
     decision/decision.cpp
     decision/observation.cpp
+    decision/soccer_actions.cpp
   PUBLIC_LIBS ssl_server_bridge ssl_core Eigen3::Eigen)

@@ -13,6 +13,7 @@ ssl_add_test(agent_tests
     game_state_tracker_test.cpp
     world_model_test.cpp
     observation_test.cpp
+    soccer_actions_test.cpp
   LIBS ssl_agent)
 
 ssl_add_fuzzer(team_message_fuzz SOURCES team_message_fuzz.cpp LIBS ssl_agent
