@@ -20,4 +20,5 @@ ssl_add_layer(agent
     decision/decision.cpp
     decision/observation.cpp
     decision/soccer_actions.cpp
+    decision/received_messages.cpp
   PUBLIC_LIBS ssl_server_bridge ssl_core Eigen3::Eigen)

@@ -16,7 +16,8 @@ ssl_add_layer(behaviors
     player/agent_loop.cpp
     team/formation.cpp
     team/heuristic_strategy.cpp
-  PUBLIC_LIBS ssl_agent ssl_server_bridge ssl_core)
+    team/policy_strategy.cpp
+  PUBLIC_LIBS ssl_agent ssl_learning_policy ssl_server_bridge ssl_core)
 
 ssl_embed_text(TARGET ssl_behaviors NAME skills_schema FILE schemas/skills.xsd NAMESPACE ssl::behaviors)
 foreach(type 0 1 2 3 4)

@@ -4,6 +4,7 @@
 #include <atomic>
 #include <csignal>
 #include <cstdio>
+#include <memory>
 #include <optional>
 
 #include "behaviors/player/agent_loop.hpp"
@@ -24,6 +25,7 @@ int main(int argc, char** argv) {
   ssl::core::LogSettings log_settings;
   std::string policy;
   std::string formation_file;
+  ssl::behaviors::PolicyStrategyOptions policy_options;
   app.add_option("--host", options.host, "server address")->capture_default_str();
   app.add_option("--port", options.port, "agent port")->capture_default_str();
   app.add_option("--team", options.team, "team name")->capture_default_str();
@@ -31,7 +33,13 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0, 11))
       ->capture_default_str();
   app.add_option("--type", options.type, "NAO hetero type 0-4")->check(CLI::Range(0, 4))->capture_default_str();
-  app.add_option("--policy", policy, "trained policy file (actor + communicator)");
+  app.add_option("--policy", policy, "trained policy file (actor + communicator); default: the heuristic team");
+  app.add_option("--team-size", policy_options.team_size,
+                 "players of the policy's team: its action layout and message slots (with --policy)")
+      ->check(CLI::Range(1, 11))
+      ->capture_default_str();
+  app.add_flag("--sample-actions", policy_options.sample,
+               "with --policy: draw actions from the policy's probabilities instead of the most likely one");
   app.add_option("--formation", formation_file, "formation XML file (default: the shipped 11-player formation)");
   app.add_flag("--sync", options.sync, "sync mode: send (syn) every cycle");
   ssl::core::add_log_options(app, log_settings);
@@ -44,12 +52,6 @@ int main(int argc, char** argv) {
     return 2;
   }
   auto log = ssl::core::logger("behaviors");
-  if (!policy.empty()) {
-    // learning/ has no inference-only policy file loader yet (only training checkpoints).
-    log->critical("--policy {}: policy files are not supported yet; run without --policy for the heuristic team",
-                  policy);
-    return 2;
-  }
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   std::signal(SIGPIPE, SIG_IGN);
@@ -58,6 +60,20 @@ int main(int argc, char** argv) {
     if (!formation_file.empty()) {
       formation = ssl::behaviors::load_formation(formation_file);
       options.formation = &*formation;
+    }
+    if (!policy.empty()) {
+      // A policy that does not fit this agent's observation, actions or say channel is refused
+      // before joining, rather than playing nonsense.
+      policy_options.seed = static_cast<std::uint64_t>(options.unum) + 1;
+      auto p = ssl::behaviors::PolicyStrategy::load(policy, formation ? *formation : ssl::behaviors::default_formation(),
+                                                    policy_options);
+      if (!p) {
+        log->critical("--policy: {}", p.error());
+        return 2;
+      }
+      options.policy = std::make_shared<ssl::behaviors::PolicyStrategy>(std::move(*p));
+      log->info("policy {}: {} actions for a team of {}, messages of {} values", policy,
+                options.policy->actions().size(), policy_options.team_size, options.policy->policy().message_size());
     }
     const auto r = ssl::behaviors::run_agent(options, g_stop);
     if (!r.joined) {

@@ -132,6 +132,8 @@ void WorldModel::update_hearing(const server_bridge::Percept& p) {
     auto m = decode_team_message(h.text, params_.comm, h.game_time_s);
     if (!m || m->unum == state_.game.unum) continue;
     players_.hear(*m);
+    auto& comm = state_.teammate_comm[static_cast<std::size_t>(m->unum - 1)];
+    if (m->time_s >= comm.time_s) comm = {m->comm, m->time_s};
     const bool own_ball_stale =
         state_.ball.last_seen_s < 0 || state_.game.game_time_s - state_.ball.last_seen_s > kTrustOwnBall_s;
     if (m->ball && own_ball_stale) {

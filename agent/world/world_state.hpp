@@ -45,6 +45,14 @@ struct BallState {
   bool seen_this_cycle = false;
 };
 
+// The last communicator message heard from a teammate (TeamMessage::comm): a learned policy's
+// received-message input (a3c3.md §1.2) outlives the cycle it was heard in, since a team hears
+// about one message every two cycles.
+struct HeardComm {
+  std::vector<float> values;
+  double time_s = -1;  // game time of the message; -1: none heard
+};
+
 struct WorldState {
   int cycle = 0;                 // perceptions processed
   bool vision_this_cycle = false;
@@ -54,6 +62,7 @@ struct WorldState {
   std::array<PlayerEstimate, kTeamSize> teammates{};  // by unum - 1; our own slot mirrors self
   std::array<PlayerEstimate, kTeamSize> opponents{};
   std::vector<TeamMessage> heard_this_cycle;         // decoded teammate messages
+  std::array<HeardComm, kTeamSize> teammate_comm{};  // by unum - 1
 };
 
 }  // namespace ssl::agent

@@ -31,8 +31,13 @@ AgentLoopResult run_agent(const AgentLoopOptions& options, const std::atomic<boo
   result.joined = true;
   result.unum = hs->unum;
   const HeuristicStrategy strategy(options.formation ? *options.formation : default_formation());
-  Player player(options.type, options.team, default_skill_params(options.type),
-                [&strategy](const agent::WorldState& w) { return strategy.decide(w); });
+  Decider decide = [&strategy](const agent::WorldState& w) { return strategy.decide(w); };
+  agent::CommLayout comm;
+  if (options.policy) {
+    decide = [policy = options.policy](const agent::WorldState& w) { return policy->decide(w); };
+    comm = options.policy->comm_layout();
+  }
+  Player player(options.type, options.team, default_skill_params(options.type), std::move(decide), comm);
   server_bridge::Percept percept = hs->percept;
   std::string message;
   int last_get_up = 0;

@@ -5,11 +5,13 @@
 // cycle never drops the connection (or stalls a sync-mode server).
 #include <atomic>
 #include <cstdint>
+#include <memory>
 #include <string>
 
 #include "behaviors/player/player.hpp"
 #include "behaviors/player/think_time.hpp"
 #include "behaviors/team/formation.hpp"
+#include "behaviors/team/policy_strategy.hpp"
 
 namespace ssl::behaviors {
 
@@ -22,6 +24,7 @@ struct AgentLoopOptions {
   bool sync = false;
   std::uint64_t max_cycles = 0;  // 0: until the server closes
   const Formation* formation = nullptr;  // nullptr: default_formation()
+  std::shared_ptr<PolicyStrategy> policy;  // nullptr: the heuristic strategy decides
 };
 
 struct AgentLoopResult {
@@ -36,7 +39,8 @@ struct AgentLoopResult {
   int get_ups = 0;
 };
 
-// Runs the loop with the heuristic strategy of the options' formation as the decider.
+// Runs the loop with the options' policy as the decider, else the heuristic strategy of the
+// options' formation.
 AgentLoopResult run_agent(const AgentLoopOptions& options, const std::atomic<bool>& stop);
 
 }  // namespace ssl::behaviors

@@ -4,12 +4,23 @@
 
 namespace ssl::behaviors {
 
-Player::Player(int type, std::string team, const SkillParams& params, Decider decide)
+namespace {
+
+agent::WorldModelParams world_params(const agent::CommLayout& comm) {
+  agent::WorldModelParams p;
+  p.comm = comm;
+  return p;
+}
+
+}  // namespace
+
+Player::Player(int type, std::string team, const SkillParams& params, Decider decide, agent::CommLayout comm)
     : model_(&server_bridge::nao_model(type)),
       params_(&params),
-      world_(*model_, std::move(team)),
+      world_(*model_, std::move(team), world_params(comm)),
       registry_(world_.kinematics(), params),
-      decide_(std::move(decide)) {}
+      decide_(std::move(decide)),
+      comm_(comm) {}
 
 server_bridge::Action Player::think(const server_bridge::Percept& percept) {
   const agent::WorldState& w = world_.update(percept);
@@ -23,7 +34,8 @@ server_bridge::Action Player::think(const server_bridge::Percept& percept) {
     world_.notify_beam({{out.beam->x_m, out.beam->y_m}, out.beam->rotation_rad});
   }
   if (agent::is_my_turn_to_say(w)) {
-    if (auto text = agent::say_text(w, agent::CommLayout{})) action.say = *text;
+    // The message of the last decision: a policy's communicator output (a3c3.md §1.2).
+    if (auto text = agent::say_text(w, comm_, decision_.message)) action.say = *text;
   }
   return action;
 }

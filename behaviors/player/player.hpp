@@ -18,7 +18,9 @@ using Decider = std::function<agent::Decision(const agent::WorldState&)>;
 
 class Player {
  public:
-  Player(int type, std::string team, const SkillParams& params, Decider decide);
+  // `comm`: the layout of the communicator values in says, ours and our teammates' (a policy's
+  // message size; none for the heuristic team).
+  Player(int type, std::string team, const SkillParams& params, Decider decide, agent::CommLayout comm = {});
 
   // One cycle: the action to send for this percept.
   server_bridge::Action think(const server_bridge::Percept& percept);
@@ -37,6 +39,7 @@ class Player {
   agent::WorldModel world_;
   BehaviourRegistry registry_;
   Decider decide_;
+  agent::CommLayout comm_;
   agent::Decision decision_;
 };
 

@@ -14,6 +14,7 @@ ssl_add_test(agent_tests
     world_model_test.cpp
     observation_test.cpp
     soccer_actions_test.cpp
+    received_messages_test.cpp
   LIBS ssl_agent)
 
 ssl_add_fuzzer(team_message_fuzz SOURCES team_message_fuzz.cpp LIBS ssl_agent

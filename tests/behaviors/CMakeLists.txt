@@ -15,3 +15,8 @@ ssl_add_test(behaviors_ci_game_tests SERIAL
     ci_game_test.cpp
   LIBS ssl_behaviors ssl_server_bridge_standin)
 target_compile_definitions(behaviors_ci_game_tests PRIVATE SSL_BEHAVIORS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+
+ssl_add_test(behaviors_policy_tests
+  SOURCES
+    policy_strategy_test.cpp
+  LIBS ssl_behaviors ssl_server_bridge_standin)

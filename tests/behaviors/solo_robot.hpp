@@ -60,8 +60,8 @@ class SoloRobot {
     if (!p) p = load_skill_params(std::string(dir) + "/skills_type" + std::to_string(type) + ".xml");
     return *p;
   }
-  SoloRobot(int type, Decider decide, standin::SimulationOptions sim = quiet_sim())
-      : server_(sim), type_(type), player_(type, "Solo", params_for(type), std::move(decide)) {
+  SoloRobot(int type, Decider decide, standin::SimulationOptions sim = quiet_sim(), agent::CommLayout comm = {})
+      : server_(sim), type_(type), player_(type, "Solo", params_for(type), std::move(decide), comm) {
     server_bridge::AgentOptions o;
     o.connect.port = server_.agent_port();
     o.sync_mode = true;
@@ -82,6 +82,7 @@ class SoloRobot {
   void cycle(const std::optional<server_bridge::Action>& raw = std::nullopt) {
     server_bridge::Action a = player_.think(percept_);
     if (raw) a = *raw;
+    last_action_ = a;
     std::string msg;
     auto r = server_bridge::encode_action(a, player_.model(), true, msg);
     if (!r) throw std::runtime_error(r.error());
@@ -119,6 +120,7 @@ class SoloRobot {
   }
   Player& player() { return player_; }
   int type() const { return type_; }
+  const server_bridge::Action& last_action() const { return last_action_; }
 
  private:
   InProcessServer server_;
@@ -127,6 +129,7 @@ class SoloRobot {
   std::optional<server_bridge::AgentConnection> connection_;
   server_bridge::PerceptDecoder decoder_;
   server_bridge::Percept percept_;
+  server_bridge::Action last_action_;
   std::optional<server_bridge::MonitorClient> monitor_;
 };
 

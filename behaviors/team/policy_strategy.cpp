@@ -1,0 +1,72 @@
+#include "behaviors/team/policy_strategy.hpp"
+
+#include "agent/decision/observation.hpp"
+#include "agent/decision/received_messages.hpp"
+
+namespace ssl::behaviors {
+
+using agent::TeamPlayMode;
+
+learning::PolicyExpectations soccer_policy_expectations(int team_size) {
+  learning::PolicyExpectations e;
+  e.observation_version = static_cast<std::uint32_t>(agent::kObservationVersion);
+  e.observation_size = agent::kObservationSize;
+  e.actions = agent::actions_for(team_size).size();
+  e.senders = team_size - 1;
+  e.max_message_size = agent::max_comm_bits() / agent::CommLayout{}.bits_per_value;
+  return e;
+}
+
+agent::CommLayout policy_comm_layout(int message_size) {
+  agent::CommLayout layout;
+  layout.values = message_size;
+  return layout;
+}
+
+PolicyStrategy::PolicyStrategy(learning::Policy policy, const Formation& formation, const PolicyStrategyOptions& options)
+    : policy_(std::move(policy)),
+      formation_(&formation),
+      setup_(formation),
+      actions_(agent::actions_for(options.team_size)),
+      options_(options),
+      rng_(options.seed) {}
+
+core::Expected<PolicyStrategy, std::string> PolicyStrategy::load(const std::filesystem::path& file,
+                                                                 const Formation& formation,
+                                                                 const PolicyStrategyOptions& options) {
+  if (options.team_size < 1 || options.team_size > agent::kTeamSize) {
+    return core::Unexpected("team size " + std::to_string(options.team_size) + " (1 to 11)");
+  }
+  auto p = learning::Policy::load(file, soccer_policy_expectations(options.team_size));
+  if (!p) return core::Unexpected(p.error().message);
+  return PolicyStrategy(std::move(*p), formation, options);
+}
+
+core::Expected<PolicyStrategy, std::string> PolicyStrategy::from_policy(learning::Policy policy,
+                                                                        const Formation& formation,
+                                                                        const PolicyStrategyOptions& options) {
+  if (options.team_size < 1 || options.team_size > agent::kTeamSize) {
+    return core::Unexpected("team size " + std::to_string(options.team_size) + " (1 to 11)");
+  }
+  auto checked = learning::Policy::from_file(policy.file(), soccer_policy_expectations(options.team_size));
+  if (!checked) return core::Unexpected(checked.error().message);
+  return PolicyStrategy(std::move(policy), formation, options);
+}
+
+agent::Decision PolicyStrategy::decide(const agent::WorldState& w) {
+  const auto m = w.game.team_play_mode;
+  if (w.game.unum == 0 || m == TeamPlayMode::kGameOver || m == TeamPlayMode::kUnknown ||
+      m == TeamPlayMode::kBeforeKickOff || m == TeamPlayMode::kOurGoal || m == TeamPlayMode::kTheirGoal) {
+    return setup_.decide(w);
+  }
+  const agent::Observation obs = agent::build_observation(w);
+  const std::vector<float> received = agent::received_messages(w, options_.team_size, policy_.message_size());
+  const auto selection = options_.sample ? learning::ActionSelection::kSample : learning::ActionSelection::kGreedy;
+  learning::PolicyStep step = policy_.act(obs.features, received, selection, &rng_);
+  last_action_ = step.action;
+  agent::Decision d = agent::decision_for(actions_, step.action, w, formation_->position(w.game.unum, w.ball.position));
+  d.message = std::move(step.message);
+  return d;
+}
+
+}  // namespace ssl::behaviors

@@ -1,0 +1,166 @@
+// A policy file drives a player on the in-process stand-in: the decisions are the ones the
+// network's most likely action maps to, its messages are said, and a policy made for another
+// observation layout or team is refused.
+#include "behaviors/team/policy_strategy.hpp"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+
+#include "agent/decision/observation.hpp"
+#include "learning/policy/policy_file.hpp"
+#include "solo_robot.hpp"
+
+namespace ssl::behaviors {
+namespace {
+
+namespace fs = std::filesystem;
+using agent::BehaviourId;
+
+constexpr int kTeam = 3;
+constexpr int kActions = kTeam + 2;
+constexpr int kMessage = 2;
+constexpr int kInputs = agent::kObservationSize + (kTeam - 1) * kMessage;
+constexpr float kGain = 20.0f;
+constexpr float kOtherBias = -5.0f;
+
+class ScratchDir {
+ public:
+  ScratchDir() : path_(fs::temp_directory_path() / ("ssl_policy_player_" + std::to_string(::getpid()))) {
+    fs::create_directories(path_);
+  }
+  ~ScratchDir() { fs::remove_all(path_); }
+  const fs::path& path() const { return path_; }
+
+ private:
+  fs::path path_;
+};
+
+// A one-layer actor that stands on our half (self x < 0) and walks to its formation position on
+// theirs (logits ±20 x_self), with a constant communicator: tanh(0.5), tanh(-0.5).
+learning::PolicyFile synthetic_policy(std::uint32_t observation_version = agent::kObservationVersion) {
+  learning::PolicyFile f;
+  f.env_name = "ssl/test";
+  f.observation_version = observation_version;
+  f.observation_size = agent::kObservationSize;
+  f.senders = kTeam - 1;
+  f.message_size = kMessage;
+  f.actions = kActions;
+  f.actor.shape = learning::MlpShape(kInputs, {{kActions, learning::Activation::kLinear}});
+  f.actor.params.assign(f.actor.shape.parameter_count(), 0.0f);
+  const std::size_t w = static_cast<std::size_t>(kInputs) * kActions;  // W is column-major, actions × inputs
+  f.actor.params[0 * kActions + 0] = -kGain;                            // stand   <- -20 self_x
+  f.actor.params[0 * kActions + 4] = kGain;                             // formation <- 20 self_x
+  for (int a : {1, 2, 3}) f.actor.params[w + static_cast<std::size_t>(a)] = kOtherBias;
+  learning::PolicyNetwork comm{learning::MlpShape(agent::kObservationSize, {{4, learning::Activation::kRelu},
+                                                                            {kMessage, learning::Activation::kTanh}}),
+                               {}};
+  comm.params.assign(comm.shape.parameter_count(), 0.0f);
+  comm.params[comm.params.size() - 2] = 0.5f;
+  comm.params[comm.params.size() - 1] = -0.5f;
+  f.communicator = std::move(comm);
+  return f;
+}
+
+// The action the synthetic network prefers, worked out by hand (nullopt within a hair of a tie).
+std::optional<int> expected_action(const std::vector<float>& obs) {
+  const double x = obs[0];
+  std::array<double, kActions> logits{-kGain * x, kOtherBias, kOtherBias, kOtherBias, kGain * x};
+  std::array<double, kActions> sorted = logits;
+  std::sort(sorted.begin(), sorted.end());
+  if (sorted[kActions - 1] - sorted[kActions - 2] < 1e-3) return std::nullopt;
+  return static_cast<int>(std::max_element(logits.begin(), logits.end()) - logits.begin());
+}
+
+TEST(PolicyStrategy, DrivesAPlayerWithTheNetworksMostLikelyActions) {
+  ScratchDir dir;
+  const auto path = dir.path() / "synthetic.pol";
+  ASSERT_TRUE(learning::write_policy_file(path, synthetic_policy()));
+  const Formation& formation = default_formation();
+  auto loaded = PolicyStrategy::load(path, formation, {kTeam, false, 1});
+  ASSERT_TRUE(loaded) << loaded.error();
+  auto strategy = std::make_shared<PolicyStrategy>(std::move(*loaded));
+  EXPECT_EQ(strategy->comm_layout().values, kMessage);
+
+  int checked = 0, mismatched = 0;
+  std::array<int, kActions> taken{};
+  Decider decide = [&](const agent::WorldState& w) {
+    const agent::Decision d = strategy->decide(w);
+    if (w.game.team_play_mode != agent::TeamPlayMode::kPlayOn) return d;
+    const auto obs = agent::build_observation(w).features;
+    if (const auto a = expected_action(obs)) {
+      const agent::Decision want =
+          agent::decision_for(strategy->actions(), *a, w, formation.position(w.game.unum, w.ball.position));
+      ++checked;
+      ++taken[static_cast<std::size_t>(*a)];
+      if (strategy->last_action() != *a || d.behaviour != want.behaviour ||
+          (d.target.position - want.target.position).norm() > 1e-12) {
+        ++mismatched;
+      }
+    }
+    return d;
+  };
+  testing::SoloRobot robot(0, decide, testing::quiet_sim(), strategy->comm_layout());
+  robot.trainer(server_bridge::trainer::play_mode(server_bridge::PlayMode::kPlayOn));
+  int says = 0;
+  double worst_message = 0;
+  auto run = [&](int cycles) {
+    for (int i = 0; i < cycles; ++i) {
+      robot.cycle();
+      const auto& say = robot.last_action().say;
+      if (!say) continue;
+      const auto m = agent::decode_team_message(*say, strategy->comm_layout(), robot.player().world().game.game_time_s);
+      ASSERT_TRUE(m) << *say;
+      ASSERT_EQ(m->comm.size(), static_cast<std::size_t>(kMessage));
+      worst_message = std::max({worst_message, std::abs(m->comm[0] - std::tanh(0.5)), std::abs(m->comm[1] + std::tanh(0.5))});
+      ++says;
+    }
+  };
+  robot.place(3, 0, 0);
+  run(150);
+  const BehaviourId on_their_half = robot.player().last_decision().behaviour;
+  robot.place(-3, 0, 0);
+  run(150);
+  const BehaviourId on_our_half = robot.player().last_decision().behaviour;
+  std::printf("policy player: %d decisions checked, %d mismatched; stand %d, formation %d; %d says, message error %.4f\n",
+              checked, mismatched, taken[0], taken[4], says, worst_message);
+  EXPECT_GT(checked, 10);
+  EXPECT_EQ(mismatched, 0);
+  EXPECT_GT(taken[4], 0);
+  EXPECT_GT(taken[0], 0);
+  EXPECT_EQ(on_their_half, BehaviourId::kWalkTo);
+  EXPECT_EQ(on_our_half, BehaviourId::kStand);
+  EXPECT_GT(says, 0);
+  EXPECT_LT(worst_message, 1.0 / 63 + 1e-6);  // one 6-bit step
+}
+
+TEST(PolicyStrategy, RefusesAPolicyForAnotherObservationLayoutOrTeam) {
+  ScratchDir dir;
+  const auto path = dir.path() / "other_version.pol";
+  ASSERT_TRUE(learning::write_policy_file(path, synthetic_policy(agent::kObservationVersion + 1)));
+  auto r = PolicyStrategy::load(path, default_formation(), {kTeam, false, 1});
+  ASSERT_FALSE(r);
+  EXPECT_NE(r.error().find("observation layout version"), std::string::npos) << r.error();
+
+  const auto unknown = dir.path() / "unknown_version.pol";
+  ASSERT_TRUE(learning::write_policy_file(unknown, synthetic_policy(learning::kUnknownObservationVersion)));
+  r = PolicyStrategy::load(unknown, default_formation(), {kTeam, false, 1});
+  ASSERT_FALSE(r);
+  EXPECT_NE(r.error().find("unknown in the file"), std::string::npos) << r.error();
+
+  const auto good = dir.path() / "good.pol";
+  ASSERT_TRUE(learning::write_policy_file(good, synthetic_policy()));
+  r = PolicyStrategy::load(good, default_formation(), {11, false, 1});  // 13 actions for 11 players
+  ASSERT_FALSE(r);
+  EXPECT_NE(r.error().find("action count is 5 in the file, 13 here"), std::string::npos) << r.error();
+
+  r = PolicyStrategy::load(dir.path() / "missing.pol", default_formation(), {kTeam, false, 1});
+  ASSERT_FALSE(r);
+}
+
+}  // namespace
+}  // namespace ssl::behaviors
