@@ -54,9 +54,14 @@ core::Expected<Envelope, EnvelopeFailure> read_envelope(const std::filesystem::p
   const std::string name = path.string();
   std::ifstream in(path, std::ios::binary);
   if (!in) return core::Unexpected(EnvelopeFailure{EnvelopeError::kIo, name + ": cannot open"});
-  Envelope e;
-  e.data.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  std::vector<char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   if (in.bad()) return core::Unexpected(EnvelopeFailure{EnvelopeError::kIo, name + ": read failed"});
+  return parse_envelope(std::move(bytes), name);
+}
+
+core::Expected<Envelope, EnvelopeFailure> parse_envelope(std::vector<char> bytes, const std::string& name) {
+  Envelope e;
+  e.data = std::move(bytes);
   if (e.data.size() < 8 || std::memcmp(e.data.data(), kMagic, 8) != 0) {
     return core::Unexpected(
         EnvelopeFailure{EnvelopeError::kBadMagic, name + ": not a 3dSSL checkpoint or policy file (bad magic)"});

@@ -114,6 +114,8 @@ struct Envelope {
 };
 
 core::Expected<Envelope, EnvelopeFailure> read_envelope(const std::filesystem::path& path);
+// The same checks on bytes already in memory; `source` names them in messages.
+core::Expected<Envelope, EnvelopeFailure> parse_envelope(std::vector<char> bytes, const std::string& source);
 
 // Writes the envelope of `payload` atomically; the error names the path and the failing call.
 // `version` is for tests that make files of an older format.

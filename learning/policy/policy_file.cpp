@@ -158,9 +158,10 @@ core::Expected<core::Ok, PolicyError> write_policy_file(const std::filesystem::p
   return core::Ok{};
 }
 
-core::Expected<PolicyFile, PolicyError> read_policy_file(const std::filesystem::path& path) {
-  const std::string name = path.string();
-  auto envelope = read_envelope(path);
+namespace {
+
+core::Expected<PolicyFile, PolicyError> decode(const core::Expected<Envelope, EnvelopeFailure>& envelope,
+                                               const std::string& name) {
   if (!envelope) {
     const auto& e = envelope.error();
     switch (e.kind) {
@@ -209,6 +210,16 @@ core::Expected<PolicyFile, PolicyError> read_policy_file(const std::filesystem::
   }
   if (auto ok = validate_policy_file(f, name); !ok) return core::Unexpected(ok.error());
   return f;
+}
+
+}  // namespace
+
+core::Expected<PolicyFile, PolicyError> read_policy_file(const std::filesystem::path& path) {
+  return decode(read_envelope(path), path.string());
+}
+
+core::Expected<PolicyFile, PolicyError> parse_policy_file(std::vector<char> bytes, const std::string& source) {
+  return decode(parse_envelope(std::move(bytes), source), source);
 }
 
 }  // namespace ssl::learning

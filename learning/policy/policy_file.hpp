@@ -75,5 +75,7 @@ core::Expected<core::Ok, PolicyError> validate_policy_file(const PolicyFile& fil
 
 core::Expected<core::Ok, PolicyError> write_policy_file(const std::filesystem::path& path, const PolicyFile& file);
 core::Expected<PolicyFile, PolicyError> read_policy_file(const std::filesystem::path& path);
+// The same on the bytes of a file; `source` names them in messages.
+core::Expected<PolicyFile, PolicyError> parse_policy_file(std::vector<char> bytes, const std::string& source);
 
 }  // namespace ssl::learning

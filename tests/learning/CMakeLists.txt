@@ -29,3 +29,6 @@ target_compile_definitions(learning_training_tests PRIVATE SSL_SOURCE_DIR="${PRO
 ssl_add_test(learning_allocation_tests
   SOURCES allocation_test.cpp
   LIBS ssl_learning ssl_envs_poc)
+
+ssl_add_fuzzer(policy_file_fuzz SOURCES policy_file_fuzz.cpp LIBS ssl_learning_policy
+               SEEDS ${PROJECT_SOURCE_DIR}/tests/fixtures/policy_payloads)

@@ -175,6 +175,20 @@ TEST(PolicyFile, RefusesAWellSealedButInconsistentPayload) {
   EXPECT_NE(r.error().message.find("unknown activation code 77"), std::string::npos) << r.error().message;
 }
 
+// The fuzzer's seed is a valid payload (so that mutations start from a file that loads).
+TEST(PolicyFile, TheFuzzSeedPayloadLoads) {
+  ScratchDir dir("policy_seed");
+  const std::string payload = read_text(fs::path(SSL_TEST_FIXTURES) / "policy_payloads" / "minimal.bin");
+  ASSERT_FALSE(payload.empty());
+  const auto path = dir.path() / "seed.pol";
+  ASSERT_TRUE(write_envelope(path, FileKind::kPolicy, {payload.data(), payload.size()}));
+  const std::string bytes = read_text(path);
+  auto f = parse_policy_file({bytes.begin(), bytes.end()}, "seed");
+  ASSERT_TRUE(f) << f.error().message;
+  EXPECT_EQ(f->env_name, "fuzz/env");
+  EXPECT_TRUE(Policy::from_file(std::move(*f)));
+}
+
 TEST(PolicyFile, TrainingCheckpointsAreNotPolicies) {
   ScratchDir dir("policy_kind");
   Checkpoint c;
