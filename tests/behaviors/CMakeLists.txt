@@ -21,3 +21,8 @@ add_test(NAME behaviors.full_team_start_kill
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/full_team_test.sh $<TARGET_FILE:ssl-standin> $<TARGET_FILE:ssl-agent>
           ${PROJECT_SOURCE_DIR})
 set_tests_properties(behaviors.full_team_start_kill PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
+
+ssl_add_test(behaviors_policy_tests
+  SOURCES
+    policy_strategy_test.cpp
+  LIBS ssl_behaviors ssl_server_bridge_standin)
