@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <sstream>
 #include <stdexcept>
 
 #include "core/config/xml_document.hpp"
@@ -23,6 +24,15 @@ const core::XmlSchema& schema() {
   static const core::XmlSchema s = core::XmlSchema::from_text(robot_model_schema(), "robot_model.xsd");
   return s;
 }
+
+std::vector<std::string> split_names(const std::string& list) {
+  std::vector<std::string> names;
+  std::istringstream in(list);
+  for (std::string n; in >> n;) names.push_back(n);
+  return names;
+}
+
+bool self_collision_box(const BodyModel& b) { return b.shape == BodyShape::kBox && b.collider != ColliderKind::kNone; }
 
 double deg_to_rad(double deg) { return deg * std::numbers::pi / 180.0; }
 
@@ -56,6 +66,15 @@ BodyModel read_body(const XmlElement& e, const RobotModel& model) {
   b.centre_m = position(e);
   const std::string collider = e.get<std::string>("collider");
   b.collider = collider == "robot" ? ColliderKind::kRobot : collider == "foot" ? ColliderKind::kFoot : ColliderKind::kNone;
+  if (auto list = e.find_attribute("not_collide_with")) {
+    if (!self_collision_box(b)) e.fail("'" + b.name + "' is not a box with a collider: not_collide_with has no meaning");
+    for (const auto& other : split_names(*list)) {
+      // The real check is one-way: the later collider names the earlier one (protocol.md 13.7).
+      const int i = model.body_index(other);
+      if (i < 0) e.fail("not_collide_with body '" + other + "' is not defined above '" + b.name + "'");
+      b.not_collide_with.push_back(i);
+    }
+  }
   return b;
 }
 
@@ -110,6 +129,19 @@ RobotModel read_model(const core::XmlDocument& doc) {
     if (count != 1) {
       root.fail("body '" + model.bodies[b].name + "' is the child of " + std::to_string(count) +
                 " joints; expected exactly one");
+    }
+  }
+  // Freeze effectors name joints, which are read after the bodies.
+  std::size_t b = 0;
+  for (const auto& e : root.children("body")) {
+    BodyModel& body = model.bodies[b++];
+    auto list = e.find_attribute("freeze_effectors");
+    if (!list) continue;
+    if (!self_collision_box(body)) e.fail("'" + body.name + "' is not a box with a collider: freeze_effectors has no meaning");
+    for (const auto& effector : split_names(*list)) {
+      const auto id = joint_from_effector(effector);
+      if (!id || !model.has_joint(*id)) e.fail("freeze effector '" + effector + "' is not a joint of this robot");
+      body.freeze_joints.push_back(*id);
     }
   }
   const auto camera = root.child("camera");

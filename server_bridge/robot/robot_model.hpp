@@ -28,6 +28,10 @@ struct BodyModel {
   double length_m = 0;                                  // capsules: cylinder length along local z
   Eigen::Vector3d centre_m = Eigen::Vector3d::Zero();   // relative to the torso centre at spawn
   ColliderKind collider = ColliderKind::kNone;
+  // The referee's self-collision check (protocol.md 13.7): bodies defined above this one that
+  // it is not tested against, and the joints whose effectors a hit freezes.
+  std::vector<int> not_collide_with;
+  std::vector<JointId> freeze_joints;
 };
 
 struct JointModel {

@@ -17,6 +17,7 @@ ssl_add_layer(server_bridge/standin
     rules/referee_pass_mode.cpp
     rules/referee_fouls.cpp
     rules/beam_rule.cpp
+    rules/self_collision.cpp
     rules/team_roster.cpp
   PUBLIC_LIBS ssl_server_bridge ssl_core PkgConfig::ODE Boost::headers Threads::Threads)
 

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <numbers>
+#include <vector>
 
 #include "core/config/config_error.hpp"
 
@@ -91,6 +92,46 @@ TEST(RobotModel, BadFilesAreRefusedWithFileAndLine) {
   expect_error(head + torso + neck + joint("hj1", "he1") + joint("hj1", "he1") + tail, 5, "duplicate joint 'hj1'");
   expect_error(head + torso + neck + tail, 4, "Expected is ( joint )");
   expect_error(head + torso + torso + neck + joint("hj1", "he1") + tail, 3, "duplicate body 'torso'");
+
+  // Self-collision lists: optional (files without them still load), on boxes with colliders only.
+  const std::string box_neck =
+      "<body name=\"neck\" parent=\"torso\" mass=\"1\" shape=\"box\" sx=\"1\" sy=\"1\" sz=\"1\" x=\"0\" "
+      "y=\"0\" z=\"0\" collider=\"robot\" ";
+  EXPECT_NO_THROW(parse_robot_model(
+      head + torso + box_neck + "not_collide_with=\"torso\" freeze_effectors=\"he1\"/>\n" + joint("hj1", "he1") + tail,
+      "ok.xml"));
+  expect_error(head + torso + box_neck + "not_collide_with=\"head\"/>\n" + joint("hj1", "he1") + tail, 3,
+               "not_collide_with body 'head' is not defined above 'neck'");
+  expect_error(head + torso + box_neck + "freeze_effectors=\"he2\"/>\n" + joint("hj1", "he1") + tail, 3,
+               "freeze effector 'he2' is not a joint of this robot");
+  const std::string sphere_neck = neck.substr(0, neck.size() - 3) + " freeze_effectors=\"he1\"/>\n";
+  expect_error(head + torso + sphere_neck + joint("hj1", "he1") + tail, 3, "not a box with a collider");
+}
+
+// protocol.md 13.4 and 13.7 (naoarm.rsg, naoleg.rsg, naolegtoe.rsg).
+TEST(RobotModel, SelfCollisionListsAsTheRsg) {
+  using enum JointId;
+  for (int type = 0; type < kNaoTypeCount; ++type) {
+    const RobotModel& m = nao_model(type);
+    auto body = [&](const char* name) -> const BodyModel& { return m.bodies[static_cast<std::size_t>(m.body_index(name))]; };
+    auto idx = [&](const char* name) { return m.body_index(name); };
+    EXPECT_EQ(body("rthigh").not_collide_with, std::vector<int>{idx("torso")});
+    EXPECT_EQ(body("lshank").not_collide_with, std::vector<int>{idx("lthigh")});
+    EXPECT_EQ(body("rfoot").not_collide_with, std::vector<int>{idx("rshank")});
+    EXPECT_TRUE(body("torso").not_collide_with.empty());
+    EXPECT_TRUE(body("torso").freeze_joints.empty());
+    EXPECT_TRUE(body("rupperarm").not_collide_with.empty());
+    const std::vector<JointId> rarm{kRShoulderPitch, kRShoulderYaw, kRArmRoll, kRElbow};
+    EXPECT_EQ(body("rupperarm").freeze_joints, rarm);
+    EXPECT_EQ(body("rlowerarm").freeze_joints, rarm);
+    std::vector<JointId> lleg{kLHipYawPitch, kLHipRoll, kLHipPitch, kLKnee, kLAnklePitch, kLAnkleRoll};
+    if (type == 4) lleg.push_back(kLToe);
+    for (const char* part : {"lthigh", "lshank", "lfoot"}) EXPECT_EQ(body(part).freeze_joints, lleg) << part;
+    if (type == 4) {
+      EXPECT_EQ(body("ltoe").not_collide_with, std::vector<int>{idx("lfoot")});
+      EXPECT_EQ(body("ltoe").freeze_joints, lleg);
+    }
+  }
 }
 
 }  // namespace

@@ -7,25 +7,25 @@
   <body name="neck" parent="torso" mass="0.05" shape="capsule" radius="0.015" length="0.08" x="0.0" y="0.0" z="0.09" collider="robot"/>
   <body name="head" parent="neck" mass="0.35" shape="sphere" radius="0.065" x="0.0" y="0.0" z="0.155" collider="robot"/>
   <body name="rshoulder" parent="torso" mass="0.07" shape="sphere" radius="0.01" x="0.098" y="0.0" z="0.075" collider="none"/>
-  <body name="rupperarm" parent="rshoulder" mass="0.15" shape="box" sx="0.07" sy="0.08" sz="0.06" x="0.108" y="0.02" z="0.075" collider="robot"/>
+  <body name="rupperarm" parent="rshoulder" mass="0.15" shape="box" sx="0.07" sy="0.08" sz="0.06" x="0.108" y="0.02" z="0.075" collider="robot" freeze_effectors="rae1 rae2 rae3 rae4"/>
   <body name="relbow" parent="rupperarm" mass="0.035" shape="sphere" radius="0.01" x="0.098" y="0.09" z="0.084" collider="none"/>
-  <body name="rlowerarm" parent="relbow" mass="0.2" shape="box" sx="0.05" sy="0.11" sz="0.05" x="0.098" y="0.14" z="0.084" collider="robot"/>
+  <body name="rlowerarm" parent="relbow" mass="0.2" shape="box" sx="0.05" sy="0.11" sz="0.05" x="0.098" y="0.14" z="0.084" collider="robot" freeze_effectors="rae1 rae2 rae3 rae4"/>
   <body name="rhip1" parent="torso" mass="0.09" shape="sphere" radius="0.01" x="0.055" y="-0.01" z="-0.115" collider="none"/>
   <body name="rhip2" parent="rhip1" mass="0.125" shape="sphere" radius="0.01" x="0.055" y="-0.01" z="-0.115" collider="none"/>
-  <body name="rthigh" parent="rhip2" mass="0.275" shape="box" sx="0.07" sy="0.07" sz="0.14" x="0.055" y="0.0" z="-0.155" collider="robot"/>
-  <body name="rshank" parent="rthigh" mass="0.225" shape="box" sx="0.08" sy="0.07" sz="0.11" x="0.055" y="0.005" z="-0.28" collider="robot"/>
+  <body name="rthigh" parent="rhip2" mass="0.275" shape="box" sx="0.07" sy="0.07" sz="0.14" x="0.055" y="0.0" z="-0.155" collider="robot" not_collide_with="torso" freeze_effectors="rle1 rle2 rle3 rle4 rle5 rle6"/>
+  <body name="rshank" parent="rthigh" mass="0.225" shape="box" sx="0.08" sy="0.07" sz="0.11" x="0.055" y="0.005" z="-0.28" collider="robot" not_collide_with="rthigh" freeze_effectors="rle1 rle2 rle3 rle4 rle5 rle6"/>
   <body name="rankle" parent="rshank" mass="0.125" shape="sphere" radius="0.01" x="0.055" y="-0.005" z="-0.335" collider="none"/>
-  <body name="rfoot" parent="rankle" mass="0.2" shape="box" sx="0.08" sy="0.16" sz="0.02" x="0.055" y="0.025" z="-0.375" collider="foot"/>
+  <body name="rfoot" parent="rankle" mass="0.2" shape="box" sx="0.08" sy="0.16" sz="0.02" x="0.055" y="0.025" z="-0.375" collider="foot" not_collide_with="rshank" freeze_effectors="rle1 rle2 rle3 rle4 rle5 rle6"/>
   <body name="lshoulder" parent="torso" mass="0.07" shape="sphere" radius="0.01" x="-0.098" y="0.0" z="0.075" collider="none"/>
-  <body name="lupperarm" parent="lshoulder" mass="0.15" shape="box" sx="0.07" sy="0.08" sz="0.06" x="-0.108" y="0.02" z="0.075" collider="robot"/>
+  <body name="lupperarm" parent="lshoulder" mass="0.15" shape="box" sx="0.07" sy="0.08" sz="0.06" x="-0.108" y="0.02" z="0.075" collider="robot" freeze_effectors="lae1 lae2 lae3 lae4"/>
   <body name="lelbow" parent="lupperarm" mass="0.035" shape="sphere" radius="0.01" x="-0.098" y="0.09" z="0.084" collider="none"/>
-  <body name="llowerarm" parent="lelbow" mass="0.2" shape="box" sx="0.05" sy="0.11" sz="0.05" x="-0.098" y="0.14" z="0.084" collider="robot"/>
+  <body name="llowerarm" parent="lelbow" mass="0.2" shape="box" sx="0.05" sy="0.11" sz="0.05" x="-0.098" y="0.14" z="0.084" collider="robot" freeze_effectors="lae1 lae2 lae3 lae4"/>
   <body name="lhip1" parent="torso" mass="0.09" shape="sphere" radius="0.01" x="-0.055" y="-0.01" z="-0.115" collider="none"/>
   <body name="lhip2" parent="lhip1" mass="0.125" shape="sphere" radius="0.01" x="-0.055" y="-0.01" z="-0.115" collider="none"/>
-  <body name="lthigh" parent="lhip2" mass="0.275" shape="box" sx="0.07" sy="0.07" sz="0.14" x="-0.055" y="0.0" z="-0.155" collider="robot"/>
-  <body name="lshank" parent="lthigh" mass="0.225" shape="box" sx="0.08" sy="0.07" sz="0.11" x="-0.055" y="0.005" z="-0.28" collider="robot"/>
+  <body name="lthigh" parent="lhip2" mass="0.275" shape="box" sx="0.07" sy="0.07" sz="0.14" x="-0.055" y="0.0" z="-0.155" collider="robot" not_collide_with="torso" freeze_effectors="lle1 lle2 lle3 lle4 lle5 lle6"/>
+  <body name="lshank" parent="lthigh" mass="0.225" shape="box" sx="0.08" sy="0.07" sz="0.11" x="-0.055" y="0.005" z="-0.28" collider="robot" not_collide_with="lthigh" freeze_effectors="lle1 lle2 lle3 lle4 lle5 lle6"/>
   <body name="lankle" parent="lshank" mass="0.125" shape="sphere" radius="0.01" x="-0.055" y="-0.005" z="-0.335" collider="none"/>
-  <body name="lfoot" parent="lankle" mass="0.2" shape="box" sx="0.08" sy="0.16" sz="0.02" x="-0.055" y="0.025" z="-0.375" collider="foot"/>
+  <body name="lfoot" parent="lankle" mass="0.2" shape="box" sx="0.08" sy="0.16" sz="0.02" x="-0.055" y="0.025" z="-0.375" collider="foot" not_collide_with="lshank" freeze_effectors="lle1 lle2 lle3 lle4 lle5 lle6"/>
   <joint perceptor="hj1" effector="he1" parent="torso" child="neck" x="0.0" y="0.0" z="0.09" ax="0.0" ay="0.0" az="1.0" min_deg="-120.0" max_deg="120.0" max_speed_rad_s="6.13954"/>
   <joint perceptor="hj2" effector="he2" parent="neck" child="head" x="0.0" y="0.0" z="0.15" ax="1.0" ay="0.0" az="0.0" min_deg="-45.0" max_deg="45.0" max_speed_rad_s="6.13954"/>
   <joint perceptor="raj1" effector="rae1" parent="torso" child="rshoulder" x="0.098" y="0.0" z="0.075" ax="1.0" ay="0.0" az="0.0" min_deg="-120.0" max_deg="120.0" max_speed_rad_s="6.13954"/>

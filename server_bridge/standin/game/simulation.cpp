@@ -65,6 +65,7 @@ Simulation::Simulation(SimulationOptions options)
       params_(rule_params(options)),
       rng_(options.seed),
       referee_(params_, options.seed ^ 0x5eed, options.referee ? RefereeMode::kOn : RefereeMode::kOff),
+      self_collision_(SelfCollisionParams{.step_s = params_.step_s}),
       scene_cache_(std::make_unique<SceneCache>()) {}
 
 Simulation::~Simulation() = default;
@@ -79,6 +80,7 @@ void Simulation::remove_client(int client) {
   if (!c) return;
   if (c->robot >= 0) {
     world_.remove_robot(c->robot);
+    self_collision_.forget(c->robot);
     scene_changed_ = true;
   }
   if (c->side != Side::kUnknown) {
@@ -304,12 +306,48 @@ void Simulation::step() {
   world_.step();
   time_s_ += kStepS;
   apply(referee_.step(referee_view()));
+  check_self_collisions();
   if (referee_.play_mode() != before) {
     log()->info("{} at {:.2f} s, score {}:{}", server_bridge::play_mode_name(referee_.play_mode()), referee_.game_time_s(),
                 referee_.score_left(), referee_.score_right());
   }
   for (auto& c : clients_) {
     if (c) c->pass_requested = false;
+  }
+}
+
+// The rule aspect's self-collision pass runs after the play-mode update of the same cycle, so
+// it sees this cycle's pause flag and game time; freezes act on the commands of the next cycle.
+void Simulation::check_self_collisions() {
+  std::vector<SelfCollisionRobot> robots;
+  for (const auto& c : clients_) {
+    // Only agents with a team are checked (GetAgentStates by team).
+    if (!c || c->robot < 0 || c->side == Side::kUnknown) continue;
+    const auto& model = world_.model(c->robot);
+    SelfCollisionRobot r{c->robot, &model, {}, {}};
+    for (std::size_t b = 0; b < model.bodies.size(); ++b) {
+      const BodyPose p = world_.body_pose(c->robot, static_cast<int>(b));
+      r.body_centres_m.push_back(p.position_m);
+      r.body_rotations.push_back(p.rotation);
+    }
+    robots.push_back(std::move(r));
+  }
+  // Without the referee the pause flag is never updated; the modes that pause the real game
+  // stand for it, so that skills trained in a held PlayOn still meet the freeze.
+  const bool paused = options_.referee ? referee_.paused() : beam_allowed(referee_.play_mode());
+  const SelfCollisionEvents events = self_collision_.step(robots, referee_.game_time_s(), paused);
+  for (const auto& hit : events.hits) {
+    const auto& bodies = world_.model(hit.robot).bodies;
+    log()->debug("self-collision of robot {} at {:.2f} s: {} with {}, {} effectors frozen", hit.robot,
+                 referee_.game_time_s(), bodies[static_cast<std::size_t>(hit.body_a)].name,
+                 bodies[static_cast<std::size_t>(hit.body_b)].name, hit.frozen.size());
+  }
+  for (const auto& change : events.changes) {
+    if (!change.frozen) {
+      log()->debug("robot {}: {} released at {:.2f} s", change.robot, server_bridge::effector_name(change.joint),
+                   referee_.game_time_s());
+    }
+    world_.set_frozen(change.robot, change.joint, change.frozen);
   }
 }
 

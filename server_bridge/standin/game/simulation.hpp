@@ -17,6 +17,7 @@
 #include "server_bridge/standin/physics/physics_world.hpp"
 #include "server_bridge/standin/rules/referee.hpp"
 #include "server_bridge/standin/rules/rule_params.hpp"
+#include "server_bridge/standin/rules/self_collision.hpp"
 #include "server_bridge/standin/rules/team_roster.hpp"
 #include "server_bridge/standin/sense/hearing_router.hpp"
 #include "server_bridge/standin/sense/sense_frame.hpp"
@@ -79,6 +80,7 @@ class Simulation {
   void sense(Client& c, const VisionWorld& seen, std::vector<server_bridge::HeardMessage> heard);
   void route_says(std::vector<std::vector<server_bridge::HeardMessage>>& heard);
   void apply(const RefereeActions& actions);
+  void check_self_collisions();
   RefereeView referee_view() const;
   VisionWorld vision_world() const;
   Client* find_robot(server_bridge::Side side, int unum);
@@ -91,6 +93,7 @@ class Simulation {
   std::vector<std::unique_ptr<Client>> clients_;  // null after removal
   TeamRoster roster_;
   Referee referee_;
+  SelfCollisionRule self_collision_;
   HearingRouter hearing_;
   std::vector<SayCommand> says_;  // said in the last act phase, heard at the next sense
   std::optional<std::pair<server_bridge::Side, int>> selected_;  // the trainer's (select ...)

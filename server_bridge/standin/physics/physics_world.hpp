@@ -48,6 +48,9 @@ class PhysicsWorld {
   void command_joint(int robot, server_bridge::JointId joint, double velocity_rad_s);
   std::optional<double> joint_angle_rad(int robot, server_bridge::JointId joint) const;
   void set_frozen(int robot, server_bridge::JointId joint, bool frozen);
+  bool frozen(int robot, server_bridge::JointId joint) const {
+    return robots_.at(static_cast<std::size_t>(robot))->frozen[server_bridge::index_of(joint)];
+  }
   // Off for a new robot; on once it has been placed on the field.
   void set_collides_with_robots(int robot, bool on) { robots_.at(static_cast<std::size_t>(robot))->collides_with_robots = on; }
 

@@ -6,8 +6,9 @@
 // the GS perceptor reports.
 //
 // Not modelled (they need contact details the view does not carry): charging fouls, touching
-// groups, self-collision freezes; and the "safe reposition" search the server runs after a move
-// (GetSafeReposition), so robots go exactly to the computed targets.
+// groups; and the "safe reposition" search the server runs after a move
+// (GetSafeReposition), so robots go exactly to the computed targets. The self-collision freeze
+// is its own rule (self_collision.hpp).
 #include <array>
 #include <cstdint>
 #include <optional>

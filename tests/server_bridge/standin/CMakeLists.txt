@@ -17,3 +17,7 @@ ssl_add_test(standin_rules_tests
     beam_rule_test.cpp
     team_roster_test.cpp
   LIBS ssl_server_bridge_standin)
+
+ssl_add_test(standin_self_collision_tests
+  SOURCES self_collision_test.cpp
+  LIBS ssl_server_bridge_standin)
