@@ -14,8 +14,8 @@ namespace {
 
 // CheckSeparatingPlane of boxcollider.cpp: `axis` is not normalised, `tolerance_m` is not
 // scaled with it.
-bool separates(const Eigen::Vector3d& d, const Eigen::Vector3d& axis, const OrientedBox& a, const OrientedBox& b,
-               double tolerance_m) {
+bool separates(const Eigen::Vector3d& d, const Eigen::Vector3d& axis, const OrientedBox& a,
+               const OrientedBox& b, double tolerance_m) {
   double reach = 0;
   for (int i = 0; i < 3; ++i) {
     reach += std::abs((a.rotation.col(i) * (0.5 * a.size_m[i])).dot(axis));

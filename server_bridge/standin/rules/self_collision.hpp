@@ -27,11 +27,11 @@ struct OrientedBox {
 bool boxes_collide(const OrientedBox& a, const OrientedBox& b, double tolerance_m);
 
 struct SelfCollisionParams {
-  double tolerance_m = 0.04;    // SelfCollisionsTolerance
-  double frozen_time_s = 1.0;   // SelfCollisionJointFrozenTime
-  double thaw_time_s = 2.0;     // SelfCollisionJointThawTime
-  bool freeze = true;           // FoulOnSelfCollisions (with SelfCollisionBeamPenalty false)
-  double step_s = 0.02;         // slack at the time boundaries: half of it
+  double tolerance_m = 0.04;   // SelfCollisionsTolerance
+  double frozen_time_s = 1.0;  // SelfCollisionJointFrozenTime
+  double thaw_time_s = 2.0;    // SelfCollisionJointThawTime
+  bool freeze = true;          // FoulOnSelfCollisions (with SelfCollisionBeamPenalty false)
+  double step_s = 0.02;        // slack at the time boundaries: half of it
 };
 
 struct SelfCollisionRobot {

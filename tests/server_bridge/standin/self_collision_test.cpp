@@ -27,8 +27,8 @@ using enum server_bridge::JointId;
 constexpr double kDeg = std::numbers::pi / 180.0;
 
 Eigen::Matrix3d generic_rotation() {
-  return (Eigen::AngleAxisd(0.7, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(0.5, Eigen::Vector3d::UnitX()) *
-          Eigen::AngleAxisd(0.9, Eigen::Vector3d::UnitY()))
+  return (Eigen::AngleAxisd(0.7, Eigen::Vector3d::UnitZ()) *
+          Eigen::AngleAxisd(0.5, Eigen::Vector3d::UnitX()) * Eigen::AngleAxisd(0.9, Eigen::Vector3d::UnitY()))
       .toRotationMatrix();
 }
 
