@@ -7,7 +7,7 @@ namespace ssl::behaviors {
 using server_bridge::index_of;
 
 namespace {
-constexpr double kStopMarginRad = 0.035;  // 2 degrees
+constexpr double kStopMarginRad = 0.0175;  // 1 degree: a 0 target of a joint whose stop is at 1 degree stays 0
 }  // namespace
 
 void JointTargets::overlay(const JointTargets& other) {

@@ -35,7 +35,7 @@ struct ControlGains {
   double max_speed_rad_s = 6.0;  // below every type's motor limit (protocol.md 6.4)
 };
 
-// Targets are clamped 2 degrees inside the model's joint range first, so the controller never
+// Targets are clamped 1 degree inside the model's joint range first, so the controller never
 // drives a joint onto its stop (where the server ignores commands). Joints the type lacks are skipped.
 JointCommands p_control(const JointTargets& targets, const agent::JointAngles& current,
                         const server_bridge::RobotModel& model, const ControlGains& gains);

@@ -68,6 +68,22 @@ SkillParams read(const core::XmlDocument& doc) {
   p.walk.max_turn_rad = rad(w, "max_turn_deg");
   p.walk.step_change_m = w.get_in<double>("step_change_m", 0.0, 0.2);
   p.walk.balance_gain = w.get<double>("balance_gain");
+  for (const auto& f : root.children("fast_walk")) {
+    auto& q = p.fast_walk;
+    q.enabled = true;
+    q.step_period_s = f.get_in<double>("step_period_s", 0.04, 2.0);
+    q.double_support = f.get_in<double>("double_support", 0.0, 0.9);
+    q.lift_m = f.get_in<double>("lift_m", 0.0, 0.1);
+    q.sway_m = f.get_in<double>("sway_m", 0.0, 0.1);
+    q.max_forward_m = f.get_in<double>("max_forward_m", 0.0, 0.2);
+    q.step_change_m = f.get_in<double>("step_change_m", 0.0, 0.2);
+    q.balance_gain = f.get<double>("balance_gain");
+    q.foot_height_m = f.get_in<double>("foot_height_m", 0.1, 0.6);
+    q.foot_forward_m = f.get<double>("foot_forward_m");
+    q.foot_spread_m = f.get<double>("foot_spread_m");
+    q.torso_lean_rad = rad(f, "torso_lean_deg");
+    q.blend_per_step = f.get_in<double>("blend_per_step", 0.01, 1.0);
+  }
   const auto h = root.child("head");
   p.head.scan_amplitude_rad = rad(h, "scan_amplitude_deg");
   p.head.scan_period_s = h.get_in<double>("scan_period_s", 0.1, 60.0);

@@ -35,6 +35,26 @@ struct WalkParams {
   double balance_gain = 0;       // hip pitch correction per radian of torso pitch
 };
 
+// The fast gait the walk blends into as the forward speed grows (optional): the slow gait of
+// WalkParams/PostureParams is the one that positions the robot precisely, this one covers
+// ground. The engine blends every number below between the two, step by step, so neither has
+// to be stable at the other's speeds.
+struct FastWalkParams {
+  bool enabled = false;
+  double step_period_s = 0.12;
+  double double_support = 0.05;
+  double lift_m = 0.06;
+  double sway_m = 0.0;
+  double max_forward_m = 0.09;   // per step
+  double step_change_m = 0.03;
+  double balance_gain = 0;
+  double foot_height_m = 0.34;
+  double foot_forward_m = -0.03;
+  double foot_spread_m = -0.01;
+  double torso_lean_rad = 0.17;
+  double blend_per_step = 0.25;  // largest change of the blend (0 slow .. 1 fast) between steps
+};
+
 struct HeadParams {
   double scan_amplitude_rad = 1.9;
   double scan_period_s = 4;
@@ -63,6 +83,7 @@ struct SkillParams {
   ControlGains control;
   PostureParams posture;
   WalkParams walk;
+  FastWalkParams fast_walk;
   HeadParams head;
   ApproachParams approach;
   std::vector<KickParams> kicks;  // by increasing distance

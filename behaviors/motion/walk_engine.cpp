@@ -29,6 +29,7 @@ void WalkEngine::reset() {
   step_ = FootOffset{};
   phase_ = 0;
   stepping_ = false;
+  blend_ = previous_blend_ = 0;
   solution_.fill(0);
   // A bent-knee start guess keeps the solver on the knee-forward branch.
   for (auto leg : {Leg::kLeft, Leg::kRight}) {
@@ -46,18 +47,52 @@ bool WalkEngine::at_rest() const {
   return !stepping_ && still(left_) && still(right_);
 }
 
-WalkCommand WalkEngine::max_speed() const {
+WalkCommand WalkEngine::precise_speed() const {
   const auto& w = params_->walk;
   return {w.max_forward_m / w.step_period_s, w.max_side_m / w.step_period_s, w.max_turn_rad / w.step_period_s};
 }
 
+WalkCommand WalkEngine::max_speed() const {
+  WalkCommand m = precise_speed();
+  const auto& f = params_->fast_walk;
+  if (f.enabled) m.forward_m_s = std::max(m.forward_m_s, f.max_forward_m / f.step_period_s);
+  return m;
+}
+
+WalkEngine::Gait WalkEngine::gait(double b) const {
+  const auto& w = params_->walk;
+  const auto& p = params_->posture;
+  const Gait slow{w.step_period_s,  w.double_support, w.lift_m,         w.sway_m,        w.max_forward_m,
+                  w.step_change_m,  w.balance_gain,   p.foot_height_m,  p.foot_forward_m, p.foot_spread_m,
+                  p.torso_lean_rad};
+  const auto& f = params_->fast_walk;
+  if (!f.enabled || b <= 0) return slow;
+  auto mix = [b](double a, double c) { return a + b * (c - a); };
+  return {mix(slow.step_period_s, f.step_period_s), mix(slow.double_support, f.double_support),
+          mix(slow.lift_m, f.lift_m),               mix(slow.sway_m, f.sway_m),
+          mix(slow.max_forward_m, f.max_forward_m), mix(slow.step_change_m, f.step_change_m),
+          mix(slow.balance_gain, f.balance_gain),
+          mix(slow.foot_height_m, f.foot_height_m), mix(slow.foot_forward_m, f.foot_forward_m),
+          mix(slow.foot_spread_m, f.foot_spread_m), mix(slow.torso_lean_rad, f.torso_lean_rad)};
+}
+
 void WalkEngine::begin_step(const WalkCommand& c) {
   const auto& w = params_->walk;
-  const double t = w.step_period_s;
-  FootOffset want{std::clamp(c.forward_m_s * t, -w.max_backward_m, w.max_forward_m),
+  const auto& f = params_->fast_walk;
+  previous_blend_ = blend_;
+  if (f.enabled) {
+    // Blend by the share of the slow-to-fast speed range asked for; the slow gait's own range
+    // is walked in the slow gait.
+    const double slow_max = w.max_forward_m / w.step_period_s, fast_max = f.max_forward_m / f.step_period_s;
+    const double wanted = std::clamp((c.forward_m_s - slow_max) / std::max(fast_max - slow_max, 1e-6), 0.0, 1.0);
+    blend_ = toward(blend_, wanted, f.blend_per_step);
+  }
+  const Gait g = gait(blend_);
+  const double t = g.step_period_s;
+  FootOffset want{std::clamp(c.forward_m_s * t, -w.max_backward_m, g.max_forward_m),
                   std::clamp(c.left_m_s * t, -w.max_side_m, w.max_side_m),
                   std::clamp(c.turn_rad_s * t, -w.max_turn_rad, w.max_turn_rad)};
-  step_.forward_m = toward(step_.forward_m, want.forward_m, w.step_change_m);
+  step_.forward_m = toward(step_.forward_m, want.forward_m, g.step_change_m);
   step_.left_m = toward(step_.left_m, want.left_m, w.step_change_m);
   step_.yaw_rad = toward(step_.yaw_rad, want.yaw_rad, w.max_turn_rad * 0.5);
   // Side steps and turns open the legs first: the foot on the side of the motion swings, so
@@ -92,12 +127,11 @@ void WalkEngine::begin_step(const WalkCommand& c) {
 }
 
 JointTargets WalkEngine::step(const WalkCommand& command, double dt, const agent::TorsoTilt& tilt) {
-  const auto& w = params_->walk;
   const bool wants_motion = std::abs(command.forward_m_s) > 1e-4 || std::abs(command.left_m_s) > 1e-4 ||
                             std::abs(command.turn_rad_s) > 1e-4;
   if (!stepping_ && (wants_motion || !at_rest())) begin_step(command);
   if (!stepping_) return stand_pose(tilt);
-  phase_ += dt / w.step_period_s;
+  phase_ += dt / gait(blend_).step_period_s;
   if (phase_ >= 1) {
     left_ = left_goal_;
     right_ = right_goal_;
@@ -109,31 +143,35 @@ JointTargets WalkEngine::step(const WalkCommand& command, double dt, const agent
       return stand_pose(tilt);
     }
   }
-  const double ds = w.double_support;
+  const Gait g = gait(blend_);
+  // The posture glides from the last step's blend to this one's over the step.
+  Gait posture = gait(previous_blend_ + phase_ * (blend_ - previous_blend_));
+  posture.balance_gain = g.balance_gain;
+  const double ds = g.double_support;
   const double single = std::clamp((phase_ - ds / 2) / (1 - ds), 0.0, 1.0);
-  const double lift = single > 0 && single < 1 ? w.lift_m * std::sin(std::numbers::pi * single) : 0.0;
+  const double lift = single > 0 && single < 1 ? g.lift_m * std::sin(std::numbers::pi * single) : 0.0;
   FootOffset& swing = right_swings_ ? right_ : left_;
   FootOffset& support = right_swings_ ? left_ : right_;
   swing = lerp(right_swings_ ? right_start_ : left_start_, right_swings_ ? right_goal_ : left_goal_, ease(single));
   support = lerp(right_swings_ ? left_start_ : right_start_, right_swings_ ? left_goal_ : right_goal_, phase_);
   // The torso leans over the support foot: the left foot supports when the right swings.
-  const double sway = (right_swings_ ? 1.0 : -1.0) * w.sway_m * std::sin(std::numbers::pi * phase_);
-  return pose(left_, right_, right_swings_ ? 0.0 : lift, right_swings_ ? lift : 0.0, sway, tilt);
+  const double sway = (right_swings_ ? 1.0 : -1.0) * g.sway_m * std::sin(std::numbers::pi * phase_);
+  return pose(left_, right_, right_swings_ ? 0.0 : lift, right_swings_ ? lift : 0.0, sway, tilt, posture);
 }
 
-JointTargets WalkEngine::stand_pose(const agent::TorsoTilt& tilt) { return pose({}, {}, 0, 0, 0, tilt); }
+JointTargets WalkEngine::stand_pose(const agent::TorsoTilt& tilt) { return pose({}, {}, 0, 0, 0, tilt, gait(0)); }
 
 JointTargets WalkEngine::pose(const FootOffset& left, const FootOffset& right, double lift_left_m, double lift_right_m,
-                              double sway_m, const agent::TorsoTilt& tilt) {
+                              double sway_m, const agent::TorsoTilt& tilt, const Gait& g) {
   const auto& p = params_->posture;
   // Foot poses in a level frame at the torso (x right, y forward, z up, the torso frame of
   // spawn), then tilted by the wanted lean into the torso frame.
-  const Eigen::Matrix3d lean(Eigen::AngleAxisd(p.torso_lean_rad, Eigen::Vector3d::UnitX()));
+  const Eigen::Matrix3d lean(Eigen::AngleAxisd(g.torso_lean_rad, Eigen::Vector3d::UnitX()));
   auto foot = [&](const Eigen::Isometry3d& spawn, const FootOffset& off, double side, double lift) {
     Eigen::Vector3d pos = spawn.translation();
-    pos.x() += side * p.foot_spread_m - off.left_m + sway_m;
-    pos.y() += p.foot_forward_m + off.forward_m;
-    pos.z() = -p.foot_height_m + lift;
+    pos.x() += side * g.foot_spread_m - off.left_m + sway_m;
+    pos.y() += g.foot_forward_m + off.forward_m;
+    pos.z() = -g.foot_height_m + lift;
     Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
     t.linear() = lean * Eigen::AngleAxisd(off.yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
     t.translation() = lean * pos;
@@ -146,9 +184,9 @@ JointTargets WalkEngine::pose(const FootOffset& left, const FootOffset& right, d
     for (auto j : leg_joints(leg)) t[j] = solution_[server_bridge::index_of(j)];
   // Balance: a torso pitched further forward than wanted (pitch > 0 is forward) is caught by the
   // ankles, whose positive pitch turns the shank back over a flat foot.
-  const double pitch_error = tilt.pitch_rad() - p.torso_lean_rad;
-  t[JointId::kLAnklePitch] = *t[JointId::kLAnklePitch] + params_->walk.balance_gain * pitch_error;
-  t[JointId::kRAnklePitch] = *t[JointId::kRAnklePitch] + params_->walk.balance_gain * pitch_error;
+  const double pitch_error = tilt.pitch_rad() - g.torso_lean_rad;
+  t[JointId::kLAnklePitch] = *t[JointId::kLAnklePitch] + g.balance_gain * pitch_error;
+  t[JointId::kRAnklePitch] = *t[JointId::kRAnklePitch] + g.balance_gain * pitch_error;
   t[JointId::kRShoulderPitch] = p.arm_pitch_rad;
   t[JointId::kLShoulderPitch] = p.arm_pitch_rad;
   t[JointId::kRShoulderYaw] = p.arm_roll_rad;

@@ -1,9 +1,15 @@
 #pragma once
 // An omnidirectional walk in foot space: each step the swing foot travels from where it was to
 // half the commanded step ahead while the support foot slides back by the other half, the torso
-// sways over the support foot (a slow, quasi-static gait: the centre of mass stays over the
-// support polygon, so it needs no dynamics model to be stable), and leg IK (leg_ik.hpp) turns
-// foot poses into joint targets. Forward, sideways and turning steps combine freely.
+// sways over the support foot, and leg IK (leg_ik.hpp) turns foot poses into joint targets.
+// Forward, sideways and turning steps combine freely.
+//
+// Two gaits share the engine: the slow one of WalkParams/PostureParams (quasi-static: the
+// centre of mass stays over the support polygon, so it needs no dynamics model and places the
+// robot precisely) and, when the skills file has one, the fast one of FastWalkParams (a
+// dynamic gait tuned for speed on the stand-in). Every number is blended between the two by
+// how fast the robot is asked to go forward; the blend moves a bounded amount per step, and
+// the posture glides from one step's blend to the next's, so the gait changes smoothly.
 #include <Eigen/Geometry>
 
 #include "agent/imu/orientation_filter.hpp"
@@ -40,13 +46,25 @@ class WalkEngine {
 
   // Both feet back in place (after a stop command has been walked out).
   bool at_rest() const;
-  // Largest velocities the parameters allow.
+  // Largest velocities the parameters allow (forward: the fast gait's, when there is one).
   WalkCommand max_speed() const;
+  // Largest velocities of the slow gait alone: what fine positioning (a kick's last
+  // centimetres) should ask for, so that the walk stays in its precise gait.
+  WalkCommand precise_speed() const;
+  // 0 while the slow gait walks, 1 in the fast gait.
+  double blend() const { return blend_; }
   const WalkParams& params() const { return params_->walk; }
 
  private:
+  // The numbers of the gait at blend b (0 slow .. 1 fast).
+  struct Gait {
+    double step_period_s, double_support, lift_m, sway_m, max_forward_m, step_change_m, balance_gain;
+    double foot_height_m, foot_forward_m, foot_spread_m, torso_lean_rad;
+  };
+  Gait gait(double b) const;
+
   JointTargets pose(const FootOffset& left, const FootOffset& right, double lift_left_m, double lift_right_m,
-                    double sway_m, const agent::TorsoTilt& tilt);
+                    double sway_m, const agent::TorsoTilt& tilt, const Gait& g);
   void begin_step(const WalkCommand& command);
 
   LegIk ik_;
@@ -59,6 +77,7 @@ class WalkEngine {
   bool right_swings_ = true;
   double phase_ = 0;               // 0..1 within the step
   bool stepping_ = false;
+  double blend_ = 0, previous_blend_ = 0;  // this step's blend and the last one's
 };
 
 }  // namespace ssl::behaviors

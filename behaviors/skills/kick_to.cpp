@@ -57,9 +57,11 @@ Status KickTo::approach(const SkillContext& ctx, SkillOutput& out) {
     const Eigen::Vector2d want(k.ball_forward_m, side);
     const Eigen::Vector2d err = w.ball.relative - want;
     const double heading_error = agent::wrap_angle(heading - w.self.pose.heading_rad);
-    c.forward_m_s = std::clamp(2.0 * err.x(), -max.forward_m_s * 0.5, max.forward_m_s * 0.6);
-    c.left_m_s = std::clamp(2.0 * err.y(), -max.left_m_s, max.left_m_s);
-    c.turn_rad_s = std::clamp(1.0 * heading_error, -max.turn_rad_s * 0.5, max.turn_rad_s * 0.5);
+    // In the slow gait: it places the feet precisely.
+    const auto precise = engine_->precise_speed();
+    c.forward_m_s = std::clamp(2.0 * err.x(), -precise.forward_m_s * 0.5, precise.forward_m_s * 0.6);
+    c.left_m_s = std::clamp(2.0 * err.y(), -precise.left_m_s, precise.left_m_s);
+    c.turn_rad_s = std::clamp(1.0 * heading_error, -precise.turn_rad_s * 0.5, precise.turn_rad_s * 0.5);
     // The sway moves the ball sideways in view by a few centimetres: stop when roughly in
     // place and judge the placement standing still.
     const bool near = err.norm() < 2.0 * p.approach.kick_tolerance_m && std::abs(heading_error) < 0.25;

@@ -104,12 +104,20 @@ bool g_trace = false;  // --trace: the torso through the first attempt, every 0.
 
 Outcome attempt(SoloRobot& robot, const behaviors::SkillParams& params, const KeyframeSequence& seq, bool front,
                 double stand_z) {
+  // Placed twice, so the previous attempt's posture does not carry into this one's fall.
   robot.place(-4, 0, 0);
-  robot.run(20);
+  robot.run(30);
+  robot.place(-4, 0, 0);
+  robot.run(30);
   Outcome o;
   if (!behaviors::testing::tip_over(robot, front, 200)) return o;
-  robot.run(40);  // at rest on the ground
   const auto& model = robot.player().model();
+  {
+    // At rest on the ground, joints held (the player's own get-up would start otherwise).
+    server_bridge::Action still;
+    behaviors::write_commands(behaviors::JointCommands{}, model, still);
+    for (int i = 0; i < 40; ++i) robot.cycle(still);
+  }
   behaviors::KeyframePlayer player;
   player.start(seq, robot.player().world().self.joints);
   const agent::ForwardKinematics fk(model);

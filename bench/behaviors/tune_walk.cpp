@@ -47,19 +47,18 @@ struct Knob {
 #define SSL_KNOB(e, a, lo, hi, scale, expr) Knob{e, a, lo, hi, scale, [](SkillParams& p) -> double& { return expr; }}
 const std::vector<Knob>& knobs() {
   static const std::vector<Knob> k = {
-      SSL_KNOB("walk", "step_period_s", 0.10, 0.40, 1, p.walk.step_period_s),
-      SSL_KNOB("walk", "double_support", 0.0, 0.4, 1, p.walk.double_support),
-      SSL_KNOB("walk", "lift_m", 0.005, 0.07, 1, p.walk.lift_m),
-      SSL_KNOB("walk", "sway_m", 0.0, 0.05, 1, p.walk.sway_m),
-      SSL_KNOB("walk", "max_forward_m", 0.02, 0.20, 1, p.walk.max_forward_m),
-      SSL_KNOB("walk", "step_change_m", 0.005, 0.06, 1, p.walk.step_change_m),
-      SSL_KNOB("walk", "balance_gain", -1.0, 1.0, 1, p.walk.balance_gain),
-      SSL_KNOB("posture", "foot_height_m", 0.26, 0.38, 1, p.posture.foot_height_m),
-      SSL_KNOB("posture", "foot_forward_m", -0.04, 0.04, 1, p.posture.foot_forward_m),
-      SSL_KNOB("posture", "foot_spread_m", -0.01, 0.04, 1, p.posture.foot_spread_m),
-      SSL_KNOB("posture", "torso_lean_deg", -6, 30, kDeg, p.posture.torso_lean_rad),
-      SSL_KNOB("control", "gain_per_s", 10.0, 50.0, 1, p.control.gain_per_s),
-      SSL_KNOB("control", "max_speed_rad_s", 3.0, 7.0, 1, p.control.max_speed_rad_s),
+      SSL_KNOB("fast_walk", "step_period_s", 0.10, 0.30, 1, p.fast_walk.step_period_s),
+      SSL_KNOB("fast_walk", "double_support", 0.0, 0.4, 1, p.fast_walk.double_support),
+      SSL_KNOB("fast_walk", "lift_m", 0.005, 0.07, 1, p.fast_walk.lift_m),
+      SSL_KNOB("fast_walk", "sway_m", 0.0, 0.05, 1, p.fast_walk.sway_m),
+      SSL_KNOB("fast_walk", "max_forward_m", 0.04, 0.20, 1, p.fast_walk.max_forward_m),
+      SSL_KNOB("fast_walk", "step_change_m", 0.005, 0.06, 1, p.fast_walk.step_change_m),
+      SSL_KNOB("fast_walk", "balance_gain", -1.0, 1.0, 1, p.fast_walk.balance_gain),
+      SSL_KNOB("fast_walk", "foot_height_m", 0.26, 0.38, 1, p.fast_walk.foot_height_m),
+      SSL_KNOB("fast_walk", "foot_forward_m", -0.04, 0.04, 1, p.fast_walk.foot_forward_m),
+      SSL_KNOB("fast_walk", "foot_spread_m", -0.01, 0.04, 1, p.fast_walk.foot_spread_m),
+      SSL_KNOB("fast_walk", "torso_lean_deg", -6, 30, kDeg, p.fast_walk.torso_lean_rad),
+      SSL_KNOB("fast_walk", "blend_per_step", 0.05, 0.5, 1, p.fast_walk.blend_per_step),
   };
   return k;
 }
@@ -93,8 +92,9 @@ struct Trial {
 // One walk from a settled stand at the field's left half, facing +x. `steer` holds the start
 // line the way walk_to does (turning against heading and lateral error, here from ground truth),
 // so a gait that drifts pays in speed rather than in a penalty weight.
+// `stop_s` > 0 adds that long with a zero command at the end (a stop from speed).
 Trial walk(SoloRobot& robot, const SkillParams& p, const behaviors::WalkCommand& cmd, double seconds,
-           bool steer = false) {
+           bool steer = false, double stop_s = 0) {
   const agent::ForwardKinematics fk(robot.player().model());
   behaviors::WalkEngine engine(fk, p);
   robot.place(-8, 0, 0);
@@ -112,11 +112,13 @@ Trial walk(SoloRobot& robot, const SkillParams& p, const behaviors::WalkCommand&
   const auto start = robot.truth();
   Trial r;
   double heading = start.heading_rad, turned = 0;
-  const int cycles = static_cast<int>(seconds / 0.02);
+  const int moving = static_cast<int>(seconds / 0.02);
+  const int cycles = moving + static_cast<int>(stop_s / 0.02);
   server_bridge::RobotTruth last = start;
   behaviors::WalkCommand command = cmd;
   const double max_turn = engine.max_speed().turn_rad_s;
   for (int i = 0; i < cycles; ++i) {
+    if (i == moving) command = behaviors::WalkCommand{};
     act(engine.step(command, 0.02, robot.player().world().self.tilt));
     if (i % 10 == 9 || i == cycles - 1) {
       last = robot.truth();
@@ -127,14 +129,14 @@ Trial walk(SoloRobot& robot, const SkillParams& p, const behaviors::WalkCommand&
         r.seconds = 0.02 * (i + 1);
         break;
       }
-      if (steer) {
+      if (steer && i < moving) {
         const double lateral = last.torso_m.y() - start.torso_m.y();  // start faces +x
         const double heading_error = agent::wrap_angle(last.heading_rad - start.heading_rad);
         command.turn_rad_s = std::clamp(-2.0 * heading_error - 1.0 * lateral, -max_turn, max_turn);
       }
     }
   }
-  if (!r.fell) r.seconds = seconds;
+  if (!r.fell) r.seconds = seconds + stop_s;
   const Eigen::Vector2d d(last.torso_m.x() - start.torso_m.x(), last.torso_m.y() - start.torso_m.y());
   const double c = std::cos(start.heading_rad), s = std::sin(start.heading_rad);
   r.forward_m = c * d.x() + s * d.y();
@@ -144,7 +146,9 @@ Trial walk(SoloRobot& robot, const SkillParams& p, const behaviors::WalkCommand&
 }
 
 // Higher is better: metres per second straight ahead over two runs (their start differs with
-// whatever the previous run left), then a curve; a fall costs more than any speed earns.
+// whatever the previous run left), less what the gait gets wrong at the speeds between the slow
+// and the fast gait, in a curve and when stopping from full speed; a fall costs more than any
+// speed earns.
 double score(SoloRobot& robot, const SkillParams& p, double seconds, Trial* straight_out = nullptr) {
   const behaviors::WalkEngine probe(agent::ForwardKinematics(robot.player().model()), p);
   const auto max = probe.max_speed();
@@ -155,8 +159,16 @@ double score(SoloRobot& robot, const SkillParams& p, double seconds, Trial* stra
     f += 0.5 * (a.forward_m - std::abs(a.left_m)) / seconds;
     if (a.fell) return f - 1.0 - (seconds - a.seconds) / seconds;
   }
+  for (const double share : {0.5, 0.25}) {
+    const double want = share * max.forward_m_s;
+    const Trial m = walk(robot, p, {want, 0, 0}, 4, true);
+    if (m.fell) return f - 0.8;
+    f -= 0.5 * std::abs(m.forward_m / m.seconds - want);
+  }
   const Trial b = walk(robot, p, {max.forward_m_s, 0, 0.3 * max.turn_rad_s}, seconds / 2);
-  if (b.fell) f -= 0.7;
+  if (b.fell) return f - 0.7;
+  const Trial s = walk(robot, p, {max.forward_m_s, 0, 0}, 3, true, 2.0);
+  if (s.fell) return f - 0.6;
   return f;
 }
 
@@ -180,6 +192,7 @@ int main(int argc, char** argv) {
   unsigned seed = 1;
   double sigma = 0.15;
   std::string out;
+  bool report = false;
   for (int i = 2; i + 1 < argc; i += 2) {
     const std::string_view a = argv[i];
     if (a == "--generations") generations = std::atoi(argv[i + 1]);
@@ -187,6 +200,7 @@ int main(int argc, char** argv) {
     else if (a == "--seed") seed = static_cast<unsigned>(std::atoi(argv[i + 1]));
     else if (a == "--sigma") sigma = std::atof(argv[i + 1]);
     else if (a == "--out") out = argv[i + 1];
+    else if (a == "--report") report = std::string_view(argv[i + 1]) == "on";
     else {
       std::fprintf(stderr, "unknown option %s\n", argv[i]);
       return 2;
@@ -200,6 +214,24 @@ int main(int argc, char** argv) {
   SoloRobot robot(type, [](const agent::WorldState&) { return agent::Decision::stand(); });
   robot.trainer(server_bridge::trainer::play_mode(server_bridge::PlayMode::kPlayOn));
 
+  if (report) {
+    // How the start parameters walk at a range of commands (the tuning scores only the fastest).
+    const auto max = behaviors::WalkEngine(agent::ForwardKinematics(robot.player().model()), base).max_speed();
+    const std::vector<std::pair<const char*, behaviors::WalkCommand>> cases = {
+        {"forward max", {max.forward_m_s, 0, 0}},        {"forward 50%", {0.5 * max.forward_m_s, 0, 0}},
+        {"forward 20%", {0.2 * max.forward_m_s, 0, 0}},  {"forward 0.1 m/s", {0.1, 0, 0}},
+        {"backward max", {-1, 0, 0}},                    {"left max", {0, max.left_m_s, 0}},
+        {"right max", {0, -max.left_m_s, 0}},            {"turn left max", {0, 0, max.turn_rad_s}},
+        {"turn right max", {0, 0, -max.turn_rad_s}},     {"curve", {max.forward_m_s, 0, 0.5 * max.turn_rad_s}},
+    };
+    for (const auto& [name, cmd] : cases) {
+      const Trial t = walk(robot, base, cmd, 5);
+      std::printf("%-16s cmd (%.2f, %.2f, %.0f deg/s): got (%.3f, %.3f) m/s, %.0f deg/s%s\n", name, cmd.forward_m_s,
+                  cmd.left_m_s, cmd.turn_rad_s * kDeg, t.forward_m / t.seconds, t.left_m / t.seconds,
+                  t.turn_rad / t.seconds * kDeg, t.fell ? ", FELL" : "");
+    }
+    return 0;
+  }
   bench::CmaEs cma(encode(base), sigma, seed);
   double best = -std::numeric_limits<double>::infinity();
   Eigen::VectorXd best_x = cma.mean();
