@@ -96,6 +96,8 @@ struct Outcome {
   bool fell = false;
 };
 
+bool g_trace = false;  // --trace on: uprightness around each attempt
+
 // `offset` shifts the ball from the wanted placement (the approach is never exact).
 Outcome attempt(SoloRobot& robot, const behaviors::SkillParams& params, const KickParams& k,
                 const Eigen::Vector2d& offset) {
@@ -110,8 +112,11 @@ Outcome attempt(SoloRobot& robot, const behaviors::SkillParams& params, const Ki
     robot.cycle(a);
   };
   robot.trainer(server_bridge::trainer::ball_position({-1, 8, 0.042}));  // out of the way while settling
-  robot.place(ball.x() - k.ball_forward_m, ball.y() + k.ball_side_m, 0);
-  for (int i = 0; i < 40; ++i) act(engine.stand_pose(robot.player().world().self.tilt));
+  // Placed twice: a robot the last attempt left on the ground first gets back into the stand pose.
+  for (int round = 0; round < 2; ++round) {
+    robot.place(ball.x() - k.ball_forward_m, ball.y() + k.ball_side_m, 0);
+    for (int i = 0; i < 40; ++i) act(engine.stand_pose(robot.player().world().self.tilt));
+  }
   // The ball where the torso now really is, plus the offset.
   const auto t0 = robot.truth();
   const Eigen::Vector2d placed = Eigen::Vector2d(t0.torso_m.x(), t0.torso_m.y()) +
@@ -120,22 +125,27 @@ Outcome attempt(SoloRobot& robot, const behaviors::SkillParams& params, const Ki
   behaviors::KeyframePlayer player;
   player.start(k.motion, robot.player().world().self.joints);
   while (!player.done()) act(player.step(0.02));
+  if (g_trace) std::printf("  settled uprightness %.2f; after the kick %.2f\n", t0.uprightness, robot.truth().uprightness);
   Outcome o;
   Eigen::Vector3d last(placed.x(), placed.y(), 0);
+  double lowest = robot.truth().uprightness;
   for (int i = 0; i < 300; ++i) {
     act(engine.stand_pose(robot.player().world().self.tilt));
     if (i % 10 == 9) {
       const auto b = robot.ball_truth();
+      lowest = std::min(lowest, robot.truth().uprightness);
       if (!b) break;
       const bool still = (*b - last).norm() < 0.005;
       last = *b;
       if (still && i > 60) break;
     }
   }
-  o.fell = robot.truth().uprightness < 0.6;
+  o.fell = lowest < 0.6;
   o.distance_m = last.x() - placed.x();
   o.side_m = last.y() - placed.y();
-  o.score = o.distance_m - 0.5 * std::abs(o.side_m) - (o.fell ? 6.0 : 0.0);
+  // A fall costs more than any distance earns, and less the longer the robot stayed up, so
+  // the search has a slope toward kicks it survives.
+  o.score = o.distance_m - 0.5 * std::abs(o.side_m) - (o.fell ? 4.0 + 4.0 * (0.6 - std::max(lowest, -1.0)) : 0.0);
   return o;
 }
 
@@ -189,6 +199,7 @@ int main(int argc, char** argv) {
     else if (a == "--sigma") sigma = std::atof(argv[i + 1]);
     else if (a == "--trials") trials = std::max(1, std::atoi(argv[i + 1]));
     else if (a == "--out") out = argv[i + 1];
+    else if (a == "--trace") g_trace = std::string_view(argv[i + 1]) == "on";
     else {
       std::fprintf(stderr, "unknown option %s\n", argv[i]);
       return 2;

@@ -1,15 +1,16 @@
-// Walk parameter optimisation on the in-process stand-in: CMA-ES over the walk, posture and
-// control parameters of one hetero type, scored by ground-truth distance walked straight ahead
+// Walk parameter optimisation on the in-process stand-in: CMA-ES over the fast gait (the
+// <fast_walk> element) of one hetero type, scored by ground-truth distance walked straight ahead
 // from standstill, with falls, drift and turning penalised. Prints the best parameters as the
 // attributes of skills_typeN.xml and, with --out, writes the patched file.
 //
-//   tune_walk TYPE [--generations N] [--seconds S] [--seed K] [--sigma S] [--out FILE]
+//   tune_walk TYPE [--generations N] [--seconds S] [--seed K] [--sigma S] [--out FILE] [--report on]
 //
 // It starts from $SSL_SKILLS_DIR/skills_typeN.xml when that is set (see solo_robot.hpp), else
 // from the shipped file.
 //
-// Each candidate is walked twice (straight ahead, then with a curve) so that a gait that only
-// survives one exact start does not win.
+// Each candidate walks straight ahead twice, at half and a quarter of its top speed, a curve
+// and a stop from full speed, so that a gait that only survives one exact start or one speed
+// does not win.
 #include <Eigen/Dense>
 
 #include <algorithm>
