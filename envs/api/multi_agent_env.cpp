@@ -1,5 +1,6 @@
 #include "envs/api/multi_agent_env.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -17,6 +18,7 @@ MultiAgentEnv::MultiAgentEnv(EnvSpec spec) : spec_(std::move(spec)) {
   current_.observations.setZero(n, spec_.observation_size);
   current_.central_observations.setZero(n, spec_.central_observation_size);
   current_.rewards.setZero(n);
+  current_.active.assign(static_cast<std::size_t>(n), 1);
   current_.delivery.setConstant(n, spec_.num_senders, kNoSender);
   current_.received_messages.setZero(n, 0);
   current_.metrics.setZero(static_cast<Eigen::Index>(spec_.metric_names.size()));
@@ -30,6 +32,8 @@ const TimeStep& MultiAgentEnv::reset(std::uint64_t seed, int message_size) {
   current_.team_reward = 0.0F;
   current_.terminated = false;
   current_.truncated = false;
+  current_.aborted = false;
+  std::fill(current_.active.begin(), current_.active.end(), std::uint8_t{1});
   current_.step_index = 0;
   current_.delivery.setConstant(kNoSender);
   on_reset(current_);
@@ -80,14 +84,18 @@ void MultiAgentEnv::begin_step() {
   current_.rewards.setZero();
   current_.metrics.setZero();
   current_.terminated = false;
+  current_.truncated = false;
+  current_.aborted = false;
+  std::fill(current_.active.begin(), current_.active.end(), std::uint8_t{1});
 }
 
 const TimeStep& MultiAgentEnv::finish_step(const AgentMatrix* messages) {
   ++current_.step_index;
   current_.team_reward = spec_.reward_kind == RewardKind::kPerAgent ? current_.rewards.sum()
                                                                      : current_.rewards(0);
-  current_.truncated = !current_.terminated && spec_.max_episode_steps > 0 &&
-                       current_.step_index >= spec_.max_episode_steps;
+  current_.truncated = !current_.terminated &&
+                       (current_.truncated || (spec_.max_episode_steps > 0 && current_.step_index >= spec_.max_episode_steps));
+  if (current_.aborted) current_.truncated = true;
   if (messages != nullptr && messages->cols() > 0) {
     route_messages(current_.delivery, *messages, current_.received_messages);
   } else {

@@ -45,11 +45,12 @@ class MultiAgentEnv {
   MultiAgentEnv(const MultiAgentEnv&) = default;
 
   // Draws the start state from rng() and writes observations, central_observations and
-  // delivery (buffers are already sized).
+  // delivery (buffers are already sized; active is all 1 and an env may clear entries).
   virtual void on_reset(TimeStep& out) = 0;
   // Applies a checked joint action and writes observations, central_observations, rewards
-  // (all N entries, the same value for a team reward), terminated, delivery and metrics.
-  // rewards and metrics arrive zeroed and terminated false.
+  // (all N entries, the same value for a team reward), terminated, delivery and metrics, and
+  // where the env needs them truncated, aborted and active. rewards and metrics arrive zeroed,
+  // terminated, truncated and aborted false, active all 1.
   virtual void on_step(std::span<const int> actions, TimeStep& out) = 0;
 
   Rng& rng() { return rng_; }

@@ -4,6 +4,9 @@
 // millions of steps do not allocate.
 #include <Eigen/Core>
 
+#include <cstdint>
+#include <vector>
+
 namespace ssl::envs {
 
 // One row per agent (row-major, so an agent's vector is contiguous).
@@ -22,9 +25,19 @@ struct TimeStep {
   // the team reward once (a3c3.md 1.3).
   float team_reward = 0.0F;
   // Kept apart as Gymnasium does (a3c3.md, Decision 3): terminated is the task's own end,
-  // truncated is the step cap of EnvSpec::max_episode_steps.
+  // truncated is the step cap of EnvSpec::max_episode_steps, or an end the env declares that
+  // is not the task's (a time limit of its own, a fault).
   bool terminated = false;
   bool truncated = false;
+  // The step did not complete (a crashed or hung simulator): truncated is set too, the
+  // observations are those the actions were chosen from, and the transition in flight is to be
+  // discarded rather than trained on.
+  bool aborted = false;
+  // N: 1 where the agent decides at this step, 0 where it is still carrying out an earlier
+  // decision (asynchronous decisions, envs.md 3.6): its action at the next step is ignored and
+  // its reward of this step belongs to its last decision (Decision 24). All 1 unless the env
+  // says otherwise.
+  std::vector<std::uint8_t> active;
   // Who receives whose message at the next step; it routes the messages passed to the step
   // that produced it (sent at t, received at t+1).
   DeliveryMap delivery;  // N x S

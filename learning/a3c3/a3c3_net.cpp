@@ -97,6 +97,14 @@ ActorCriticStats A3c3Net<T>::actor_critic_gradient(std::span<const T> params, co
   auto& dvalue = value_head_ws_.output_grad();
   for (int b = 0; b < batch; ++b) {
     const std::size_t k = seg.index(agent, first + b);
+    if (!seg.active[k]) {
+      // Not a decision of this agent: no policy, value or entropy term (its reward is already
+      // in the returns of the entries before it).
+      dpolicy_.col(b).setZero();
+      dfull_.col(b).setZero();
+      dvalue(0, b) = T(0);
+      continue;
+    }
     const int a = seg.actions[k];
     const T adv = returns_[b] - seg.values[k];  // the V stored at acting time is the baseline
     const T v = value_head_ws_.output()(0, b);

@@ -4,6 +4,7 @@
 // that brought it the messages it received at t. Columns are agent-major (agent·capacity + t),
 // so one agent's segment is one contiguous block, the batch of its update.
 #include <algorithm>
+#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -28,6 +29,7 @@ struct Segment {
         actions(static_cast<std::size_t>(num_agents * capacity_entries), 0),
         rewards(static_cast<std::size_t>(num_agents * capacity_entries), T(0)),
         values(static_cast<std::size_t>(num_agents * capacity_entries), T(0)),
+        active(static_cast<std::size_t>(num_agents * capacity_entries), 1),
         delivery(static_cast<std::size_t>(capacity_entries * num_agents * model.env().senders), -1),
         next_delivery(static_cast<std::size_t>(num_agents * model.env().senders), -1),
         bootstrap(static_cast<std::size_t>(num_agents), T(0)) {}
@@ -64,6 +66,7 @@ struct Segment {
       actions[index(i, 0)] = actions[index(i, last)];
       rewards[index(i, 0)] = rewards[index(i, last)];
       values[index(i, 0)] = values[index(i, last)];
+      active[index(i, 0)] = active[index(i, last)];
     }
     auto src = delivery_at(last);
     std::copy(src.begin(), src.end(), delivery_at(0).begin());
@@ -84,6 +87,10 @@ struct Segment {
   std::vector<int> actions;
   std::vector<T> rewards;
   std::vector<T> values;            // V at acting time (the advantage baseline, a3c3.md §1.3)
+  // 0 where the agent was not deciding (TimeStep::active): the entry carries its reward into the
+  // return of its last decision (R_t = r_t + γ R_{t+1} runs through it, Decision 24) but trains
+  // nothing itself.
+  std::vector<std::uint8_t> active;
   std::vector<int> delivery;        // per entry, agents × S: the map that delivered `received` at t
   std::vector<int> next_delivery;   // agents × S: the map that delivers the messages of the last entry
   std::vector<T> bootstrap;         // per agent: V of the state after the last entry, or 0

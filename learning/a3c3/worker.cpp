@@ -54,6 +54,7 @@ void A3c3Worker::record(int t, const envs::TimeStep& ts) {
       segment_.sent.col(col) = actor_.sent().row(i).transpose();
     }
     segment_.actions[k] = actor_.actions()[static_cast<std::size_t>(i)];
+    segment_.active[k] = ts.active.empty() ? 1 : ts.active[static_cast<std::size_t>(i)];
     segment_.values[k] = values(0, i);
   }
   const auto d = actor_.delivery();
@@ -75,7 +76,11 @@ EpisodeSummary A3c3Worker::run_episode(std::int64_t episode) {
     record(t, *ts);
     segment_.size = t + 1;
     ts = &env_->step(actor_.actions());
-    for (int i = 0; i < agents_; ++i) segment_.rewards[segment_.index(i, t)] = ts->rewards(i);
+    // A step that never completed (the simulator failed) is no transition: it is dropped and
+    // the segment so far bootstraps from the observations it was chosen from, which the env
+    // hands back unchanged.
+    if (ts->aborted) segment_.size = t;
+    for (int i = 0; i < agents_ && !ts->aborted; ++i) segment_.rewards[segment_.index(i, t)] = ts->rewards(i);
     summary.episode_return += static_cast<double>(ts->team_reward);
     ++summary.steps;
     actor_.deliver(*ts, rng);
@@ -92,7 +97,7 @@ EpisodeSummary A3c3Worker::run_episode(std::int64_t episode) {
         actor_.values_of(local_, *ts);
         for (int i = 0; i < agents_; ++i) segment_.bootstrap[static_cast<std::size_t>(i)] = actor_.net().value_output()(0, i);
       }
-      update(summary, episode, summary.steps);
+      if (segment_.size > (segment_.has_carry ? 1 : 0)) update(summary, episode, summary.steps);
       if (!done) segment_.carry_last();
     }
     if (done) break;

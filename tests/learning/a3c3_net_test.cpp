@@ -113,6 +113,29 @@ TEST(A3c3Loss, ValueLossUsesDiscountedReturnsWithBootstrap) {
   EXPECT_NEAR(stats.value_loss, expected, 1e-12);
 }
 
+// An entry where the agent was not deciding (TimeStep::active = 0) trains nothing, and its
+// reward reaches the agent's last decision discounted (Decision 24): the gradient equals that
+// of the shorter segment whose bootstrap folds the inactive entry in.
+TEST(A3c3Loss, InactiveEntriesOnlyCarryTheirRewardBack) {
+  const A3c3Config config = small_config(0, CriticKind::kCentral);
+  const A3c3Model model({4, 5, 3, 2}, config);
+  auto params = initial(model, 3);
+  A3c3Net<double> net(model, 8);
+  auto masked = random_segment(model, 2, 3, 9);
+  masked.active[masked.index(0, 1)] = 0;
+  masked.active[masked.index(0, 2)] = 0;
+  auto shorter = masked;
+  shorter.size = 1;
+  const double g = config.gamma;
+  shorter.bootstrap[0] = masked.rewards[masked.index(0, 1)] +
+                         g * (masked.rewards[masked.index(0, 2)] + g * masked.bootstrap[0]);
+  std::vector<double> grad_masked(model.parameter_count(), 0.0), grad_shorter(model.parameter_count(), 0.0);
+  const auto a = net.actor_critic_gradient(params, masked, 0, config, false, grad_masked, nullptr);
+  const auto b = net.actor_critic_gradient(params, shorter, 0, config, false, grad_shorter, nullptr);
+  EXPECT_NEAR(a.loss, b.loss, 1e-12);
+  for (std::size_t i = 0; i < grad_masked.size(); ++i) EXPECT_NEAR(grad_masked[i], grad_shorter[i], 1e-12) << i;
+}
+
 // ∂(policy loss)/∂(received messages) — the quantity routed to the senders — against finite
 // differences of the policy loss alone (Decision 5: not the value or entropy terms).
 TEST(A3c3Loss, MessageGradientIsThePolicyLossGradientOfTheInput) {

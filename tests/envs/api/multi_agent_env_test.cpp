@@ -134,3 +134,46 @@ TEST(MultiAgentEnv, SameSeedSameDrawsAndClonesAreIndependent) {
 
 }  // namespace
 }  // namespace ssl::envs
+
+namespace ssl::envs {
+namespace {
+
+// An env that declares its own ends and decision points (the soccer matches): step 1 clears
+// agent 1's active flag, step 2 truncates on a time limit of its own, or aborts on a fault.
+class SelfEndingEnv final : public MultiAgentEnv {
+ public:
+  explicit SelfEndingEnv(bool fault) : MultiAgentEnv(EnvSpec{"test/self_ending", 2, 1, 2, 0, 0, RewardKind::kTeam, 0, {}}), fault_(fault) {}
+  std::unique_ptr<MultiAgentEnv> clone() const override { return std::make_unique<SelfEndingEnv>(*this); }
+
+ private:
+  void on_reset(TimeStep&) override {}
+  void on_step(std::span<const int>, TimeStep& out) override {
+    if (out.step_index == 0) out.active[1] = 0;
+    if (out.step_index == 1) (fault_ ? out.aborted : out.truncated) = true;
+  }
+  bool fault_;
+};
+
+TEST(MultiAgentEnv, AnEnvMayTruncateAbortAndMarkAgentsInactive) {
+  for (const bool fault : {false, true}) {
+    SelfEndingEnv env(fault);
+    const int actions[2] = {0, 0};
+    const TimeStep& s0 = env.reset(1);
+    EXPECT_EQ(s0.active, (std::vector<std::uint8_t>{1, 1}));
+    const TimeStep& s1 = env.step(actions);
+    EXPECT_EQ(s1.active, (std::vector<std::uint8_t>{1, 0}));
+    EXPECT_FALSE(s1.done());
+    const TimeStep& s2 = env.step(actions);
+    EXPECT_EQ(s2.active, (std::vector<std::uint8_t>{1, 1})) << "active is reset at every step";
+    EXPECT_TRUE(s2.truncated);
+    EXPECT_FALSE(s2.terminated);
+    EXPECT_EQ(s2.aborted, fault);
+    EXPECT_FALSE(env.episode_running());
+    env.reset(2);
+    EXPECT_FALSE(env.last().truncated);
+    EXPECT_FALSE(env.last().aborted);
+  }
+}
+
+}  // namespace
+}  // namespace ssl::envs
