@@ -6,7 +6,14 @@ ssl_add_layer(ssl_gym
     pool/termination_guard.cpp
     pool/server_process.cpp
     pool/server_pool.cpp
-  PUBLIC_LIBS ssl_server_bridge ssl_core Threads::Threads)
+    match/pass_judge.cpp
+    match/field_truth.cpp
+    match/task_judge.cpp
+    match/match_session.cpp
+    match/match_env.cpp
+    scenarios/taker.cpp
+    scenarios/soccer_scenarios.cpp
+  PUBLIC_LIBS ssl_behaviors ssl_agent ssl_envs_api ssl_server_bridge ssl_core Threads::Threads)
 
 # The stand-in this build makes is the pool's default server.
 add_dependencies(ssl_ssl_gym ssl-standin)

@@ -10,3 +10,16 @@ ssl_add_test(ssl_gym_pool_tests SERIAL
   LIBS ssl_ssl_gym)
 add_dependencies(ssl_gym_pool_tests ssl_gym_pool_holder)
 target_compile_definitions(ssl_gym_pool_tests PRIVATE SSL_GYM_POOL_HOLDER="$<TARGET_FILE:ssl_gym_pool_holder>")
+
+ssl_add_test(ssl_gym_match_unit_tests
+  SOURCES
+    pass_judge_test.cpp
+    field_truth_test.cpp
+  LIBS ssl_ssl_gym)
+
+# SERIAL: each runs matches on servers of its own and times fault detection.
+ssl_add_test(ssl_gym_match_tests SERIAL
+  SOURCES
+    match_env_test.cpp
+    match_fault_test.cpp
+  LIBS ssl_ssl_gym)

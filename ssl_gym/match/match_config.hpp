@@ -1,0 +1,41 @@
+#pragma once
+// Everything a match environment is built from (immutable while it runs): the server, the
+// task, and the timing of decisions, resets and the watchdog.
+#include <chrono>
+
+#include "ssl_gym/match/soccer_task.hpp"
+#include "ssl_gym/pool/server_command.hpp"
+
+namespace ssl::gym {
+
+struct MatchConfig {
+  // The stand-in in sync mode by default. No referee: the play mode stays PlayOn as the reset
+  // sets it, and the environment itself ends an episode whose ball left the field.
+  ServerCommand server = [] {
+    ServerCommand c;
+    c.referee = false;
+    c.log_level = "warn";
+    return c;
+  }();
+  SoccerTask task;
+  int robot_type = 0;
+  // A decision lasts at least min and at most max cycles; in between it ends when the player's
+  // behaviour reports done (a kick made, a walk arrived, a get-up finished). The cap is the
+  // time limit of the original's asynchronous decisions, so that a long walk is re-decided.
+  int min_decision_cycles = 10;
+  int max_decision_cycles = 100;
+  // The worker's cap of envs.md 3.6 (500 loop iterations).
+  int max_episode_steps = 500;
+  // A reset: robots and ball moved by trainer commands, then this many cycles standing (and
+  // more, up to settle_limit_cycles, while a kick in motion finishes).
+  int settle_cycles = 10;
+  int settle_limit_cycles = 100;
+  int placement_attempts = 3;
+  int reset_attempts = 3;  // each after a server restart
+  // The step watchdog (pool.expect_progress) fires before a connection's receive times out,
+  // so a hang is reported as one.
+  std::chrono::milliseconds step_timeout{1500};
+  std::chrono::milliseconds receive_timeout{2000};
+};
+
+}  // namespace ssl::gym

@@ -1,0 +1,279 @@
+#include "ssl_gym/match/match_env.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <stdexcept>
+
+#include "agent/decision/observation.hpp"
+#include "core/logging/logging.hpp"
+#include "server_bridge/net/trainer_command.hpp"
+
+namespace ssl::gym {
+
+namespace {
+
+constexpr double kCycle_s = 0.02;
+constexpr double kTorsoHeight_m = 0.4;
+constexpr double kPlacedRobot_m = 0.3;  // a placed robot this close to its spot is where it was put
+constexpr double kPlacedBall_m = 0.1;
+constexpr const char* kLearnerTeam = "3dSSL";
+constexpr const char* kOpponentTeam = "Scripted";
+
+envs::EnvSpec match_spec(const MatchConfig& c) {
+  const int n = c.task.team_size();
+  if (n < 1) throw std::invalid_argument("MatchEnv '" + c.task.name + "': no learning player");
+  envs::EnvSpec s;
+  s.name = c.task.name;
+  s.num_agents = n;
+  s.observation_size = agent::kObservationSize;
+  s.num_actions = agent::actions_for(n).size();
+  s.central_observation_size = 2 * (n + static_cast<int>(c.task.opponents.size()) + 1);
+  s.num_senders = n - 1;
+  s.reward_kind = envs::RewardKind::kTeam;
+  s.max_episode_steps = c.max_episode_steps;
+  s.metric_names = match_metric_names();
+  return s;
+}
+
+enum Metric { kPasses, kBallOut, kOpponentAtBall, kDecisions, kRestarts, kDiscarded };
+
+}  // namespace
+
+MatchEnv::MatchEnv(MatchConfig config)
+    : MultiAgentEnv(match_spec(config)), config_(std::move(config)), judge_(config_.task) {
+  const int n = config_.task.team_size();
+  actions_ = agent::actions_for(n);
+  for (int i = 0; i < n; ++i) keys_.push_back({server_bridge::Side::kLeft, i + 1});
+  for (std::size_t k = 0; k < config_.task.opponents.size(); ++k)
+    keys_.push_back({server_bridge::Side::kRight, static_cast<int>(k) + 1});
+  for (const auto& p : config_.task.learners) formation_.push_back(p.position);
+  action_.assign(static_cast<std::size_t>(n), 0);
+  decided_at_.assign(static_cast<std::size_t>(n), 0);
+  due_.assign(static_cast<std::size_t>(n), 1);
+}
+
+MatchEnv::~MatchEnv() {
+  session_.reset();
+  if (pool_) pool_->stop();
+}
+
+std::unique_ptr<envs::MultiAgentEnv> MatchEnv::clone() const { return std::make_unique<MatchEnv>(config_); }
+
+pid_t MatchEnv::server_pid() const { return pool_ ? pool_->pid(0) : -1; }
+
+// The one place where an action index becomes a Decision (agent/decision/soccer_actions.hpp).
+agent::Decision MatchEnv::learner_decision(int i, const agent::WorldState& w) const {
+  return agent::decision_for(actions_, action_[static_cast<std::size_t>(i)], w, formation_[static_cast<std::size_t>(i)]);
+}
+
+core::Expected<core::Ok, std::string> MatchEnv::connect() {
+  if (!pool_) {
+    PoolConfig pc;
+    pc.size = 1;
+    pc.command = config_.server;
+    auto pool = ServerPool::start(std::move(pc));
+    if (!pool) return core::Unexpected{"server: " + pool.error().message};
+    pool_.emplace(std::move(*pool));
+  }
+  if (session_) return core::Ok{};
+  std::vector<RobotSpec> robots;
+  for (int i = 0; i < config_.task.team_size(); ++i) {
+    robots.push_back({kLearnerTeam, i + 1, config_.robot_type,
+                      [this, i](const agent::WorldState& w) { return learner_decision(i, w); }});
+  }
+  for (std::size_t k = 0; k < config_.task.opponents.size(); ++k) {
+    robots.push_back({kOpponentTeam, static_cast<int>(k) + 1, config_.robot_type, config_.task.opponent_decider});
+  }
+  SessionOptions so;
+  so.receive_timeout = config_.receive_timeout;
+  auto session = MatchSession::open(pool_->ports(0), std::move(robots), so);
+  if (!session) return core::Unexpected{session.error()};
+  session_ = std::move(*session);
+  // The learners joined first and play left (protocol.md 3); the keys and formation follow
+  // the sides the server gave.
+  for (int r = 0; r < session_->size(); ++r) keys_[static_cast<std::size_t>(r)].side = session_->side(r);
+  for (int i = 0; i < config_.task.team_size(); ++i) {
+    formation_[static_cast<std::size_t>(i)] =
+        to_team_frame(config_.task.learners[static_cast<std::size_t>(i)], session_->side(i)).position;
+  }
+  // From now on the server advances only when our robots answer: only the step watchdog judges it.
+  pool_->set_step_driven(0, true);
+  return core::Ok{};
+}
+
+core::Expected<core::Ok, std::string> MatchEnv::run_cycle(const std::string& trainer) {
+  pool_->expect_progress(0, config_.step_timeout);
+  auto c = session_->cycle(trainer);
+  if (!c) return c;
+  pool_->progress_made(0);
+  ++episode_cycles_;
+  ++total_cycles_;
+  update_truth();
+  return core::Ok{};
+}
+
+void MatchEnv::update_truth() { truth_ = field_truth(session_->monitor().truth(), keys_); }
+
+core::Expected<core::Ok, std::string> MatchEnv::place() {
+  namespace tc = server_bridge::trainer;
+  const SoccerTask& task = config_.task;
+  std::vector<agent::Pose2> spots(task.learners);
+  spots.insert(spots.end(), task.opponents.begin(), task.opponents.end());
+  std::fill(action_.begin(), action_.end(), 0);  // stand while settling
+  for (int attempt = 0; attempt < config_.placement_attempts; ++attempt) {
+    std::string text;
+    for (std::size_t r = 0; r < spots.size(); ++r) {
+      const auto& p = spots[r];
+      text += tc::agent_move(keys_[r].unum, keys_[r].side, {p.position.x(), p.position.y(), kTorsoHeight_m},
+                             p.heading_rad);
+    }
+    text += tc::ball_state({task.ball.x(), task.ball.y(), 0.042}, Eigen::Vector3d::Zero());
+    text += tc::play_mode(server_bridge::PlayMode::kPlayOn);
+    if (auto c = run_cycle(text); !c) return c;
+    for (std::size_t r = 0; r < spots.size(); ++r) {
+      session_->player(static_cast<int>(r)).notify_moved(to_team_frame(spots[r], keys_[r].side));
+    }
+    for (int k = 1; k < config_.settle_limit_cycles; ++k) {
+      if (k >= config_.settle_cycles) {
+        bool settled = true;
+        for (int i = 0; i < task.team_size(); ++i) settled = settled && session_->player(i).registry().decision_point();
+        if (settled) break;
+      }
+      if (auto c = run_cycle(); !c) return c;
+    }
+    bool placed = truth_.complete() && (*truth_.ball - task.ball).norm() < kPlacedBall_m;
+    for (std::size_t r = 0; placed && r < spots.size(); ++r) {
+      placed = (*truth_.robots[r] - spots[r].position).norm() < kPlacedRobot_m;
+    }
+    if (placed) return core::Ok{};
+  }
+  return core::Unexpected{"the robots and the ball were not where the trainer put them after " +
+                          std::to_string(config_.placement_attempts) + " attempts"};
+}
+
+core::Expected<core::Ok, std::string> MatchEnv::prepare() {
+  if (auto c = connect(); !c) return c;
+  return place();
+}
+
+void MatchEnv::recover(const std::string& what) {
+  auto log = core::logger("ssl_gym");
+  const std::string health = pool_ ? std::string(health_name(pool_->check(0).health)) : "not started";
+  last_fault_ = what + " (server " + health + ")";
+  log->warn("match '{}': {}; restarting the server", config_.task.name, last_fault_);
+  ++faults_;
+  session_.reset();
+  if (pool_) {
+    if (auto r = pool_->restart(0); !r) log->error("match '{}': restart failed: {}", config_.task.name, r.error().message);
+  }
+}
+
+void MatchEnv::on_reset(envs::TimeStep& out) {
+  const auto t0 = std::chrono::steady_clock::now();
+  std::string failure;
+  bool ready = false;
+  for (int attempt = 0; attempt < config_.reset_attempts && !ready; ++attempt) {
+    episode_cycles_ = 0;
+    auto p = prepare();
+    if (p) {
+      ready = true;
+    } else {
+      failure = p.error();
+      recover("reset: " + failure);
+    }
+  }
+  if (!ready) {
+    throw std::runtime_error("MatchEnv '" + config_.task.name + "': no match after " +
+                             std::to_string(config_.reset_attempts) + " attempts: " + failure);
+  }
+  episode_cycles_ = 0;
+  judge_.reset();
+  judged_time_s_ = -1;
+  std::fill(due_.begin(), due_.end(), std::uint8_t{1});
+  std::fill(decided_at_.begin(), decided_at_.end(), 0);
+  write(out);
+  last_reset_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+bool MatchEnv::due(int i) const {
+  const auto elapsed = static_cast<int>(episode_cycles_ - decided_at_[static_cast<std::size_t>(i)]);
+  if (elapsed >= config_.max_decision_cycles) return true;
+  if (elapsed < config_.min_decision_cycles) return false;
+  return session_->player(i).registry().status() == behaviors::Status::kDone;
+}
+
+void MatchEnv::on_step(std::span<const int> actions, envs::TimeStep& out) {
+  const int n = spec().num_agents;
+  int deciding = 0;
+  for (int i = 0; i < n; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    if (!due_[k]) continue;
+    action_[k] = actions[k];
+    decided_at_[k] = episode_cycles_;
+    ++deciding;
+  }
+  out.metrics(kDecisions) = static_cast<float>(deciding);
+  if (!session_) {
+    // The match broke at the last reset's end or before; nothing to step.
+    out.aborted = true;
+    discarded_ += deciding;
+    out.metrics(kDiscarded) = static_cast<float>(deciding);
+    return;
+  }
+  float reward = 0;
+  bool decide = false;
+  while (!decide) {
+    if (auto c = run_cycle(); !c) {
+      // The transition in flight never completed: no reward, the observations stay those the
+      // actions were chosen from (the learner discards it and bootstraps from them).
+      const int restarts_before = restarts();
+      recover(c.error());
+      out.aborted = true;
+      discarded_ += deciding;
+      out.metrics(kDiscarded) = static_cast<float>(deciding);
+      out.metrics(kRestarts) = static_cast<float>(restarts() - restarts_before);
+      return;
+    }
+    // Monitor updates come every other step: judge each once, at its own time.
+    const double t = session_->monitor().game().time_s;
+    if (t != judged_time_s_) {
+      judged_time_s_ = t;
+      const CycleOutcome o = judge_.judge(t, truth_);
+      reward += o.reward;
+      out.metrics(kPasses) += static_cast<float>(o.passes);
+      if (o.end != TaskEnd::kNone) {
+        out.terminated = true;
+        out.metrics(o.end == TaskEnd::kBallOut ? kBallOut : kOpponentAtBall) = 1;
+        break;
+      }
+    }
+    if (sim_time_s() >= config_.task.time_limit_s) {
+      out.truncated = true;
+      break;
+    }
+    for (int i = 0; i < n; ++i) {
+      due_[static_cast<std::size_t>(i)] = due(i) ? 1 : 0;
+      decide = decide || due_[static_cast<std::size_t>(i)];
+    }
+  }
+  if (out.terminated || out.truncated) std::fill(due_.begin(), due_.end(), std::uint8_t{1});
+  out.rewards.setConstant(reward);
+  write(out);
+}
+
+void MatchEnv::write(envs::TimeStep& out) {
+  const int n = spec().num_agents;
+  for (int i = 0; i < n; ++i) {
+    const agent::Observation o = agent::build_observation(session_->player(i).world());
+    out.observations.row(i) = Eigen::Map<const Eigen::RowVectorXf>(o.features.data(), agent::kObservationSize);
+    for (int s = 0, j = 0; j < n; ++j) {
+      if (j != i) out.delivery(i, s++) = j;
+    }
+  }
+  Eigen::RowVectorXf central(spec().central_observation_size);
+  central_features(truth_, n, std::span<float>(central.data(), static_cast<std::size_t>(central.size())));
+  out.central_observations.rowwise() = central;
+  std::copy(due_.begin(), due_.end(), out.active.begin());
+}
+
+}  // namespace ssl::gym
