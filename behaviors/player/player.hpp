@@ -32,9 +32,13 @@ class Player {
   const server_bridge::RobotModel& model() const { return *model_; }
   const agent::Decision& last_decision() const { return decision_; }
   void set_decider(Decider d) { decide_ = std::move(d); }
-  // The robot was put at `team_pose` from outside (a trainer's agent move between training
-  // episodes): like a beam, the pose is known, so self localization restarts there.
-  void notify_moved(const agent::Pose2& team_pose) { world_.notify_beam(team_pose); }
+  // The robot was put upright at `team_pose` from outside (a trainer's agent move between
+  // training episodes): like a beam, the pose is known, so self localization restarts there,
+  // and whatever behaviour was running is dropped.
+  void notify_moved(const agent::Pose2& team_pose) {
+    world_.notify_beam(team_pose);
+    registry_.restart();
+  }
 
  private:
   const server_bridge::RobotModel* model_;

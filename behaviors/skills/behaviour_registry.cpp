@@ -35,6 +35,12 @@ bool BehaviourRegistry::decision_point() const {
   return !started_ || status_ == Status::kDone || !b || b->abortable();
 }
 
+void BehaviourRegistry::restart() {
+  current_ = BehaviourId::kStand;
+  started_ = false;
+  status_ = Status::kDone;
+}
+
 SkillOutput BehaviourRegistry::step(const agent::Decision& decision, const SkillContext& ctx) {
   agent::Decision chosen = decision;
   const bool down = agent::is_fallen(ctx.world.self.fall);

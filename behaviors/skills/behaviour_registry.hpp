@@ -26,6 +26,10 @@ class BehaviourRegistry {
   Behaviour* find(agent::BehaviourId id) const;
 
   SkillOutput step(const agent::Decision& decision, const SkillContext& ctx);
+  // Forgets the running behaviour, non-abortable or not, as if nothing had been started: the
+  // robot was put somewhere else upright (a trainer's move between training episodes), and a
+  // get-up or kick motion carried on from there would throw it over.
+  void restart();
 
   agent::BehaviourId current() const { return current_; }
   Status status() const { return status_; }

@@ -96,6 +96,22 @@ TEST(BehaviourRegistry, AbortableIsRetargetedNotRestarted) {
   EXPECT_EQ(f.reg.current(), BehaviourId::kKickTo) << "abortable: the new decision takes over at once";
 }
 
+// After a restart (the robot was moved by a trainer) a kick in motion is dropped: the next
+// decision runs at once, and even the same kick starts afresh.
+TEST(BehaviourRegistry, RestartDropsEvenANonAbortableBehaviour) {
+  Fixture f;
+  f.step(Decision::kick_to({1, 0}, 0.5));
+  ASSERT_FALSE(f.reg.decision_point());
+  f.reg.restart();
+  EXPECT_TRUE(f.reg.decision_point());
+  f.step(Decision::walk_to({{2, 0}, 0}));
+  EXPECT_EQ(f.reg.current(), BehaviourId::kWalkTo);
+  f.step(Decision::kick_to({1, 0}, 0.5));
+  f.reg.restart();
+  f.step(Decision::kick_to({1, 0}, 0.5));
+  EXPECT_EQ(f.kick->starts, 3);
+}
+
 TEST(BehaviourRegistry, UnknownBehaviourFallsBackToStandWhenPresent) {
   Fixture f;
   f.step(Decision{BehaviourId::kDribbleTo, {}, 0, {}});
