@@ -90,7 +90,8 @@ EpisodeSummary A3c3Worker::run_episode(std::int64_t episode) {
       std::copy(d.begin(), d.end(), segment_.next_delivery.begin());
       // a3c3.md §1.3: bootstrap 0 at a terminal; Decision 3: a time-out bootstraps from V unless
       // the original's behaviour is asked for; mid-episode from V of the next state, local net.
-      const bool zero = ts->terminated || (ts->truncated && config_.original_timeout_terminal);
+      // A fault (aborted) is no time-out: it always bootstraps.
+      const bool zero = ts->terminated || (ts->truncated && !ts->aborted && config_.original_timeout_terminal);
       if (zero) {
         std::fill(segment_.bootstrap.begin(), segment_.bootstrap.end(), 0.0f);
       } else {
