@@ -1,2 +1,4 @@
 add_executable(bench_server_pool server_pool_bench.cpp)
 target_link_libraries(bench_server_pool PRIVATE ssl_ssl_gym ssl_compile_options)
+add_executable(bench_match_env match_env_bench.cpp)
+target_link_libraries(bench_match_env PRIVATE ssl_ssl_gym ssl_compile_options)

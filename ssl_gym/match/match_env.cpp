@@ -16,6 +16,9 @@ constexpr double kCycle_s = 0.02;
 constexpr double kTorsoHeight_m = 0.4;
 constexpr double kPlacedRobot_m = 0.3;  // a placed robot this close to its spot is where it was put
 constexpr double kPlacedBall_m = 0.1;
+constexpr std::uint64_t kHealthCheckCycles = 50;
+constexpr int kCheckAfterCycles = 3;
+constexpr double kUpright = 0.9;  // ground-truth uprightness of a standing robot
 constexpr const char* kLearnerTeam = "3dSSL";
 constexpr const char* kOpponentTeam = "Scripted";
 
@@ -108,6 +111,13 @@ core::Expected<core::Ok, std::string> MatchEnv::run_cycle(const std::string& tra
   pool_->progress_made(0);
   ++episode_cycles_;
   ++total_cycles_;
+  // The pool's own monitor connection must be drained too, or the server cuts it off once
+  // 8 MB have queued up (pool README, "Health and the watchdog"); a look every second of game
+  // time is cheap and catches what the step watchdog would not.
+  if (total_cycles_ % kHealthCheckCycles == 0) {
+    const ServerStatus& st = pool_->check(0);
+    if (st.health != ServerHealth::kHealthy) return core::Unexpected{"health check: " + st.reason};
+  }
   update_truth();
   return core::Ok{};
 }
@@ -120,6 +130,7 @@ core::Expected<core::Ok, std::string> MatchEnv::place() {
   std::vector<agent::Pose2> spots(task.learners);
   spots.insert(spots.end(), task.opponents.begin(), task.opponents.end());
   std::fill(action_.begin(), action_.end(), 0);  // stand while settling
+  std::string misplaced;
   for (int attempt = 0; attempt < config_.placement_attempts; ++attempt) {
     std::string text;
     for (std::size_t r = 0; r < spots.size(); ++r) {
@@ -133,21 +144,42 @@ core::Expected<core::Ok, std::string> MatchEnv::place() {
     for (std::size_t r = 0; r < spots.size(); ++r) {
       session_->player(static_cast<int>(r)).notify_moved(to_team_frame(spots[r], keys_[r].side));
     }
-    for (int k = 1; k < config_.settle_limit_cycles; ++k) {
+    // Checked as soon as the monitor has shown a step after the move (every other step), not
+    // after settling: a robot moved with its joints in a fallen pose may fall over again.
+    for (int k = 0; k < kCheckAfterCycles; ++k) {
+      if (auto c = run_cycle(); !c) return c;
+    }
+    misplaced.clear();
+    if (!truth_.complete()) misplaced = "no complete ground truth";
+    if (misplaced.empty() && (*truth_.ball - task.ball).norm() >= kPlacedBall_m) misplaced = "the ball";
+    for (std::size_t r = 0; misplaced.empty() && r < spots.size(); ++r) {
+      if ((*truth_.robots[r] - spots[r].position).norm() >= kPlacedRobot_m) misplaced = "robot " + std::to_string(r);
+    }
+    if (!misplaced.empty()) continue;
+    for (int k = kCheckAfterCycles; k < config_.settle_limit_cycles; ++k) {
       if (k >= config_.settle_cycles) {
         bool settled = true;
         for (int i = 0; i < task.team_size(); ++i) settled = settled && session_->player(i).registry().decision_point();
         if (settled) break;
       }
       if (auto c = run_cycle(); !c) return c;
+      // The fall detector's filters still remember the robot lying before the move, and a
+      // get-up started on that would throw the upright robot over: dropped while it stands.
+      for (std::size_t r = 0; r < spots.size(); ++r) {
+        auto& player = session_->player(static_cast<int>(r));
+        if (player.registry().current() == agent::BehaviourId::kGetUp && truth_.uprightness[r] > kUpright) {
+          player.notify_moved(to_team_frame(spots[r], keys_[r].side));
+        }
+      }
     }
-    bool placed = truth_.complete() && (*truth_.ball - task.ball).norm() < kPlacedBall_m;
-    for (std::size_t r = 0; placed && r < spots.size(); ++r) {
-      placed = (*truth_.robots[r] - spots[r].position).norm() < kPlacedRobot_m;
-    }
-    if (placed) return core::Ok{};
+    // A robot that fell over while settling is placed again; after the last attempt it starts
+    // lying (get-up is one of its actions): that is no fault of the server.
+    bool fell = false;
+    for (std::size_t r = 0; r < spots.size(); ++r) fell = fell || truth_.uprightness[r] < kUpright;
+    if (!fell || attempt + 1 == config_.placement_attempts) return core::Ok{};
+    misplaced = "a robot that fell";
   }
-  return core::Unexpected{"the robots and the ball were not where the trainer put them after " +
+  return core::Unexpected{misplaced + " not where the trainer put it after " +
                           std::to_string(config_.placement_attempts) + " attempts"};
 }
 
