@@ -15,6 +15,7 @@ ssl_add_test(ssl_gym_match_unit_tests
   SOURCES
     pass_judge_test.cpp
     field_truth_test.cpp
+    task_judge_test.cpp
   LIBS ssl_ssl_gym)
 
 # SERIAL: each runs matches on servers of its own and times fault detection.
