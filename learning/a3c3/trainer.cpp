@@ -119,7 +119,7 @@ TrainingReport train(const Experiment& e, const envs::EnvRegistry& registry, con
     log->info("resuming {} from {} at episode {}, {} env steps", e.name, options.resume_from->string(), c.episodes,
               c.env_steps);
   }
-  MetricsCsv metrics(e.output_dir / "metrics.csv", state.episodes);
+  MetricsCsv metrics(e.output_dir / "metrics.csv", state.episodes, spec.metric_names);
   const std::int64_t steps_at_start = state.env_steps;
 
   auto checkpoint = [&](const std::filesystem::path& path) {

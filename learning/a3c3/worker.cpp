@@ -69,6 +69,7 @@ EpisodeSummary A3c3Worker::run_episode(std::int64_t episode) {
   actor_.begin_episode();
   segment_.clear();
   double value_sum = 0.0;
+  summary.env_metrics.assign(env_->spec().metric_names.size(), 0.0);
   while (true) {
     actor_.act(local_, *ts, rng, false, true);
     value_sum += static_cast<double>(actor_.net().value_output().leftCols(agents_).sum());
@@ -82,6 +83,9 @@ EpisodeSummary A3c3Worker::run_episode(std::int64_t episode) {
     if (ts->aborted) segment_.size = t;
     for (int i = 0; i < agents_ && !ts->aborted; ++i) segment_.rewards[segment_.index(i, t)] = ts->rewards(i);
     summary.episode_return += static_cast<double>(ts->team_reward);
+    for (std::size_t m = 0; m < summary.env_metrics.size(); ++m) {
+      summary.env_metrics[m] += static_cast<double>(ts->metrics(static_cast<Eigen::Index>(m)));
+    }
     ++summary.steps;
     actor_.deliver(*ts, rng);
     const bool done = ts->done();

@@ -31,6 +31,9 @@ struct EpisodeSummary {
   double entropy = 0.0;
   double comm_loss = 0.0;
   double mean_value = 0.0;  // mean V at acting time over the episode's agent-steps
+  // The env's own counters (EnvSpec::metric_names, e.g. a match's server restarts), summed over
+  // the episode's steps.
+  std::vector<double> env_metrics;
 };
 
 // The seeds of episode `episode` of worker `worker` in a run seeded `seed`.

@@ -7,7 +7,9 @@
 
 namespace ssl::learning {
 
-MetricsCsv::MetricsCsv(const std::filesystem::path& path, std::int64_t keep_rows) : path_(path) {
+MetricsCsv::MetricsCsv(const std::filesystem::path& path, std::int64_t keep_rows,
+                       const std::vector<std::string>& env_metric_names)
+    : path_(path) {
   std::vector<std::string> kept;
   if (keep_rows > 0) {
     std::ifstream in(path);
@@ -22,7 +24,9 @@ MetricsCsv::MetricsCsv(const std::filesystem::path& path, std::int64_t keep_rows
   }
   out_.open(path, std::ios::trunc);
   if (!out_) throw std::runtime_error(path.string() + ": cannot write metrics");
-  out_ << kHeader << '\n';
+  out_ << kHeader;
+  for (const auto& name : env_metric_names) out_ << ",env_" << name;
+  out_ << '\n';
   for (const auto& l : kept) out_ << l << '\n';
   out_.flush();
 }
@@ -34,7 +38,13 @@ void MetricsCsv::write(const MetricsRow& r) {
                 static_cast<long long>(r.episode), r.worker, static_cast<long long>(r.worker_episode),
                 static_cast<long long>(r.env_steps), s.steps, s.episode_return, r.mean_return_100, s.terminated ? 1 : 0,
                 s.truncated ? 1 : 0, s.updates, s.policy_loss, s.value_loss, s.entropy, s.comm_loss, s.mean_value);
-  out_ << buf;
+  std::string line(buf);
+  line.pop_back();  // the newline, after the env's columns
+  for (const double m : s.env_metrics) {
+    std::snprintf(buf, sizeof buf, ",%.9g", m);
+    line += buf;
+  }
+  out_ << line << '\n';
   out_.flush();
   if (!out_) throw std::runtime_error(path_.string() + ": writing metrics failed");
 }

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include "learning/a3c3/worker.hpp"
 
@@ -27,8 +28,10 @@ class MetricsCsv {
       "policy_loss,value_loss,entropy,comm_loss,mean_value";
 
   // Starts a new file, or (resume) keeps the header and the first `keep_rows` rows of an existing
-  // one and appends after them. Throws std::runtime_error when the file cannot be written.
-  MetricsCsv(const std::filesystem::path& path, std::int64_t keep_rows);
+  // one and appends after them. Throws std::runtime_error when the file cannot be written. The
+  // env's own counters follow kHeader's columns, one "env_<name>" column each.
+  MetricsCsv(const std::filesystem::path& path, std::int64_t keep_rows,
+             const std::vector<std::string>& env_metric_names = {});
   void write(const MetricsRow& row);
 
  private:

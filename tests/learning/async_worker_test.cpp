@@ -11,11 +11,11 @@ namespace ssl::learning {
 namespace {
 
 // Two agents; agent 1 decides only on even steps; the team is rewarded 1 per step; step
-// `abort_at` fails (aborted) after which the episode is over.
+// `abort_at` fails (aborted, counted in the env's "faults" metric) and the episode is over.
 class AsyncFaultEnv final : public envs::MultiAgentEnv {
  public:
   explicit AsyncFaultEnv(int abort_at)
-      : MultiAgentEnv(envs::EnvSpec{"test/async_fault", 2, 3, 2, 4, 1, envs::RewardKind::kTeam, 0, {}}),
+      : MultiAgentEnv(envs::EnvSpec{"test/async_fault", 2, 3, 2, 4, 1, envs::RewardKind::kTeam, 0, {"faults"}}),
         abort_at_(abort_at) {}
   std::unique_ptr<envs::MultiAgentEnv> clone() const override { return std::make_unique<AsyncFaultEnv>(*this); }
   int steps_taken = 0;
@@ -29,6 +29,7 @@ class AsyncFaultEnv final : public envs::MultiAgentEnv {
     ++steps_taken;
     if (steps_taken == abort_at_) {
       out.aborted = true;
+      out.metrics(0) = 1.0F;
       return;
     }
     out.rewards.setConstant(1.0F);
@@ -66,6 +67,7 @@ TEST(AsyncWorker, TrainsThroughInactiveAgentsAndStopsAtAnAbortedStep) {
     const int completed = abort_at - 1;
     EXPECT_EQ(s.updates, completed / 25 + (completed % 25 > 0 ? 1 : 0)) << "abort at " << abort_at;
     EXPECT_TRUE(std::isfinite(s.policy_loss));
+    EXPECT_EQ(s.env_metrics, std::vector<double>{1.0}) << "the env's counters, summed over the episode";
   }
 }
 
