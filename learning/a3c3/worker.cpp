@@ -54,6 +54,7 @@ void A3c3Worker::record(int t, const envs::TimeStep& ts) {
       segment_.sent.col(col) = actor_.sent().row(i).transpose();
     }
     segment_.actions[k] = actor_.actions()[static_cast<std::size_t>(i)];
+    segment_.active[k] = ts.active.empty() ? 1 : ts.active[static_cast<std::size_t>(i)];
     segment_.values[k] = values(0, i);
   }
   const auto d = actor_.delivery();
@@ -68,6 +69,7 @@ EpisodeSummary A3c3Worker::run_episode(std::int64_t episode) {
   actor_.begin_episode();
   segment_.clear();
   double value_sum = 0.0;
+  summary.env_metrics.assign(env_->spec().metric_names.size(), 0.0);
   while (true) {
     actor_.act(local_, *ts, rng, false, true);
     value_sum += static_cast<double>(actor_.net().value_output().leftCols(agents_).sum());
@@ -75,8 +77,15 @@ EpisodeSummary A3c3Worker::run_episode(std::int64_t episode) {
     record(t, *ts);
     segment_.size = t + 1;
     ts = &env_->step(actor_.actions());
-    for (int i = 0; i < agents_; ++i) segment_.rewards[segment_.index(i, t)] = ts->rewards(i);
+    // A step that never completed (the simulator failed) is no transition: it is dropped and
+    // the segment so far bootstraps from the observations it was chosen from, which the env
+    // hands back unchanged.
+    if (ts->aborted) segment_.size = t;
+    for (int i = 0; i < agents_ && !ts->aborted; ++i) segment_.rewards[segment_.index(i, t)] = ts->rewards(i);
     summary.episode_return += static_cast<double>(ts->team_reward);
+    for (std::size_t m = 0; m < summary.env_metrics.size(); ++m) {
+      summary.env_metrics[m] += static_cast<double>(ts->metrics(static_cast<Eigen::Index>(m)));
+    }
     ++summary.steps;
     actor_.deliver(*ts, rng);
     const bool done = ts->done();
@@ -85,14 +94,15 @@ EpisodeSummary A3c3Worker::run_episode(std::int64_t episode) {
       std::copy(d.begin(), d.end(), segment_.next_delivery.begin());
       // a3c3.md §1.3: bootstrap 0 at a terminal; Decision 3: a time-out bootstraps from V unless
       // the original's behaviour is asked for; mid-episode from V of the next state, local net.
-      const bool zero = ts->terminated || (ts->truncated && config_.original_timeout_terminal);
+      // A fault (aborted) is no time-out: it always bootstraps.
+      const bool zero = ts->terminated || (ts->truncated && !ts->aborted && config_.original_timeout_terminal);
       if (zero) {
         std::fill(segment_.bootstrap.begin(), segment_.bootstrap.end(), 0.0f);
       } else {
         actor_.values_of(local_, *ts);
         for (int i = 0; i < agents_; ++i) segment_.bootstrap[static_cast<std::size_t>(i)] = actor_.net().value_output()(0, i);
       }
-      update(summary, episode, summary.steps);
+      if (segment_.size > (segment_.has_carry ? 1 : 0)) update(summary, episode, summary.steps);
       if (!done) segment_.carry_last();
     }
     if (done) break;
