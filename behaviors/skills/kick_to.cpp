@@ -64,7 +64,7 @@ Status KickTo::approach(const SkillContext& ctx, SkillOutput& out) {
     c.turn_rad_s = std::clamp(1.0 * heading_error, -precise.turn_rad_s * 0.5, precise.turn_rad_s * 0.5);
     // The sway moves the ball sideways in view by a few centimetres: stop when roughly in
     // place and judge the placement standing still.
-    const bool near = err.norm() < 2.0 * p.approach.kick_tolerance_m && std::abs(heading_error) < 0.25;
+    const bool near = err.norm() < p.approach.kick_tolerance_m && std::abs(heading_error) < 0.25;
     aligned_cycles_ = near ? aligned_cycles_ + 1 : 0;
     if (aligned_cycles_ >= 3) {
       phase_ = Phase::kStop;

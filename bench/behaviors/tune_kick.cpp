@@ -5,8 +5,8 @@
 //
 //   tune_kick TYPE NAME [--generations N] [--seed K] [--sigma S] [--trials T] [--out FILE]
 //
-// The first frame (the stance the kick starts from) and the last two (the recovery) stay as
-// they are in the file. It starts from $SSL_SKILLS_DIR/skills_typeN.xml when that is set.
+// The first frame (the stance the kick starts from) and the last one (the stand it ends in)
+// stay as they are in the file; the recovery before it is tuned, so the kick ends standing. It starts from $SSL_SKILLS_DIR/skills_typeN.xml when that is set.
 #include <Eigen/Dense>
 
 #include <algorithm>
@@ -56,7 +56,7 @@ constexpr double kForwardLo = 0.08, kForwardHi = 0.24, kSideLo = 0.0, kSideHi = 
 double unit(double v, double lo, double hi) { return std::clamp((v - lo) / (hi - lo), 0.0, 1.0); }
 double from_unit(double u, double lo, double hi) { return lo + std::clamp(u, 0.0, 1.0) * (hi - lo); }
 
-int tuned_frames(const KickParams& k) { return std::max(0, static_cast<int>(k.motion.frames.size()) - 3); }
+int tuned_frames(const KickParams& k) { return std::max(0, static_cast<int>(k.motion.frames.size()) - 2); }
 
 KickParams decode(const Eigen::VectorXd& x, const KickParams& base) {
   KickParams k = base;
@@ -192,6 +192,7 @@ int main(int argc, char** argv) {
   unsigned seed = 1;
   double sigma = 0.15;
   std::string out;
+  double probe = 0;  // --probe DX: one attempt with the ball DX further ahead, then exit
   for (int i = 3; i + 1 < argc; i += 2) {
     const std::string_view a = argv[i];
     if (a == "--generations") generations = std::atoi(argv[i + 1]);
@@ -200,6 +201,7 @@ int main(int argc, char** argv) {
     else if (a == "--trials") trials = std::max(1, std::atoi(argv[i + 1]));
     else if (a == "--out") out = argv[i + 1];
     else if (a == "--trace") g_trace = std::string_view(argv[i + 1]) == "on";
+    else if (a == "--probe") probe = std::atof(argv[i + 1]);
     else {
       std::fprintf(stderr, "unknown option %s\n", argv[i]);
       return 2;
@@ -214,11 +216,17 @@ int main(int argc, char** argv) {
   for (const auto& k : params.kicks)
     if (k.name == name) base = &k;
   if (!base || tuned_frames(*base) < 1) {
-    std::fprintf(stderr, "no kick '%s' with at least 4 frames in type %d's skills\n", name.c_str(), type);
+    std::fprintf(stderr, "no kick '%s' with at least 3 frames in type %d's skills\n", name.c_str(), type);
     return 2;
   }
   SoloRobot robot(type, [](const agent::WorldState&) { return agent::Decision::stand(); });
   robot.trainer(server_bridge::trainer::play_mode(server_bridge::PlayMode::kPlayOn));
+  if (probe != 0) {
+    const Outcome o = attempt(robot, params, *base, {probe, 0});
+    std::printf("probe %.3f: ball %.2f m ahead, %.2f m to the side%s\n", probe, o.distance_m, o.side_m,
+                o.fell ? ", fell" : "");
+    return 0;
+  }
   // Placement errors the approach leaves (kick_tolerance_m): each trial uses the next one.
   const double tol = params.approach.kick_tolerance_m;
   const std::vector<Eigen::Vector2d> offsets = {{0, 0}, {tol * 0.6, 0}, {0, tol * 0.6}, {-tol * 0.6, -tol * 0.6}};

@@ -74,7 +74,8 @@ TEST_P(SkillsOnStandin, WalkForwardFiveSecondsWithoutFalling) {
   std::printf("walk type %d: %.3f m forward in 5 s (%.3f m/s), lateral %.3f m, uprightness min %.3f\n", GetParam(),
               dx, dx / 5, end.torso_m.y() - start.torso_m.y(), lowest);
   EXPECT_GT(lowest, 0.8) << "fell while walking";
-  EXPECT_GT(dx, 0.3);
+  // From standstill, in the fast gait where the type has one (the slow gait alone makes ~0.6 m).
+  EXPECT_GT(dx, SoloRobot::params_for(GetParam()).fast_walk.enabled ? 1.5 : 0.3);
 }
 
 // Get-up from the front and from the back: lying (by the agent's own fall state), then upright
