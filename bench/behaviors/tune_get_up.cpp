@@ -4,7 +4,7 @@
 // Starts from the shipped keyframes and prints the best as a <motion> element, ready to paste.
 //
 //   tune_get_up TYPE front|back [--generations N] [--seed K] [--sigma S] [--frames F] [--trials T]
-//               [--out FILE]
+//               [--out FILE] [--trace on] [--asymmetric on] [--goal roll]
 //
 // Each candidate is scored by the mean over T attempts (each starts from however the robot
 // came to rest, which varies). It starts from $SSL_SKILLS_DIR/skills_typeN.xml when set.
@@ -32,8 +32,8 @@ namespace {
 using namespace ssl;
 using behaviors::JointTargets;
 using behaviors::KeyframeSequence;
-using server_bridge::JointId;
 using behaviors::testing::SoloRobot;
+using server_bridge::JointId;
 
 constexpr double kDeg = 180 / std::numbers::pi;
 
@@ -45,51 +45,73 @@ struct Slot {
   double lo, hi;
 };
 constexpr Slot kSlots[] = {
-    {JointId::kRShoulderPitch, "raj1", -118, 118}, {JointId::kRShoulderYaw, "raj2", -93, -1},
-    {JointId::kRElbow, "raj4", 1, 88},             {JointId::kRHipYawPitch, "rlj1", -88, -1},
-    {JointId::kRHipRoll, "rlj2", -43, 23},         {JointId::kRHipPitch, "rlj3", -23, 98},
-    {JointId::kRKnee, "rlj4", -128, -1},           {JointId::kRAnklePitch, "rlj5", -43, 73},
+    {JointId::kRShoulderPitch, "raj1", -118, 118},
+    {JointId::kRShoulderYaw, "raj2", -93, -1},
+    {JointId::kRElbow, "raj4", 1, 88},
+    {JointId::kRHipYawPitch, "rlj1", -88, -1},
+    {JointId::kRHipRoll, "rlj2", -43, 23},
+    {JointId::kRHipPitch, "rlj3", -23, 98},
+    {JointId::kRKnee, "rlj4", -128, -1},
+    {JointId::kRAnklePitch, "rlj5", -43, 73},
     {JointId::kRAnkleRoll, "rlj6", -23, 43},
 };
 constexpr int kSlotCount = static_cast<int>(std::size(kSlots));
-constexpr int kPerFrame = kSlotCount + 1;
 constexpr double kMinDuration = 0.06, kMaxDuration = 0.8;
 
-JointTargets symmetric(const JointTargets& right) {
-  JointTargets t = right;
-  t.overlay(behaviors::mirrored(right));
-  return t;
+// --asymmetric: each frame sets both sides (a roll onto the front needs them to differ); the
+// left side's values are searched in the right side's (mirrored) coordinates.
+bool g_asymmetric = false;
+// --goal roll: the motion is to end lying on the front (the front get-up then follows), so it
+// keeps its own last pose and is judged by how prone the robot lies after it.
+bool g_roll = false;
+
+int per_frame() { return kSlotCount * (g_asymmetric ? 2 : 1) + 1; }
+
+JointTargets side_from(const Eigen::VectorXd& x, int at) {
+  JointTargets right;
+  for (int s = 0; s < kSlotCount; ++s) {
+    const double u = std::clamp(x[at + s], 0.0, 1.0);
+    right[kSlots[s].joint] = (kSlots[s].lo + u * (kSlots[s].hi - kSlots[s].lo)) / kDeg;
+  }
+  return right;
+}
+
+void side_to(const JointTargets& right, Eigen::VectorXd& x, int at) {
+  for (int s = 0; s < kSlotCount; ++s)
+    if (const auto& v = right[kSlots[s].joint])
+      x[at + s] = std::clamp((*v * kDeg - kSlots[s].lo) / (kSlots[s].hi - kSlots[s].lo), 0.0, 1.0);
 }
 
 // The tuned frames followed by the last frame of the shipped motion (the stand it ends in).
 KeyframeSequence decode(const Eigen::VectorXd& x, int frames, const behaviors::Keyframe& last) {
   KeyframeSequence seq;
   seq.name = "tuned";
+  const int n = per_frame();
   for (int f = 0; f < frames; ++f) {
     behaviors::Keyframe k;
-    JointTargets right;
-    for (int s = 0; s < kSlotCount; ++s) {
-      const double u = std::clamp(x[f * kPerFrame + s], 0.0, 1.0);
-      right[kSlots[s].joint] = (kSlots[s].lo + u * (kSlots[s].hi - kSlots[s].lo)) / kDeg;
-    }
-    k.pose = symmetric(right);
-    k.duration_s = kMinDuration + std::clamp(x[f * kPerFrame + kSlotCount], 0.0, 1.0) * (kMaxDuration - kMinDuration);
+    const JointTargets right = side_from(x, f * n);
+    k.pose = right;
+    k.pose.overlay(behaviors::mirrored(g_asymmetric ? side_from(x, f * n + kSlotCount) : right));
+    k.duration_s = kMinDuration + std::clamp(x[f * n + n - 1], 0.0, 1.0) * (kMaxDuration - kMinDuration);
     seq.frames.push_back(k);
   }
-  seq.frames.push_back(last);
+  if (!g_roll) seq.frames.push_back(last);
   return seq;
 }
 
 Eigen::VectorXd encode(const KeyframeSequence& seq, int frames) {
-  Eigen::VectorXd x = Eigen::VectorXd::Constant(frames * kPerFrame, 0.5);
+  const int n = per_frame();
+  Eigen::VectorXd x = Eigen::VectorXd::Constant(frames * n, 0.5);
   JointTargets carried;
-  for (int f = 0; f < frames && f < static_cast<int>(seq.frames.size()) - 1; ++f) {
-    const auto& k = seq.frames[static_cast<std::size_t>(f)];
+  const int tuned = static_cast<int>(seq.frames.size()) - (g_roll ? 0 : 1);
+  // Frames beyond the start motion's own begin as copies of its last one (the added frame
+  // starts as a pause in the final pose).
+  for (int f = 0; f < frames && !seq.frames.empty(); ++f) {
+    const auto& k = seq.frames[f < tuned ? static_cast<std::size_t>(f) : seq.frames.size() - 1];
     carried.overlay(k.pose);
-    for (int s = 0; s < kSlotCount; ++s)
-      if (const auto& v = carried[kSlots[s].joint])
-        x[f * kPerFrame + s] = std::clamp((*v * kDeg - kSlots[s].lo) / (kSlots[s].hi - kSlots[s].lo), 0.0, 1.0);
-    x[f * kPerFrame + kSlotCount] = std::clamp((k.duration_s - kMinDuration) / (kMaxDuration - kMinDuration), 0.0, 1.0);
+    side_to(carried, x, f * n);
+    if (g_asymmetric) side_to(behaviors::mirrored(carried), x, f * n + kSlotCount);
+    x[f * n + n - 1] = std::clamp((k.duration_s - kMinDuration) / (kMaxDuration - kMinDuration), 0.0, 1.0);
   }
   return x;
 }
@@ -102,15 +124,20 @@ struct Outcome {
 
 bool g_trace = false;  // --trace: the torso through the first attempt, every 0.1 s
 
-Outcome attempt(SoloRobot& robot, const behaviors::SkillParams& params, const KeyframeSequence& seq, bool front,
-                double stand_z) {
-  // Placed twice, so the previous attempt's posture does not carry into this one's fall.
-  robot.place(-4, 0, 0);
-  robot.run(30);
-  robot.place(-4, 0, 0);
-  robot.run(30);
+Outcome attempt(SoloRobot& robot, const behaviors::SkillParams& params, const KeyframeSequence& seq,
+                bool front, double stand_z) {
   Outcome o;
-  if (!behaviors::testing::tip_over(robot, front, 200)) return o;
+  // Placed twice, so the previous attempt's posture does not carry into this one's fall; a
+  // failed tip-over is the set-up's fault, not the candidate's, so it is tried again.
+  bool lying = false;
+  for (int tries = 0; tries < 3 && !lying; ++tries) {
+    robot.place(-4, 0, 0);
+    robot.run(30);
+    robot.place(-4, 0, 0);
+    robot.run(30);
+    lying = behaviors::testing::tip_over(robot, front, 200);
+  }
+  if (!lying) return o;
   const auto& model = robot.player().model();
   {
     // At rest on the ground, joints held (the player's own get-up would start otherwise).
@@ -124,31 +151,69 @@ Outcome attempt(SoloRobot& robot, const behaviors::SkillParams& params, const Ke
   behaviors::WalkEngine engine(fk, params);
   auto act = [&](const JointTargets& t) {
     server_bridge::Action a;
-    behaviors::write_commands(behaviors::p_control(t, robot.player().world().self.joints, model, params.control), model,
-                              a);
+    behaviors::write_commands(
+        behaviors::p_control(t, robot.player().world().self.joints, model, params.control), model, a);
     robot.cycle(a);
   };
   int cycle = 0;
+  // The best torso pose reached during the motion: partial credit for getting part of the way,
+  // so that the search can climb towards a squat before any candidate stands.
+  double best_pose = 0;
+  // Crouched on both feet, torso raised, when the stand frame begins: the state a stand can
+  // start from, rewarded before any candidate manages the stand itself.
+  double squat = 0;
+  bool squat_seen = false;
+  auto trace = [&](std::size_t frame) {
+    if (!g_trace || cycle % 5 != 0) return;
+    const auto truth = robot.truth();
+    const auto& self = robot.player().world().self;
+    auto deg = [&](JointId j) { return self.joints[server_bridge::index_of(j)] * kDeg; };
+    const Eigen::Vector3d forward = truth.torso_rotation * Eigen::Vector3d::UnitY();
+    std::printf(
+        "  %.2f s frame %zu: uprightness %.2f, forward z %.2f, right z %.2f, torso z %.3f | arm %.0f hip "
+        "%.0f knee %.0f "
+        "ankle %.0f | feet %d%d\n",
+        0.02 * cycle, frame, truth.uprightness, forward.z(),
+        (truth.torso_rotation * Eigen::Vector3d::UnitX()).z(), truth.torso_m.z(),
+        deg(JointId::kRShoulderPitch), deg(JointId::kRHipPitch), deg(JointId::kRKnee),
+        deg(JointId::kRAnklePitch), self.foot_contact[0] ? 1 : 0, self.foot_contact[1] ? 1 : 0);
+  };
   while (!player.done()) {
     JointTargets t = player.step(0.02);
     t[JointId::kNeckYaw] = 0.0;
     t[JointId::kNeckPitch] = 0.0;
     act(t);
     ++cycle;
-    if (g_trace && cycle % 5 == 0) {
+    trace(player.frame_index());
+    if (!squat_seen && player.frame_index() + 1 >= seq.frames.size()) {
+      // Entering the stand frame: is the robot crouched on both feet, torso up?
+      squat_seen = true;
       const auto truth = robot.truth();
-      std::printf("  %.2f s frame %zu: uprightness %.2f, torso z %.3f\n", 0.02 * cycle, player.frame_index(),
-                  truth.uprightness, truth.torso_m.z());
+      const auto& feet = robot.player().world().self.foot_contact;
+      if (feet[0] && feet[1])
+        squat =
+            0.5 + std::clamp(truth.uprightness, 0.0, 1.0) + std::clamp(truth.torso_m.z() / stand_z, 0.0, 1.0);
+    }
+    if (cycle % 5 == 0) {
+      const auto truth = robot.truth();
+      best_pose = std::max(best_pose, std::clamp(truth.uprightness, -1.0, 1.0) +
+                                          2 * std::clamp(truth.torso_m.z() / stand_z, 0.0, 1.1));
     }
   }
-  g_trace = false;
   double sum = 0;
   int n = 0;
   const int hold = 50;
+  const JointTargets final_pose = player.step(0);
   for (int i = 0; i < hold; ++i) {
-    act(engine.stand_pose(robot.player().world().self.tilt));
+    act(g_roll ? final_pose : engine.stand_pose(robot.player().world().self.tilt));
     ++cycle;
-    if (i % 5 == 4) {
+    trace(seq.frames.size());
+    if (g_roll && i % 5 == 4 && i >= hold / 2) {
+      const Eigen::Vector3d forward = robot.truth().torso_rotation * Eigen::Vector3d::UnitY();
+      sum += std::clamp(-forward.z(), -1.0, 1.0);
+      ++n;
+      o.uprightness = forward.z();
+    } else if (i % 5 == 4) {
       const auto truth = robot.truth();
       const double up = std::clamp(truth.uprightness, -1.0, 1.0);
       const double height = std::clamp(truth.torso_m.z() / stand_z, 0.0, 1.1);
@@ -161,8 +226,16 @@ Outcome attempt(SoloRobot& robot, const behaviors::SkillParams& params, const Ke
       o.torso_z = truth.torso_m.z();
     }
   }
+  g_trace = false;
+  if (g_roll) {
+    const bool prone =
+        robot.player().world().self.fall == agent::FallState::kFallenFront && o.uprightness < -0.8;
+    o.score = sum / n - 0.15 * seq.total_s() + (prone ? 1.0 : 0.0);
+    o.up_after_s = prone ? seq.total_s() : -1;
+    return o;
+  }
   const bool up = o.uprightness > 0.9 && o.torso_z > 0.85 * stand_z;
-  o.score = sum / n - 0.15 * seq.total_s() + (up ? 1.0 : 0.0);
+  o.score = sum / n + 0.3 * best_pose + 0.5 * squat - 0.15 * seq.total_s() + (up ? 1.0 : 0.0);
   if (!up) o.up_after_s = -1;
   return o;
 }
@@ -201,7 +274,9 @@ void write_motion(const KeyframeSequence& seq, int type, bool front, const std::
 
 int main(int argc, char** argv) {
   if (argc < 3) {
-    std::fprintf(stderr, "usage: tune_get_up TYPE front|back [--generations N] [--seed K] [--sigma S] [--frames F] [--trials T] [--out FILE] [--trace on]\n");
+    std::fprintf(stderr,
+                 "usage: tune_get_up TYPE front|back [--generations N] [--seed K] [--sigma S] [--frames F] "
+                 "[--trials T] [--out FILE] [--trace on] [--asymmetric on] [--goal roll]\n");
     return 2;
   }
   const int type = std::atoi(argv[1]);
@@ -212,13 +287,24 @@ int main(int argc, char** argv) {
   double sigma = 0.2;
   for (int i = 3; i + 1 < argc; i += 2) {
     const std::string_view a = argv[i];
-    if (a == "--generations") generations = std::atoi(argv[i + 1]);
-    else if (a == "--seed") seed = static_cast<unsigned>(std::atoi(argv[i + 1]));
-    else if (a == "--sigma") sigma = std::atof(argv[i + 1]);
-    else if (a == "--frames") frames = std::atoi(argv[i + 1]);
-    else if (a == "--trials") trials = std::max(1, std::atoi(argv[i + 1]));
-    else if (a == "--out") out = argv[i + 1];
-    else if (a == "--trace") g_trace = std::string_view(argv[i + 1]) == "on";
+    if (a == "--generations")
+      generations = std::atoi(argv[i + 1]);
+    else if (a == "--seed")
+      seed = static_cast<unsigned>(std::atoi(argv[i + 1]));
+    else if (a == "--sigma")
+      sigma = std::atof(argv[i + 1]);
+    else if (a == "--frames")
+      frames = std::atoi(argv[i + 1]);
+    else if (a == "--trials")
+      trials = std::max(1, std::atoi(argv[i + 1]));
+    else if (a == "--out")
+      out = argv[i + 1];
+    else if (a == "--trace")
+      g_trace = std::string_view(argv[i + 1]) == "on";
+    else if (a == "--asymmetric")
+      g_asymmetric = std::string_view(argv[i + 1]) == "on";
+    else if (a == "--goal")
+      g_roll = std::string_view(argv[i + 1]) == "roll";
     else {
       std::fprintf(stderr, "unknown option %s\n", argv[i]);
       return 2;
@@ -240,8 +326,8 @@ int main(int argc, char** argv) {
   {
     const Outcome o = attempt(robot, params, shipped, front, stand_z);
     std::printf("start: score %.3f, %s, uprightness %.2f, torso z %.3f (standing %.3f)\n", o.score,
-                o.up_after_s < 0 ? "not up" : ("up after " + std::to_string(o.up_after_s) + " s").c_str(), o.uprightness,
-                o.torso_z, stand_z);
+                o.up_after_s < 0 ? "not up" : ("up after " + std::to_string(o.up_after_s) + " s").c_str(),
+                o.uprightness, o.torso_z, stand_z);
   }
   bench::CmaEs cma(encode(shipped, frames), sigma, seed);
   double best = -std::numeric_limits<double>::infinity();
@@ -251,17 +337,19 @@ int main(int argc, char** argv) {
     std::vector<double> scores;
     for (const auto& x : xs) {
       double sum = 0;
-      for (int k = 0; k < trials; ++k) sum += attempt(robot, params, decode(x, frames, last), front, stand_z).score;
+      for (int k = 0; k < trials; ++k)
+        sum += attempt(robot, params, decode(x, frames, last), front, stand_z).score;
       scores.push_back(sum / trials);
       if (scores.back() > best) {
         best = scores.back();
         best_x = x;
-        if (!out.empty()) write_motion(decode(x, frames, last), type, front, out);  // a stopped run keeps its best
+        if (!out.empty())
+          write_motion(decode(x, frames, last), type, front, out);  // a stopped run keeps its best
       }
     }
     cma.tell(xs, scores);
-    std::printf("gen %3d: best of gen %.3f, best %.3f, sigma %.3f\n", g, *std::max_element(scores.begin(), scores.end()),
-                best, cma.sigma());
+    std::printf("gen %3d: best of gen %.3f, best %.3f, sigma %.3f\n", g,
+                *std::max_element(scores.begin(), scores.end()), best, cma.sigma());
     std::fflush(stdout);
   }
   const KeyframeSequence seq = decode(best_x, frames, last);
