@@ -140,10 +140,14 @@ Outcome attempt(SoloRobot& robot, const behaviors::SkillParams& params, const Ke
   if (!lying) return o;
   const auto& model = robot.player().model();
   {
-    // At rest on the ground, joints held (the player's own get-up would start otherwise).
+    // Joints held (the player's own get-up would start otherwise) for a time that differs from
+    // one attempt to the next: in play the get-up starts as soon as the fall is seen, while the
+    // robot may still be moving, so a motion has to work from a fall that has not settled too.
+    static int attempts = 0;
+    constexpr int kRestCycles[] = {0, 40, 8, 20};
     server_bridge::Action still;
     behaviors::write_commands(behaviors::JointCommands{}, model, still);
-    for (int i = 0; i < 40; ++i) robot.cycle(still);
+    for (int i = 0; i < kRestCycles[attempts++ % std::size(kRestCycles)]; ++i) robot.cycle(still);
   }
   behaviors::KeyframePlayer player;
   player.start(seq, robot.player().world().self.joints);
