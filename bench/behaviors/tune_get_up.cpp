@@ -1,6 +1,8 @@
 // Get-up keyframe optimisation on the in-process stand-in: CMA-ES over the poses and durations
-// of the get-up frames (left and right symmetric), scored by ground truth: how upright and how
-// high the torso is after the motion and a second of standing, minus the motion's duration.
+// of the get-up frames (left and right symmetric unless --asymmetric), scored by ground truth: how
+// upright and how high the torso is after the motion and a second of standing, minus the motion's
+// duration, with partial credit for the best torso pose on the way and for crouching on both
+// feet when the stand frame begins. With --goal roll the motion is a roll onto the front instead.
 // Starts from the shipped keyframes and prints the best as a <motion> element, ready to paste.
 //
 //   tune_get_up TYPE front|back [--generations N] [--seed K] [--sigma S] [--frames F] [--trials T]
