@@ -191,125 +191,125 @@
     </frame>
   </kick>
   <motion name="get_up_front">
-    <frame duration_s="0.243">
-      <joint name="raj1" deg="76.4"/>
-      <joint name="raj2" deg="-1.0"/>
-      <joint name="raj4" deg="13.9"/>
-      <joint name="laj1" deg="76.4"/>
-      <joint name="laj2" deg="1.0"/>
-      <joint name="laj4" deg="-13.9"/>
-      <joint name="rlj1" deg="-21.8"/>
-      <joint name="rlj2" deg="-12.7"/>
-      <joint name="rlj3" deg="23.1"/>
-      <joint name="rlj4" deg="-18.7"/>
-      <joint name="rlj5" deg="31.7"/>
-      <joint name="rlj6" deg="22.0"/>
-      <joint name="llj1" deg="-21.8"/>
-      <joint name="llj2" deg="12.7"/>
-      <joint name="llj3" deg="23.1"/>
-      <joint name="llj4" deg="-18.7"/>
-      <joint name="llj5" deg="31.7"/>
-      <joint name="llj6" deg="-22.0"/>
+    <frame duration_s="0.187">
+      <joint name="raj1" deg="33.6"/>
+      <joint name="raj2" deg="-1.5"/>
+      <joint name="raj4" deg="12.0"/>
+      <joint name="laj1" deg="33.6"/>
+      <joint name="laj2" deg="1.5"/>
+      <joint name="laj4" deg="-12.0"/>
+      <joint name="rlj1" deg="-13.2"/>
+      <joint name="rlj2" deg="-13.3"/>
+      <joint name="rlj3" deg="27.8"/>
+      <joint name="rlj4" deg="-12.5"/>
+      <joint name="rlj5" deg="40.4"/>
+      <joint name="rlj6" deg="20.8"/>
+      <joint name="llj1" deg="-13.2"/>
+      <joint name="llj2" deg="13.3"/>
+      <joint name="llj3" deg="27.8"/>
+      <joint name="llj4" deg="-12.5"/>
+      <joint name="llj5" deg="40.4"/>
+      <joint name="llj6" deg="-20.8"/>
     </frame>
-    <frame duration_s="0.391">
-      <joint name="raj1" deg="101.0"/>
-      <joint name="raj2" deg="-1.0"/>
-      <joint name="raj4" deg="22.1"/>
-      <joint name="laj1" deg="101.0"/>
-      <joint name="laj2" deg="1.0"/>
-      <joint name="laj4" deg="-22.1"/>
-      <joint name="rlj1" deg="-72.3"/>
-      <joint name="rlj2" deg="-14.1"/>
-      <joint name="rlj3" deg="97.6"/>
-      <joint name="rlj4" deg="-128.0"/>
-      <joint name="rlj5" deg="-14.3"/>
-      <joint name="rlj6" deg="13.8"/>
-      <joint name="llj1" deg="-72.3"/>
-      <joint name="llj2" deg="14.1"/>
-      <joint name="llj3" deg="97.6"/>
-      <joint name="llj4" deg="-128.0"/>
-      <joint name="llj5" deg="-14.3"/>
-      <joint name="llj6" deg="-13.8"/>
-    </frame>
-    <frame duration_s="0.660">
-      <joint name="raj1" deg="89.4"/>
-      <joint name="raj2" deg="-23.5"/>
-      <joint name="raj4" deg="60.7"/>
-      <joint name="laj1" deg="89.4"/>
-      <joint name="laj2" deg="23.5"/>
-      <joint name="laj4" deg="-60.7"/>
-      <joint name="rlj1" deg="-64.4"/>
-      <joint name="rlj2" deg="-18.0"/>
-      <joint name="rlj3" deg="79.4"/>
-      <joint name="rlj4" deg="-121.3"/>
-      <joint name="rlj5" deg="8.9"/>
-      <joint name="rlj6" deg="-20.3"/>
-      <joint name="llj1" deg="-64.4"/>
-      <joint name="llj2" deg="18.0"/>
-      <joint name="llj3" deg="79.4"/>
-      <joint name="llj4" deg="-121.3"/>
-      <joint name="llj5" deg="8.9"/>
-      <joint name="llj6" deg="20.3"/>
-    </frame>
-    <frame duration_s="0.661">
-      <joint name="raj1" deg="-38.4"/>
-      <joint name="raj2" deg="-58.1"/>
-      <joint name="raj4" deg="20.1"/>
-      <joint name="laj1" deg="-38.4"/>
-      <joint name="laj2" deg="58.1"/>
-      <joint name="laj4" deg="-20.1"/>
-      <joint name="rlj1" deg="-76.1"/>
-      <joint name="rlj2" deg="-39.2"/>
-      <joint name="rlj3" deg="91.2"/>
-      <joint name="rlj4" deg="-108.6"/>
-      <joint name="rlj5" deg="40.1"/>
-      <joint name="rlj6" deg="10.3"/>
-      <joint name="llj1" deg="-76.1"/>
-      <joint name="llj2" deg="39.2"/>
-      <joint name="llj3" deg="91.2"/>
-      <joint name="llj4" deg="-108.6"/>
-      <joint name="llj5" deg="40.1"/>
-      <joint name="llj6" deg="-10.3"/>
-    </frame>
-    <frame duration_s="0.222">
-      <joint name="raj1" deg="15.2"/>
-      <joint name="raj2" deg="-8.9"/>
-      <joint name="raj4" deg="35.8"/>
-      <joint name="laj1" deg="15.2"/>
-      <joint name="laj2" deg="8.9"/>
-      <joint name="laj4" deg="-35.8"/>
-      <joint name="rlj1" deg="-34.2"/>
-      <joint name="rlj2" deg="-20.3"/>
+    <frame duration_s="0.474">
+      <joint name="raj1" deg="100.8"/>
+      <joint name="raj2" deg="-2.8"/>
+      <joint name="raj4" deg="23.2"/>
+      <joint name="laj1" deg="100.8"/>
+      <joint name="laj2" deg="2.8"/>
+      <joint name="laj4" deg="-23.2"/>
+      <joint name="rlj1" deg="-78.2"/>
+      <joint name="rlj2" deg="-14.2"/>
       <joint name="rlj3" deg="98.0"/>
-      <joint name="rlj4" deg="-94.3"/>
-      <joint name="rlj5" deg="39.6"/>
-      <joint name="rlj6" deg="29.1"/>
-      <joint name="llj1" deg="-34.2"/>
-      <joint name="llj2" deg="20.3"/>
+      <joint name="rlj4" deg="-118.9"/>
+      <joint name="rlj5" deg="-4.1"/>
+      <joint name="rlj6" deg="9.4"/>
+      <joint name="llj1" deg="-78.2"/>
+      <joint name="llj2" deg="14.2"/>
       <joint name="llj3" deg="98.0"/>
-      <joint name="llj4" deg="-94.3"/>
-      <joint name="llj5" deg="39.6"/>
-      <joint name="llj6" deg="-29.1"/>
+      <joint name="llj4" deg="-118.9"/>
+      <joint name="llj5" deg="-4.1"/>
+      <joint name="llj6" deg="-9.4"/>
     </frame>
-    <frame duration_s="0.640">
-      <joint name="raj1" deg="-116.1"/>
-      <joint name="raj2" deg="-1.0"/>
-      <joint name="raj4" deg="31.4"/>
-      <joint name="laj1" deg="-116.1"/>
-      <joint name="laj2" deg="1.0"/>
-      <joint name="laj4" deg="-31.4"/>
-      <joint name="rlj1" deg="-1.0"/>
-      <joint name="rlj2" deg="5.6"/>
-      <joint name="rlj3" deg="41.9"/>
-      <joint name="rlj4" deg="-30.1"/>
-      <joint name="rlj5" deg="16.9"/>
-      <joint name="rlj6" deg="-7.1"/>
-      <joint name="llj1" deg="-1.0"/>
-      <joint name="llj2" deg="-5.6"/>
-      <joint name="llj3" deg="41.9"/>
-      <joint name="llj4" deg="-30.1"/>
-      <joint name="llj5" deg="16.9"/>
-      <joint name="llj6" deg="7.1"/>
+    <frame duration_s="0.623">
+      <joint name="raj1" deg="41.8"/>
+      <joint name="raj2" deg="-19.0"/>
+      <joint name="raj4" deg="57.0"/>
+      <joint name="laj1" deg="41.8"/>
+      <joint name="laj2" deg="19.0"/>
+      <joint name="laj4" deg="-57.0"/>
+      <joint name="rlj1" deg="-64.2"/>
+      <joint name="rlj2" deg="-22.4"/>
+      <joint name="rlj3" deg="81.7"/>
+      <joint name="rlj4" deg="-120.0"/>
+      <joint name="rlj5" deg="-20.6"/>
+      <joint name="rlj6" deg="-19.9"/>
+      <joint name="llj1" deg="-64.2"/>
+      <joint name="llj2" deg="22.4"/>
+      <joint name="llj3" deg="81.7"/>
+      <joint name="llj4" deg="-120.0"/>
+      <joint name="llj5" deg="-20.6"/>
+      <joint name="llj6" deg="19.9"/>
+    </frame>
+    <frame duration_s="0.635">
+      <joint name="raj1" deg="-35.5"/>
+      <joint name="raj2" deg="-54.9"/>
+      <joint name="raj4" deg="20.9"/>
+      <joint name="laj1" deg="-35.5"/>
+      <joint name="laj2" deg="54.9"/>
+      <joint name="laj4" deg="-20.9"/>
+      <joint name="rlj1" deg="-75.1"/>
+      <joint name="rlj2" deg="-36.1"/>
+      <joint name="rlj3" deg="94.6"/>
+      <joint name="rlj4" deg="-114.9"/>
+      <joint name="rlj5" deg="28.8"/>
+      <joint name="rlj6" deg="17.8"/>
+      <joint name="llj1" deg="-75.1"/>
+      <joint name="llj2" deg="36.1"/>
+      <joint name="llj3" deg="94.6"/>
+      <joint name="llj4" deg="-114.9"/>
+      <joint name="llj5" deg="28.8"/>
+      <joint name="llj6" deg="-17.8"/>
+    </frame>
+    <frame duration_s="0.275">
+      <joint name="raj1" deg="5.8"/>
+      <joint name="raj2" deg="-11.5"/>
+      <joint name="raj4" deg="27.5"/>
+      <joint name="laj1" deg="5.8"/>
+      <joint name="laj2" deg="11.5"/>
+      <joint name="laj4" deg="-27.5"/>
+      <joint name="rlj1" deg="-22.0"/>
+      <joint name="rlj2" deg="-21.0"/>
+      <joint name="rlj3" deg="98.0"/>
+      <joint name="rlj4" deg="-113.1"/>
+      <joint name="rlj5" deg="36.4"/>
+      <joint name="rlj6" deg="23.9"/>
+      <joint name="llj1" deg="-22.0"/>
+      <joint name="llj2" deg="21.0"/>
+      <joint name="llj3" deg="98.0"/>
+      <joint name="llj4" deg="-113.1"/>
+      <joint name="llj5" deg="36.4"/>
+      <joint name="llj6" deg="-23.9"/>
+    </frame>
+    <frame duration_s="0.639">
+      <joint name="raj1" deg="-86.0"/>
+      <joint name="raj2" deg="-6.7"/>
+      <joint name="raj4" deg="24.9"/>
+      <joint name="laj1" deg="-86.0"/>
+      <joint name="laj2" deg="6.7"/>
+      <joint name="laj4" deg="-24.9"/>
+      <joint name="rlj1" deg="-10.8"/>
+      <joint name="rlj2" deg="21.4"/>
+      <joint name="rlj3" deg="41.6"/>
+      <joint name="rlj4" deg="-19.5"/>
+      <joint name="rlj5" deg="4.0"/>
+      <joint name="rlj6" deg="-2.8"/>
+      <joint name="llj1" deg="-10.8"/>
+      <joint name="llj2" deg="-21.4"/>
+      <joint name="llj3" deg="41.6"/>
+      <joint name="llj4" deg="-19.5"/>
+      <joint name="llj5" deg="4.0"/>
+      <joint name="llj6" deg="2.8"/>
     </frame>
     <frame duration_s="0.600">
       <joint name="raj1" deg="-90.0"/>
