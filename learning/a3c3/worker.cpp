@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
+#include <string>
 
 #include "learning/a3c3/message_credit.hpp"
 #include "learning/a3c3/training_error.hpp"
@@ -40,7 +42,12 @@ A3c3Worker::A3c3Worker(const A3c3Model& model, const A3c3Config& config, std::un
       actor_(model, agents_, {config.comm_noise, config.delivery_failure, config.jumble}),
       learner_(model, config.n_step),
       segment_(model, agents_, config.n_step),
-      message_grads_(static_cast<std::size_t>(agents_), Mat<float>::Zero(model.received_size(), config.n_step)) {}
+      message_grads_(static_cast<std::size_t>(agents_), Mat<float>::Zero(model.received_size(), config.n_step)) {
+  if (env_->spec().metric_names.size() > kMaxEnvMetrics)
+    throw std::invalid_argument("environment " + env_->spec().name + " names " +
+                                std::to_string(env_->spec().metric_names.size()) + " metrics; at most " +
+                                std::to_string(kMaxEnvMetrics) + " are recorded");
+}
 
 void A3c3Worker::record(int t, const envs::TimeStep& ts) {
   const auto& values = actor_.net().value_output();
@@ -69,7 +76,7 @@ EpisodeSummary A3c3Worker::run_episode(std::int64_t episode) {
   actor_.begin_episode();
   segment_.clear();
   double value_sum = 0.0;
-  summary.env_metrics.assign(env_->spec().metric_names.size(), 0.0);
+  summary.env_metrics.reset(env_->spec().metric_names.size());
   while (true) {
     actor_.act(local_, *ts, rng, false, true);
     value_sum += static_cast<double>(actor_.net().value_output().leftCols(agents_).sum());

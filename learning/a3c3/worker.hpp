@@ -7,6 +7,8 @@
 // episode index), so an episode is a pure function of the global parameters it starts from:
 // a single-worker run is bit-reproducible and resumes identically from a checkpoint taken
 // between episodes.
+#include <algorithm>
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -18,6 +20,23 @@
 #include "learning/optim/shared_parameters.hpp"
 
 namespace ssl::learning {
+
+// Up to kMaxEnvMetrics sums, in EnvSpec::metric_names order.
+inline constexpr std::size_t kMaxEnvMetrics = 16;
+struct EnvMetricSums {
+  std::array<double, kMaxEnvMetrics> values{};
+  std::size_t count = 0;
+
+  void reset(std::size_t n) {
+    count = std::min(n, kMaxEnvMetrics);
+    values.fill(0.0);
+  }
+  std::size_t size() const { return count; }
+  double& operator[](std::size_t i) { return values[i]; }
+  double operator[](std::size_t i) const { return values[i]; }
+  const double* begin() const { return values.data(); }
+  const double* end() const { return values.data() + count; }
+};
 
 struct EpisodeSummary {
   double episode_return = 0.0;  // Σ TimeStep::team_reward (a3c3.md §1.3, logged reward)
@@ -32,8 +51,8 @@ struct EpisodeSummary {
   double comm_loss = 0.0;
   double mean_value = 0.0;  // mean V at acting time over the episode's agent-steps
   // The env's own counters (EnvSpec::metric_names, e.g. a match's server restarts), summed over
-  // the episode's steps.
-  std::vector<double> env_metrics;
+  // the episode's steps. Fixed capacity: an episode of training allocates nothing.
+  EnvMetricSums env_metrics;
 };
 
 // The seeds of episode `episode` of worker `worker` in a run seeded `seed`.

@@ -67,7 +67,8 @@ TEST(AsyncWorker, TrainsThroughInactiveAgentsAndStopsAtAnAbortedStep) {
     const int completed = abort_at - 1;
     EXPECT_EQ(s.updates, completed / 25 + (completed % 25 > 0 ? 1 : 0)) << "abort at " << abort_at;
     EXPECT_TRUE(std::isfinite(s.policy_loss));
-    EXPECT_EQ(s.env_metrics, std::vector<double>{1.0}) << "the env's counters, summed over the episode";
+    ASSERT_EQ(s.env_metrics.size(), 1u);
+    EXPECT_EQ(s.env_metrics[0], 1.0) << "the env's counters, summed over the episode";
   }
 }
 
