@@ -10,6 +10,7 @@ ssl_add_layer(ssl_gym
     match/field_truth.cpp
     match/task_judge.cpp
     match/match_session.cpp
+    match/task_formation.cpp
     match/match_env.cpp
     scenarios/taker.cpp
     scenarios/soccer_scenarios.cpp

@@ -83,4 +83,15 @@ std::unique_ptr<JointPolicy> EnvRegistry::make_heuristic(const std::string& name
   return e.make_heuristic(resolve(name, params));
 }
 
+void EnvRegistry::set_heuristic_params(const std::string& name, EnvParams params) {
+  resolve(name, params);
+  heuristic_params_[name] = std::move(params);
+}
+
+const EnvParams* EnvRegistry::heuristic_params(const std::string& name) const {
+  entry(name);
+  const auto it = heuristic_params_.find(name);
+  return it == heuristic_params_.end() ? nullptr : &it->second;
+}
+
 }  // namespace ssl::envs

@@ -4,6 +4,7 @@
 // that each make their own instances: make() may be called from many threads once the
 // registry is filled (it is only read then).
 #include <functional>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -43,10 +44,19 @@ class EnvRegistry {
   std::unique_ptr<JointPolicy> make_heuristic(const std::string& name,
                                               const EnvParams& params = {}) const;
 
+  // An environment whose heuristic runs inside it (its players decide for themselves and the
+  // actions are ignored) names the parameters that switch it on; a baseline is then scored by
+  // building the env with them, so the same env code judges both. Throws EnvError for an
+  // unknown name or parameter.
+  void set_heuristic_params(const std::string& name, EnvParams params);
+  // Those parameters, or nothing.
+  const EnvParams* heuristic_params(const std::string& name) const;
+
  private:
   std::unique_ptr<MultiAgentEnv> build(const std::string& name, const ResolvedParams& params) const;
 
   std::vector<EnvEntry> entries_;
+  std::map<std::string, EnvParams> heuristic_params_;
 };
 
 }  // namespace ssl::envs

@@ -7,14 +7,23 @@
 
 namespace ssl::learning {
 
+MeanStd mean_std(std::span<const double> values) {
+  MeanStd m;
+  if (values.empty()) return m;
+  double sum = 0.0;
+  for (double x : values) sum += x;
+  m.mean = sum / static_cast<double>(values.size());
+  double sq = 0.0;
+  for (double x : values) sq += (x - m.mean) * (x - m.mean);
+  m.stddev = std::sqrt(sq / static_cast<double>(values.size()));
+  return m;
+}
+
 void summarize(EvaluationResult& r) {
   if (r.returns.empty()) return;
-  double sum = 0.0;
-  for (double x : r.returns) sum += x;
-  r.mean = sum / static_cast<double>(r.returns.size());
-  double sq = 0.0;
-  for (double x : r.returns) sq += (x - r.mean) * (x - r.mean);
-  r.stddev = std::sqrt(sq / static_cast<double>(r.returns.size()));
+  const MeanStd m = mean_std(r.returns);
+  r.mean = m.mean;
+  r.stddev = m.stddev;
 }
 
 EvaluationResult evaluate_policy(const A3c3Model& model, const A3c3Config& config, std::span<const float> params,
@@ -29,16 +38,19 @@ EvaluationResult evaluate_policy(const A3c3Model& model, const A3c3Config& confi
     actor.begin_episode();
     double ret = 0.0;
     int steps = 0;
+    std::vector<double> metrics(env.spec().metric_names.size(), 0.0);
     while (true) {
       actor.act(local, *ts, rng, greedy, false);
       ts = &env.step(actor.actions());
       ret += static_cast<double>(ts->team_reward);
+      for (std::size_t m = 0; m < metrics.size(); ++m) metrics[m] += ts->metrics(static_cast<Eigen::Index>(m));
       ++steps;
       if (ts->done()) break;
       actor.deliver(*ts, rng);
     }
     result.returns.push_back(ret);
     result.steps.push_back(steps);
+    result.metrics.push_back(std::move(metrics));
   }
   summarize(result);
   return result;

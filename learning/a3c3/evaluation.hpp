@@ -15,6 +15,8 @@ namespace ssl::learning {
 struct EvaluationResult {
   std::vector<double> returns;  // Σ team_reward of each episode
   std::vector<int> steps;
+  // metrics[k][m]: episode k's sum of the env's counter EnvSpec::metric_names[m].
+  std::vector<std::vector<double>> metrics;
   double mean = 0.0;
   double stddev = 0.0;  // population standard deviation over the episodes
 };
@@ -22,7 +24,13 @@ struct EvaluationResult {
 EvaluationResult evaluate_policy(const A3c3Model& model, const A3c3Config& config, std::span<const float> params,
                                  envs::MultiAgentEnv& env, int episodes, std::uint64_t seed, bool greedy);
 
-// Mean and population standard deviation of `values`.
+// Mean and population standard deviation of the returns.
 void summarize(EvaluationResult& result);
+
+struct MeanStd {
+  double mean = 0.0;
+  double stddev = 0.0;  // population
+};
+MeanStd mean_std(std::span<const double> values);
 
 }  // namespace ssl::learning

@@ -1,14 +1,19 @@
 #include "learning/apps/eval_command.hpp"
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cstdint>
 #include <fstream>
 #include <iostream>
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "core/logging/log_options.hpp"
+#include "envs/api/env_error.hpp"
 #include "envs/api/episode_rollout.hpp"
+#include "envs/api/random_policy.hpp"
 #include "learning/a3c3/evaluation.hpp"
 #include "learning/a3c3/trainer.hpp"
 #include "learning/io/checkpoint.hpp"
@@ -18,9 +23,38 @@ namespace ssl::learning {
 
 namespace {
 
-void print(const char* who, const EvaluationResult& r, std::uint64_t seed, const char* mode) {
+void print(const char* who, const EvaluationResult& r, std::uint64_t seed, const char* mode,
+           const std::vector<std::string>& metric_names) {
   std::cout << who << ": mean return " << r.mean << " ± " << r.stddev << " (std) over " << r.returns.size()
             << " episodes from seed " << seed << ", " << mode << "\n";
+  // An env's counters say what the return is made of (a soccer match's passes and game time).
+  std::vector<double> column(r.steps.begin(), r.steps.end());
+  MeanStd m = mean_std(column);
+  std::cout << "  steps " << m.mean << " ± " << m.stddev;
+  for (std::size_t k = 0; k < metric_names.size() && !r.metrics.empty(); ++k) {
+    column.clear();
+    for (const auto& episode : r.metrics) column.push_back(episode[k]);
+    m = mean_std(column);
+    std::cout << ", " << metric_names[k] << " " << m.mean << " ± " << m.stddev;
+  }
+  std::cout << "\n";
+}
+
+EvaluationResult run_baseline(envs::MultiAgentEnv& env, envs::JointPolicy& controller, int episodes,
+                              std::uint64_t seed) {
+  EvaluationResult r;
+  for (int k = 0; k < episodes; ++k) {
+    const envs::EpisodeResult e = envs::run_episode(env, controller, seed + static_cast<std::uint64_t>(k));
+    r.returns.push_back(e.episode_return);
+    r.steps.push_back(e.steps);
+    r.metrics.push_back(e.metrics);
+  }
+  summarize(r);
+  return r;
+}
+
+bool is_experiment_file(const std::string& path) {
+  return path.size() >= 4 && path.compare(path.size() - 4, 4, ".xml") == 0;
 }
 
 }  // namespace
@@ -32,15 +66,22 @@ int eval_command(int argc, char** argv, const envs::EnvRegistry& registry) {
   std::uint64_t seed = 1;
   bool greedy = false;
   bool heuristic = false;
+  std::vector<std::string> baselines;
   std::string csv;
   core::LogSettings log_settings;
-  app.add_option("checkpoint", checkpoint_file, "a policy.pol or checkpoint.ckpt written by ssl-train")
+  app.add_option("checkpoint", checkpoint_file,
+                 "a policy.pol or checkpoint.ckpt written by ssl-train, or an experiment .xml to score baselines only")
       ->required()
       ->type_name("CHECKPOINT");
   app.add_option("--episodes", episodes, "test episodes (default 100)")->check(CLI::Range(1, 10'000'000));
   app.add_option("--seed", seed, "seed of the first episode; episode k uses seed + k (default 1)");
   app.add_flag("--greedy", greedy, "take the most likely action instead of sampling");
   app.add_flag("--heuristic", heuristic, "also score the environment's heuristic on the same episodes");
+  app.add_option("--baseline", baselines,
+                 "also score a baseline on the same episodes: heuristic (the env's own) or random (uniform actions); "
+                 "may be given more than once")
+      ->check(CLI::IsMember({"heuristic", "random"}))
+      ->type_name("heuristic|random");
   app.add_option("--csv", csv, "write every episode's return to this file")->type_name("FILE");
   core::add_log_options(app, log_settings);
   try {
@@ -56,7 +97,16 @@ int eval_command(int argc, char** argv, const envs::EnvRegistry& registry) {
     std::int64_t trained_steps = 0;
     std::optional<PolicyFile> policy_file;
     std::optional<Checkpoint> checkpoint;
-    if (auto p = policy_from_any_file(checkpoint_file)) {
+    const bool baselines_only = is_experiment_file(checkpoint_file);
+    if (heuristic && std::find(baselines.begin(), baselines.end(), "heuristic") == baselines.end())
+      baselines.insert(baselines.begin(), "heuristic");
+    if (baselines_only && baselines.empty()) {
+      std::cerr << "ssl-eval: " << checkpoint_file << " is an experiment: name a --baseline to score\n";
+      return 2;
+    }
+    if (baselines_only) {
+      // Nothing to read but the experiment itself, below.
+    } else if (auto p = policy_from_any_file(checkpoint_file)) {
       policy_file = std::move(*p);
       experiment_xml = policy_file->experiment_xml;
       trained_episodes = policy_file->episodes;
@@ -69,12 +119,15 @@ int eval_command(int argc, char** argv, const envs::EnvRegistry& registry) {
     } else {
       throw CheckpointError(p.error().message);
     }
-    const Experiment e = parse_experiment(experiment_xml, checkpoint_file + " (embedded experiment)");
+    const Experiment e = baselines_only ? load_experiment(checkpoint_file)
+                                        : parse_experiment(experiment_xml, checkpoint_file + " (embedded experiment)");
     const auto params = env_params(e);
     auto env = registry.make(e.env_name, params);
     const A3c3Model model(env_sizes(env->spec()), e.a3c3);
     std::vector<float> flat;
-    if (policy_file) {
+    if (baselines_only) {
+      // Nothing to load: only baselines are scored.
+    } else if (policy_file) {
       if (policy_file->env_name != env->spec().name || policy_file->observation_size != env->spec().observation_size ||
           policy_file->actions != env->spec().num_actions) {
         throw CheckpointError(checkpoint_file + ": made for " + policy_file->env_name + " (observation " +
@@ -101,25 +154,44 @@ int eval_command(int argc, char** argv, const envs::EnvRegistry& registry) {
       }
       flat = checkpoint->optimizer.params;
     }
-    const EvaluationResult policy = evaluate_policy(model, e.a3c3, flat, *env, episodes, seed, greedy);
-    std::cout << e.name << " (" << e.env_name << ", trained " << trained_episodes << " episodes, " << trained_steps
-              << " env steps)\n";
-    print("policy", policy, seed, greedy ? "greedy" : "sampled");
-    EvaluationResult baseline;
-    if (heuristic) {
-      auto controller = registry.make_heuristic(e.env_name, params);
-      for (int k = 0; k < episodes; ++k) {
-        baseline.returns.push_back(envs::run_episode(*env, *controller, seed + static_cast<std::uint64_t>(k)).episode_return);
+    const auto& metric_names = env->spec().metric_names;
+    std::cout << e.name << " (" << e.env_name;
+    if (!baselines_only) std::cout << ", trained " << trained_episodes << " episodes, " << trained_steps << " env steps";
+    std::cout << ")\n";
+    std::vector<std::pair<std::string, EvaluationResult>> scored;
+    if (!baselines_only) {
+      scored.emplace_back("policy", evaluate_policy(model, e.a3c3, flat, *env, episodes, seed, greedy));
+      print("policy", scored.back().second, seed, greedy ? "greedy" : "sampled", metric_names);
+    }
+    for (const std::string& b : baselines) {
+      EvaluationResult r;
+      if (b == "random") {
+        envs::RandomPolicy controller(env->spec().num_actions);
+        r = run_baseline(*env, controller, episodes, seed);
+      } else if (registry.entry(e.env_name).make_heuristic) {
+        auto controller = registry.make_heuristic(e.env_name, params);
+        r = run_baseline(*env, *controller, episodes, seed);
+      } else if (const envs::EnvParams* own = registry.heuristic_params(e.env_name)) {
+        // The env's players run the heuristic themselves; the actions given are ignored.
+        envs::EnvParams with = params;
+        for (const auto& [name, value] : own->values()) with.set(name, value);
+        auto heuristic_env = registry.make(e.env_name, with);
+        envs::RandomPolicy ignored(heuristic_env->spec().num_actions);
+        r = run_baseline(*heuristic_env, ignored, episodes, seed);
+      } else {
+        throw envs::EnvError("environment '" + e.env_name + "' has no heuristic");
       }
-      summarize(baseline);
-      print("heuristic", baseline, seed, "its own rule");
+      print(b.c_str(), r, seed, b == "random" ? "uniform actions" : "its own rule", metric_names);
+      scored.emplace_back(b, std::move(r));
     }
     if (!csv.empty()) {
       std::ofstream out(csv);
-      out << "episode,seed,policy_return" << (heuristic ? ",heuristic_return" : "") << "\n";
+      out << "episode,seed";
+      for (const auto& [who, r] : scored) out << ',' << who << "_return";
+      out << "\n";
       for (int k = 0; k < episodes; ++k) {
-        out << k << ',' << seed + static_cast<std::uint64_t>(k) << ',' << policy.returns[static_cast<std::size_t>(k)];
-        if (heuristic) out << ',' << baseline.returns[static_cast<std::size_t>(k)];
+        out << k << ',' << seed + static_cast<std::uint64_t>(k);
+        for (const auto& [who, r] : scored) out << ',' << r.returns[static_cast<std::size_t>(k)];
         out << '\n';
       }
       if (!out) throw std::runtime_error(csv + ": cannot write");

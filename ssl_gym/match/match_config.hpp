@@ -24,6 +24,10 @@ struct MatchConfig {
   // time limit of the original's asynchronous decisions, so that a long walk is re-decided.
   int min_decision_cycles = 10;
   int max_decision_cycles = 100;
+  // The learners play the heuristic team (behaviors/team/heuristic_strategy) with the task's
+  // formation (task_formation.hpp) and the actions are ignored: the heuristic baseline, scored
+  // by the same judge over the same episodes as a policy.
+  bool heuristic_control = false;
   // The worker's cap of envs.md 3.6 (500 loop iterations).
   int max_episode_steps = 500;
   // A reset: robots and ball moved by trainer commands, then this many cycles standing (and

@@ -7,6 +7,7 @@
 #include "agent/decision/observation.hpp"
 #include "core/logging/logging.hpp"
 #include "server_bridge/net/trainer_command.hpp"
+#include "ssl_gym/match/task_formation.hpp"
 
 namespace ssl::gym {
 
@@ -29,6 +30,8 @@ envs::EnvSpec match_spec(const MatchConfig& c) {
   s.name = c.task.name;
   s.num_agents = n;
   s.observation_size = agent::kObservationSize;
+  // Recorded in the policy file, which ssl-agent --policy checks against its own layout.
+  s.observation_version = agent::kObservationVersion;
   s.num_actions = agent::actions_for(n).size();
   s.central_observation_size = 2 * (n + static_cast<int>(c.task.opponents.size()) + 1);
   s.num_senders = n - 1;
@@ -38,7 +41,7 @@ envs::EnvSpec match_spec(const MatchConfig& c) {
   return s;
 }
 
-enum Metric { kPasses, kBallOut, kOpponentAtBall, kDecisions, kRestarts, kDiscarded };
+enum Metric { kPasses, kBallOut, kOpponentAtBall, kDecisions, kRestarts, kDiscarded, kTime };
 
 }  // namespace
 
@@ -66,6 +69,7 @@ pid_t MatchEnv::server_pid() const { return pool_ ? pool_->pid(0) : -1; }
 
 // The one place where an action index becomes a Decision (agent/decision/soccer_actions.hpp).
 agent::Decision MatchEnv::learner_decision(int i, const agent::WorldState& w) const {
+  if (heuristic_) return heuristic_->decide(w);
   return agent::decision_for(actions_, action_[static_cast<std::size_t>(i)], w, formation_[static_cast<std::size_t>(i)]);
 }
 
@@ -98,6 +102,11 @@ core::Expected<core::Ok, std::string> MatchEnv::connect() {
   for (int i = 0; i < config_.task.team_size(); ++i) {
     formation_[static_cast<std::size_t>(i)] =
         to_team_frame(config_.task.learners[static_cast<std::size_t>(i)], session_->side(i)).position;
+  }
+  if (config_.heuristic_control) {
+    heuristic_.reset();  // it points at the formation about to change
+    heuristic_formation_ = task_formation(formation_);
+    heuristic_.emplace(heuristic_formation_);
   }
   // From now on the server advances only when our robots answer: only the step watchdog judges it.
   pool_->set_step_driven(0, true);
@@ -230,6 +239,10 @@ void MatchEnv::on_reset(envs::TimeStep& out) {
 bool MatchEnv::due(int i) const {
   const auto elapsed = static_cast<int>(episode_cycles_ - decided_at_[static_cast<std::size_t>(i)]);
   if (elapsed >= config_.max_decision_cycles) return true;
+  // The heuristic decides inside the player at every decision point; the env's steps only
+  // carry the clock, at the longest decision, so that the step cap does not end its episodes
+  // before a policy's would.
+  if (heuristic_) return false;
   if (elapsed < config_.min_decision_cycles) return false;
   return session_->player(i).registry().status() == behaviors::Status::kDone;
 }
@@ -254,6 +267,7 @@ void MatchEnv::on_step(std::span<const int> actions, envs::TimeStep& out) {
   }
   float reward = 0;
   bool decide = false;
+  const std::uint64_t cycles_before = episode_cycles_;
   while (!decide) {
     if (auto c = run_cycle(); !c) {
       // The transition in flight never completed: no reward, the observations stay those the
@@ -289,6 +303,7 @@ void MatchEnv::on_step(std::span<const int> actions, envs::TimeStep& out) {
     }
   }
   if (out.terminated || out.truncated) std::fill(due_.begin(), due_.end(), std::uint8_t{1});
+  out.metrics(kTime) = static_cast<float>(static_cast<double>(episode_cycles_ - cycles_before) * kCycle_s);
   out.rewards.setConstant(reward);
   write(out);
 }

@@ -20,6 +20,8 @@
 #include <vector>
 
 #include "agent/decision/soccer_actions.hpp"
+#include "behaviors/team/formation.hpp"
+#include "behaviors/team/heuristic_strategy.hpp"
 #include "envs/api/multi_agent_env.hpp"
 #include "ssl_gym/match/field_truth.hpp"
 #include "ssl_gym/match/match_config.hpp"
@@ -29,10 +31,11 @@
 
 namespace ssl::gym {
 
-// The names of TimeStep::metrics of a match environment (per step).
+// The names of TimeStep::metrics of a match environment (per step); time_s is the game time the
+// step took, so an episode's sum is its length in game seconds (Keep-Away's time in possession).
 inline const std::vector<std::string>& match_metric_names() {
   static const std::vector<std::string> names{"passes", "ball_out", "opponent_at_ball", "decisions", "restarts",
-                                              "discarded_transitions"};
+                                              "discarded_transitions", "time_s"};
   return names;
 }
 
@@ -77,6 +80,8 @@ class MatchEnv final : public envs::MultiAgentEnv {
   agent::SoccerActionSet actions_;
   std::vector<RobotKey> keys_;  // learners, then opponents
   std::vector<Eigen::Vector2d> formation_;  // each learner's spawn point, in its team frame
+  behaviors::Formation heuristic_formation_;  // heuristic_control: held by heuristic_
+  std::optional<behaviors::HeuristicStrategy> heuristic_;
   TaskJudge judge_;
   std::optional<ServerPool> pool_;
   std::unique_ptr<MatchSession> session_;  // after pool_: closed before the server stops

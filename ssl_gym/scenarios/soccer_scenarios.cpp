@@ -38,6 +38,7 @@ std::vector<envs::ParamSpec> common_params() {
       {"max_episode_steps", ParamType::kInt, 500, 0, 1e7, "decision steps after which an episode is truncated"},
       {"min_decision_cycles", ParamType::kInt, 10, 1, 1000, "shortest decision, in 20 ms cycles"},
       {"max_decision_cycles", ParamType::kInt, 100, 1, 10000, "longest decision, in 20 ms cycles"},
+      {"control", ParamType::kInt, 0, 0, 1, "0: the learners' actions, 1: the heuristic team (actions ignored)"},
   };
 }
 
@@ -55,6 +56,7 @@ MatchConfig config_from(SoccerTask task, const envs::ResolvedParams& p) {
   c.max_episode_steps = p.get_int("max_episode_steps");
   c.min_decision_cycles = p.get_int("min_decision_cycles");
   c.max_decision_cycles = std::max(c.min_decision_cycles, p.get_int("max_decision_cycles"));
+  c.heuristic_control = p.get_int("control") == 1;
   return c;
 }
 
@@ -75,6 +77,7 @@ void register_soccer_envs(envs::EnvRegistry& registry) {
                 common_params(),
                 [](const envs::ResolvedParams& p) { return std::make_unique<MatchEnv>(config_from(passing_task(), p)); },
                 {}});
+  registry.set_heuristic_params("soccer/passing", envs::EnvParams().set("control", 1));
   auto keepaway = common_params();
   keepaway.push_back({"taker_x", envs::ParamType::kReal, 0, -15, 15, "the taker's start x"});
   keepaway.push_back({"taker_y", envs::ParamType::kReal, 0, -10, 10, "the taker's start y"});
@@ -86,6 +89,7 @@ void register_soccer_envs(envs::EnvRegistry& registry) {
                       config_from(keepaway_task({p.get_real("taker_x"), p.get_real("taker_y")}), p));
                 },
                 {}});
+  registry.set_heuristic_params("soccer/keepaway", envs::EnvParams().set("control", 1));
 }
 
 }  // namespace ssl::gym

@@ -23,4 +23,5 @@ ssl_add_test(ssl_gym_match_tests SERIAL
   SOURCES
     match_env_test.cpp
     match_fault_test.cpp
+    match_baselines_test.cpp
   LIBS ssl_ssl_gym)
