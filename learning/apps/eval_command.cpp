@@ -97,13 +97,11 @@ int eval_command(int argc, char** argv, const envs::EnvRegistry& registry) {
     std::int64_t trained_steps = 0;
     std::optional<PolicyFile> policy_file;
     std::optional<Checkpoint> checkpoint;
-    const bool baselines_only = is_experiment_file(checkpoint_file);
     if (heuristic && std::find(baselines.begin(), baselines.end(), "heuristic") == baselines.end())
       baselines.insert(baselines.begin(), "heuristic");
-    if (baselines_only && baselines.empty()) {
-      std::cerr << "ssl-eval: " << checkpoint_file << " is an experiment: name a --baseline to score\n";
-      return 2;
-    }
+    // An experiment file with no baseline to score is taken for a damaged policy file, and
+    // the error says it is not one.
+    const bool baselines_only = is_experiment_file(checkpoint_file) && !baselines.empty();
     if (baselines_only) {
       // Nothing to read but the experiment itself, below.
     } else if (auto p = policy_from_any_file(checkpoint_file)) {

@@ -32,6 +32,24 @@ TEST(Commands, TrainThenEvaluate) {
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 5);
 }
 
+TEST(Commands, BaselinesAreScoredFromAnExperimentFileAlone) {
+  ScratchDir dir("commands_baselines");
+  const auto xml = dir.path() / "e.xml";
+  std::ofstream(xml) << testing::experiment_text("poc/navigation", "", 2, 1, 4, dir.path() / "run", 2);
+  ::testing::internal::CaptureStdout();
+  EXPECT_EQ(run(eval_command, {"ssl-eval", xml.string(), "--episodes", "3", "--baseline", "heuristic", "--baseline",
+                               "random", "--csv", (dir.path() / "eval.csv").string()}),
+            0);
+  const std::string out = ::testing::internal::GetCapturedStdout();
+  EXPECT_EQ(out.find("policy: mean return"), std::string::npos) << out;
+  EXPECT_NE(out.find("heuristic: mean return"), std::string::npos) << out;
+  EXPECT_NE(out.find("random: mean return"), std::string::npos) << out;
+  EXPECT_NE(out.find("  steps "), std::string::npos) << out;
+  const auto csv = testing::read_text(dir.path() / "eval.csv");
+  EXPECT_EQ(csv.substr(0, csv.find('\n')), "episode,seed,heuristic_return,random_return");
+  EXPECT_EQ(run(eval_command, {"ssl-eval", xml.string(), "--baseline", "greedy"}), 2);
+}
+
 TEST(Commands, InvalidExperimentFailsWithAClearMessage) {
   ScratchDir dir("commands_bad");
   const auto xml = dir.path() / "bad.xml";
