@@ -101,8 +101,10 @@ class Agents {
     for (pid_t& p : pids_) {
       while (p > 0 && Clock::now() < deadline) {
         int status = 0;
-        if (::waitpid(p, &status, WNOHANG) == p) p = -1;
-        else std::this_thread::sleep_for(std::chrono::milliseconds(10));
+        if (::waitpid(p, &status, WNOHANG) == p)
+          p = -1;
+        else
+          std::this_thread::sleep_for(std::chrono::milliseconds(10));
       }
       if (p > 0) {
         ::kill(p, SIGKILL);
@@ -128,7 +130,8 @@ struct Harness {
   // One monitor update; a dead agent or server is an error (the measurement would be wrong).
   void next() {
     if (auto u = monitor.update(); !u) throw std::runtime_error("monitor: " + u.error().message);
-    if (const int a = agents.exited(); a >= 0) throw std::runtime_error("ssl-agent " + std::to_string(a + 1) + " exited");
+    if (const int a = agents.exited(); a >= 0)
+      throw std::runtime_error("ssl-agent " + std::to_string(a + 1) + " exited");
     if (const auto& st = pool.check(0); st.health != ssl::gym::ServerHealth::kHealthy)
       throw std::runtime_error("server: " + st.reason);
   }
@@ -227,10 +230,25 @@ int run(const Options& o) {
   Agents agents;
   std::vector<ssl::gym::RobotKey> keys;
   for (int unum = 1; unum <= task.team_size(); ++unum) {
-    std::vector<std::string> args{"--host", "127.0.0.1", "--port", std::to_string(ports.agent), "--team", "3dSSL",
-                                  "--unum", std::to_string(unum), "--type", std::to_string(mc.robot_type),
-                                  "--policy", o.policy, "--team-size", std::to_string(task.team_size()), "--sync",
-                                  "--formation", (work / "formation.xml").string(), "--log-level", "warn"};
+    std::vector<std::string> args{"--host",
+                                  "127.0.0.1",
+                                  "--port",
+                                  std::to_string(ports.agent),
+                                  "--team",
+                                  "3dSSL",
+                                  "--unum",
+                                  std::to_string(unum),
+                                  "--type",
+                                  std::to_string(mc.robot_type),
+                                  "--policy",
+                                  o.policy,
+                                  "--team-size",
+                                  std::to_string(task.team_size()),
+                                  "--sync",
+                                  "--formation",
+                                  (work / "formation.xml").string(),
+                                  "--log-level",
+                                  "warn"};
     if (o.sample) args.emplace_back("--sample-actions");
     agents.spawn(o.agent, args, (work / ("agent" + std::to_string(unum) + ".log")).string());
     keys.push_back({ssl::server_bridge::Side::kLeft, unum});
@@ -260,9 +278,11 @@ int run(const Options& o) {
   for (double p : passes) mean += p;
   mean /= static_cast<double>(passes.size());
   for (double p : passes) sq += (p - mean) * (p - mean);
-  std::printf("passes per episode %.3f ± %.3f (std) over %zu episodes, %s actions; %.0f s of game time in %.0f s wall\n",
-              mean, std::sqrt(sq / static_cast<double>(passes.size())), passes.size(), o.sample ? "sampled" : "greedy",
-              game_s, wall_s);
+  std::printf(
+      "passes per episode %.3f ± %.3f (std) over %zu episodes, %s actions; %.0f s of game time in %.0f s "
+      "wall\n",
+      mean, std::sqrt(sq / static_cast<double>(passes.size())), passes.size(),
+      o.sample ? "sampled" : "greedy", game_s, wall_s);
   agents.stop();
   pool->stop();
   fs::remove_all(work);
@@ -272,17 +292,20 @@ int run(const Options& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"Scores a Passing policy played by ssl-agent processes on the stand-in, with the scenario's judge."};
+  CLI::App app{
+      "Scores a Passing policy played by ssl-agent processes on the stand-in, with the scenario's judge."};
   Options o;
   ssl::core::LogSettings log_settings;
   log_settings.level = spdlog::level::warn;
   app.add_option("--policy", o.policy, "policy.pol trained on soccer/passing")->required()->type_name("FILE");
   app.add_option("--agent", o.agent, "the ssl-agent executable")->capture_default_str();
   app.add_option("--episodes", o.episodes, "episodes (default 10)")->check(CLI::Range(1, 100000));
-  app.add_option("--time-limit", o.time_limit_s, "game seconds per episode (default 100)")->check(CLI::Range(1.0, 3600.0));
+  app.add_option("--time-limit", o.time_limit_s, "game seconds per episode (default 100)")
+      ->check(CLI::Range(1.0, 3600.0));
   app.add_option("--seed", o.seed, "the stand-in's seed (default 1)");
   app.add_option("--noise", o.noise, "vision noise on the stand-in (default true)");
-  app.add_flag("--sample-actions", o.sample, "draw actions from the policy's softmax (default: the most likely)");
+  app.add_flag("--sample-actions", o.sample,
+               "draw actions from the policy's softmax (default: the most likely)");
   ssl::core::add_log_options(app, log_settings);
   try {
     app.parse(argc, argv);

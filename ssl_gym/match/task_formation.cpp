@@ -35,13 +35,13 @@ std::string formation_xml(const std::vector<Eigen::Vector2d>& homes) {
   out.imbue(std::locale::classic());
   out.precision(17);
   out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
-      << "<formation ball_attraction_x=\"0\" ball_attraction_y=\"0\" set_play_distance_m=\"" << f.set_play_distance_m
-      << "\" shoot_distance_m=\"" << f.shoot_distance_m << "\" goalie_kick_distance_m=\"" << f.goalie_kick_distance_m
-      << "\">\n";
+      << "<formation ball_attraction_x=\"0\" ball_attraction_y=\"0\" set_play_distance_m=\""
+      << f.set_play_distance_m << "\" shoot_distance_m=\"" << f.shoot_distance_m
+      << "\" goalie_kick_distance_m=\"" << f.goalie_kick_distance_m << "\">\n";
   for (std::size_t i = 0; i < homes.size(); ++i) {
     const auto& s = f.slots[i];
-    out << "  <player unum=\"" << i + 1 << "\" role=\"midfielder\" x=\"" << s.home.x() << "\" y=\"" << s.home.y()
-        << "\" kickoff_x=\"" << s.kickoff.x() << "\" kickoff_y=\"" << s.kickoff.y() << "\"/>\n";
+    out << "  <player unum=\"" << i + 1 << "\" role=\"midfielder\" x=\"" << s.home.x() << "\" y=\""
+        << s.home.y() << "\" kickoff_x=\"" << s.kickoff.x() << "\" kickoff_y=\"" << s.kickoff.y() << "\"/>\n";
   }
   out << "</formation>\n";
   return out.str();

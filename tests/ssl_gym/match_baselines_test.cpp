@@ -37,7 +37,8 @@ TEST(MatchBaselines, TheHeuristicTeamPlaysAnEpisodeWithAFiniteScore) {
   // have been random, and are ignored).
   const behaviors::Player& p = env.session()->player(0);
   EXPECT_NE(p.last_decision().behaviour, agent::BehaviourId::kStand);
-  std::printf("heuristic: return %.1f, %d steps, %.2f s\n", r.episode_return, r.steps, r.metrics[metric("time_s")]);
+  std::printf("heuristic: return %.1f, %d steps, %.2f s\n", r.episode_return, r.steps,
+              r.metrics[metric("time_s")]);
 }
 
 TEST(MatchBaselines, RandomActionsOnKeepAwayGiveAFiniteScoreAndAnEpisodeLength) {
@@ -63,7 +64,8 @@ TEST(TaskFormation, HomesAreTheStartPointsWithNoGoalieAndNoPullTowardsTheBall) {
   const behaviors::Formation f = task_formation({{0, -9}, {-9, 9}, {9, 9}});
   EXPECT_EQ(f.slot(1).role, behaviors::Role::kMidfielder);
   EXPECT_TRUE(f.position(3, {5, 5}).isApprox(Eigen::Vector2d(9, 9)));
-  const behaviors::Formation parsed = behaviors::parse_formation(formation_xml({{0, -9}, {-9, 9}, {9, 9}}), "test");
+  const behaviors::Formation parsed =
+      behaviors::parse_formation(formation_xml({{0, -9}, {-9, 9}, {9, 9}}), "test");
   EXPECT_TRUE(parsed.position(2, {1, 1}).isApprox(Eigen::Vector2d(-9, 9)));
   EXPECT_EQ(parsed.slot(3).kickoff.x(), 0.0) << "kick-off positions stay in the own half";
 }
