@@ -1,6 +1,7 @@
 ssl_add_test(behaviors_tests
   SOURCES
     leg_ik_test.cpp
+    walk_engine_test.cpp
     keyframes_test.cpp
     behaviour_registry_test.cpp
   LIBS ssl_behaviors)
