@@ -10,6 +10,9 @@ namespace ssl::core {
 
 template <class E>
 struct Unexpected {
+  // A constructor rather than an aggregate: clang 14 has no parenthesised aggregate
+  // initialisation, and both Unexpected(e) and Unexpected{e} are written in the project.
+  explicit Unexpected(E e) : error(std::move(e)) {}
   E error;
 };
 template <class E>
