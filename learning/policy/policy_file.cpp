@@ -1,6 +1,7 @@
 #include "learning/policy/policy_file.hpp"
 
 #include <cmath>
+#include <cstdint>
 
 #include "learning/policy/binary_file.hpp"
 
@@ -87,9 +88,11 @@ core::Expected<core::Ok, PolicyError> validate_policy_file(const PolicyFile& f, 
                    std::to_string(f.actions) + ", senders " + std::to_string(f.senders) + ", message " +
                    std::to_string(f.message_size));
   }
-  const int received = f.message_size > 0 ? f.senders * f.message_size : 0;
+  // 64-bit: each factor is bounded, their product is not bounded by int.
+  const std::int64_t received =
+      f.message_size > 0 ? static_cast<std::int64_t>(f.senders) * static_cast<std::int64_t>(f.message_size) : 0;
   if (f.actor.shape.layer_count() == 0) return corrupt("no actor network");
-  if (f.actor.shape.input_size() != f.observation_size + received) {
+  if (static_cast<std::int64_t>(f.actor.shape.input_size()) != f.observation_size + received) {
     return corrupt("the actor takes " + std::to_string(f.actor.shape.input_size()) + " inputs, observation " +
                    std::to_string(f.observation_size) + " + received messages " + std::to_string(received) +
                    " were declared");

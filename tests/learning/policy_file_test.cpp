@@ -85,6 +85,18 @@ TEST(PolicyFile, RefusesInconsistentContentOnWrite) {
   EXPECT_FALSE(fs::exists(dir.path() / "p.pol"));
 }
 
+// Senders and message size are each within bounds but their product exceeds int (a fuzzer find).
+TEST(PolicyFile, HugeSendersTimesMessageSizeIsRefusedNotOverflowed) {
+  auto f = sample();
+  f.senders = 65535;
+  f.message_size = 65536;
+  f.communicator->shape = MlpShape(3, {{65536, Activation::kTanh}});
+  auto v = validate_policy_file(f, "huge");
+  ASSERT_FALSE(v);
+  EXPECT_EQ(v.error().kind, PolicyErrorKind::kCorrupt);
+  EXPECT_NE(v.error().message.find("received messages 4294901760"), std::string::npos) << v.error().message;
+}
+
 // Each damage gives its own kind of error and a message that says what is wrong.
 TEST(PolicyFile, RefusesDamagedFiles) {
   ScratchDir dir("policy_damaged");
