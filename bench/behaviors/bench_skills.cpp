@@ -1,12 +1,15 @@
 // Measured figures of the skills on the in-process stand-in (ground truth from the trainer
 // port): walk speeds per type, falls per minute while walking, get-up times, kick distance and
-// direction error, and think time per cycle. Prints a table; takes a minute or two.
+// direction error, localization error while walking, and think time per cycle. Prints a table;
+// takes a minute or two.
+#include <algorithm>
 #include <chrono>
 #include <memory>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
 #include <string_view>
+#include <vector>
 
 #include "behaviors/motion/walk_engine.hpp"
 #include "behaviors/player/think_time.hpp"
@@ -37,7 +40,19 @@ struct WalkRun {
   int falls = 0;
 };
 
-WalkRun walk(int type, const behaviors::WalkCommand& cmd, double seconds) {
+// Self-localization error (world model against ground truth) sampled while walking. The robot
+// is placed by the trainer without telling the player, so each run starts with a kidnap; the
+// first second (the recovery) is left out, and so are samples while the robot is down.
+struct LocalizationErrors {
+  std::vector<double> position_m, heading_rad;
+  static double quantile(std::vector<double> v, double q) {
+    if (v.empty()) return -1;
+    std::sort(v.begin(), v.end());
+    return v[std::min(v.size() - 1, static_cast<std::size_t>(q * static_cast<double>(v.size())))];
+  }
+};
+
+WalkRun walk(int type, const behaviors::WalkCommand& cmd, double seconds, LocalizationErrors* loc = nullptr) {
   auto owner = standing_robot(type);
   SoloRobot& robot = *owner;
   const agent::ForwardKinematics fk(robot.player().model());
@@ -60,6 +75,10 @@ WalkRun walk(int type, const behaviors::WalkCommand& cmd, double seconds) {
       turned += agent::wrap_angle(t.heading_rad - heading);
       heading = t.heading_rad;
       const bool now_down = t.uprightness < 0.5;
+      if (loc && i >= 50 && !now_down && !down) {
+        loc->position_m.push_back((w.self.pose.position - t.torso_m.head<2>()).norm());
+        loc->heading_rad.push_back(std::abs(agent::wrap_angle(w.self.pose.heading_rad - t.heading_rad)));
+      }
       if (now_down && !down) {
         ++r.falls;
         // Stand it up again where it lies, so the run goes on.
@@ -144,20 +163,21 @@ int main(int argc, char** argv) {
   const bool walk_only = argc > 1 && std::string_view(argv[1]) == "walk";
   constexpr double kDeg = 180 / std::numbers::pi;
   std::printf("bench_skills: on the in-process stand-in, ground truth from the trainer port\n\n");
-  std::printf("%-5s %10s %10s %10s %12s %10s %10s\n", "type", "fwd m/s", "side m/s", "turn deg/s", "falls/min", "getup F s",
-              "getup B s");
+  std::printf("%-5s %10s %10s %10s %12s %10s %10s %8s %8s %8s %8s\n", "type", "fwd m/s", "side m/s", "turn deg/s",
+              "falls/min", "getup F s", "getup B s", "loc p50", "loc p90", "hdg p50", "hdg p90");
   for (int type = 0; type < 5; ++type) {
     const auto max = behaviors::WalkEngine(agent::ForwardKinematics(server_bridge::nao_model(type)),
                                            SoloRobot::params_for(type))
                          .max_speed();
-    const WalkRun fwd = walk(type, {max.forward_m_s, 0, 0}, 10);
-    const WalkRun side = walk(type, {0, max.left_m_s, 0}, 10);
-    const WalkRun turn = walk(type, {0, 0, max.turn_rad_s}, 10);
+    LocalizationErrors loc;
+    const WalkRun fwd = walk(type, {max.forward_m_s, 0, 0}, 10, &loc);
+    const WalkRun side = walk(type, {0, max.left_m_s, 0}, 10, &loc);
+    const WalkRun turn = walk(type, {0, 0, max.turn_rad_s}, 10, &loc);
     // Falls per minute over a minute of mixed commands: forward, curve, sideways, back.
     int falls = 0;
-    falls += walk(type, {max.forward_m_s, 0, 0.5 * max.turn_rad_s}, 20).falls;
-    falls += walk(type, {0.5 * max.forward_m_s, -max.left_m_s, 0}, 20).falls;
-    falls += walk(type, {-0.1, 0, -max.turn_rad_s}, 20).falls;
+    falls += walk(type, {max.forward_m_s, 0, 0.5 * max.turn_rad_s}, 20, &loc).falls;
+    falls += walk(type, {0.5 * max.forward_m_s, -max.left_m_s, 0}, 20, &loc).falls;
+    falls += walk(type, {-0.1, 0, -max.turn_rad_s}, 20, &loc).falls;
     falls += fwd.falls + side.falls + turn.falls;
     const double front = walk_only ? -1 : get_up_time(type, true);
     const double back = walk_only ? -1 : get_up_time(type, false);
@@ -169,8 +189,13 @@ int main(int argc, char** argv) {
     };
     std::printf("%-5d %10.3f %10.3f %10.1f %12.2f %10s", type, fwd.forward_m / 10, side.left_m / 10,
                 turn.turn_rad / 10 * kDeg, falls / 1.5, show(front));
-    std::printf(" %10s\n", show(back));
+    std::printf(" %10s", show(back));
+    std::printf(" %8.3f %8.3f %8.1f %8.1f\n", LocalizationErrors::quantile(loc.position_m, 0.5),
+                LocalizationErrors::quantile(loc.position_m, 0.9), LocalizationErrors::quantile(loc.heading_rad, 0.5) * kDeg,
+                LocalizationErrors::quantile(loc.heading_rad, 0.9) * kDeg);
   }
+  std::printf("(loc: self-localization error while walking, every 0.2 s of the walk runs after their first second:\n"
+              " position median and p90 in m, heading median and p90 in degrees)\n");
   if (walk_only) return 0;
   std::printf("\n%-5s %-6s %10s %10s %12s %6s\n", "type", "kick", "target m", "dist m", "dir err deg", "fell");
   behaviors::ThinkTime think;
