@@ -20,6 +20,7 @@ ssl_add_layer(learning
     a3c3/a3c3_net.cpp
     a3c3/message_credit.cpp
     a3c3/comm_channel.cpp
+    a3c3/critic_input.cpp
     a3c3/team_actor.cpp
     a3c3/worker.cpp
     a3c3/trainer.cpp

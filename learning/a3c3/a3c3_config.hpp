@@ -20,6 +20,11 @@ struct A3c3Config {
   int hidden2 = 40;
   Activation hidden_activation = Activation::kRelu;
   CriticKind critic = CriticKind::kCentral;
+  // The original's option `critic` (a3c3.md §1.1): the centralized critic also sees the other
+  // N-1 agents' one-hot current actions (so V is V(s, a_-i)) and/or the agent's received-message
+  // vector. Off by default everywhere.
+  bool critic_actions = false;
+  bool critic_messages = false;
 
   // Training (a3c3.md §1.3, §4).
   double gamma = 0.9;

@@ -15,7 +15,11 @@ MlpShape trunk(int input, const A3c3Config& c) {
 }  // namespace
 
 A3c3Model::A3c3Model(const A3c3EnvSizes& env, const A3c3Config& config)
-    : env_(env), comm_size_(config.comm_size), critic_(config.critic) {
+    : env_(env),
+      comm_size_(config.comm_size),
+      critic_(config.critic),
+      critic_actions_(config.critic_actions),
+      critic_messages_(config.critic_messages) {
   if (env.observation <= 0 || env.actions <= 0 || env.senders < 0 || config.comm_size < 0) {
     throw std::invalid_argument("A3c3Model: observation " + std::to_string(env.observation) + ", actions " +
                                 std::to_string(env.actions) + ", senders " + std::to_string(env.senders) +
@@ -24,11 +28,18 @@ A3c3Model::A3c3Model(const A3c3EnvSizes& env, const A3c3Config& config)
   if (critic_ == CriticKind::kCentral && env.central_observation <= 0) {
     throw std::invalid_argument("A3c3Model: a centralized critic needs a central observation");
   }
+  if (critic_has_extra_inputs() && critic_ != CriticKind::kCentral) {
+    throw std::invalid_argument("A3c3Model: only the centralized critic takes actions or messages as inputs");
+  }
+  if (critic_actions_ && env.agents < 2) {
+    throw std::invalid_argument("A3c3Model: the critic's action inputs need the team size (2 or more agents), got " +
+                                std::to_string(env.agents));
+  }
   actor_trunk_ = trunk(actor_input_size(), config);
   policy_head_ = MlpShape(config.hidden2, {{env.actions, Activation::kLinear}});
   value_head_ = MlpShape(config.hidden2, {{1, Activation::kLinear}});
   if (critic_ == CriticKind::kCentral) {
-    critic_trunk_ = trunk(env.central_observation, config);
+    critic_trunk_ = trunk(critic_input_size(), config);
     critic_size_ = critic_trunk_.parameter_count();
   }
   if (communicates()) {

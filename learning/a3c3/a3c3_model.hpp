@@ -21,6 +21,7 @@ struct A3c3EnvSizes {
   int central_observation = 0;
   int actions = 0;
   int senders = 0;  // S slots of C values in the received-message input
+  int agents = 0;   // N; needed only when the critic sees the other agents' actions
 
   friend bool operator==(const A3c3EnvSizes&, const A3c3EnvSizes&) = default;
 };
@@ -36,6 +37,12 @@ class A3c3Model {
   CriticKind critic() const { return critic_; }
   int received_size() const { return env_.senders * comm_size_; }  // S·C
   int actor_input_size() const { return env_.observation + received_size(); }
+  // The centralized critic's input column: [central observation | one-hot actions of the other
+  // N-1 agents in agent order | received messages], the last two only when configured.
+  int critic_action_inputs() const { return critic_actions_ ? (env_.agents - 1) * env_.actions : 0; }
+  int critic_message_inputs() const { return critic_messages_ ? received_size() : 0; }
+  int critic_input_size() const { return env_.central_observation + critic_action_inputs() + critic_message_inputs(); }
+  bool critic_has_extra_inputs() const { return critic_actions_ || critic_messages_; }
 
   const MlpShape& actor_trunk() const { return actor_trunk_; }
   const MlpShape& policy_head() const { return policy_head_; }
@@ -66,6 +73,8 @@ class A3c3Model {
   A3c3EnvSizes env_;
   int comm_size_;
   CriticKind critic_;
+  bool critic_actions_;
+  bool critic_messages_;
   MlpShape actor_trunk_;
   MlpShape policy_head_;
   MlpShape critic_trunk_;

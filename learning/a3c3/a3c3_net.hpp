@@ -33,7 +33,8 @@ class A3c3Net {
   void act(std::span<const T> params, ConstMatRef<T> obs, ConstMatRef<T> received, int batch);
   const Mat<T>& probabilities() const { return probs_; }
   const Mat<T>& messages() const { return comm_ws_.output(); }
-  // V for `batch` agents: from `central` with the centralized critic; with the local critic
+  // V for `batch` agents: from `central` (the critic input, critic_input_size rows) with the
+  // centralized critic; with the local critic
   // from the actor trunk of the last act() on the same batch (central is then ignored).
   void values(std::span<const T> params, ConstMatRef<T> central, int batch);
   const Mat<T>& value_output() const { return value_head_ws_.output(); }

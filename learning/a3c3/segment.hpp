@@ -23,7 +23,7 @@ struct Segment {
         senders(model.env().senders),
         comm(model.comm_size()),
         observations(Mat<T>::Zero(model.env().observation, num_agents * capacity_entries)),
-        central(Mat<T>::Zero(std::max(model.env().central_observation, 1), num_agents * capacity_entries)),
+        central(Mat<T>::Zero(std::max(model.critic_input_size(), 1), num_agents * capacity_entries)),
         received(Mat<T>::Zero(model.received_size(), num_agents * capacity_entries)),
         sent(Mat<T>::Zero(model.comm_size(), num_agents * capacity_entries)),
         actions(static_cast<std::size_t>(num_agents * capacity_entries), 0),
@@ -81,7 +81,7 @@ struct Segment {
   int size = 0;            // entries in use
   bool has_carry = false;  // entry 0 is the last entry of the previous segment of this episode
   Mat<T> observations;     // obs × (agents·capacity)
-  Mat<T> central;          // central obs × (agents·capacity)
+  Mat<T> central;          // critic input (central obs and any extras) × (agents·capacity)
   Mat<T> received;         // S·C × (agents·capacity): the actor's message input at t
   Mat<T> sent;             // C × (agents·capacity): the message sent at t, noise included
   std::vector<int> actions;

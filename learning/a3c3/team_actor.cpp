@@ -1,8 +1,10 @@
 #include "learning/a3c3/team_actor.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 
 #include "envs/api/message_routing.hpp"
+#include "learning/a3c3/critic_input.hpp"
 
 namespace ssl::learning {
 
@@ -24,7 +26,9 @@ TeamActor::TeamActor(const A3c3Model& model, int num_agents, ChannelOptions chan
       sent_(envs::AgentMatrix::Zero(num_agents, model.comm_size())),
       received_(envs::AgentMatrix::Zero(num_agents, model.received_size())),
       delivery_(envs::DeliveryMap::Constant(num_agents, model.env().senders, envs::kNoSender)),
-      delivery_flat_(static_cast<std::size_t>(num_agents * model.env().senders), envs::kNoSender) {}
+      delivery_flat_(static_cast<std::size_t>(num_agents * model.env().senders), envs::kNoSender),
+      one_hot_(Mat<float>::Zero(model.env().actions, num_agents)),
+      critic_in_(Mat<float>::Zero(model.critic_input_size(), num_agents)) {}
 
 void TeamActor::begin_episode() {
   received_.setZero();
@@ -48,7 +52,14 @@ void TeamActor::act(std::span<const float> params, const envs::TimeStep& ts, Rng
     sent_ = net_.messages().leftCols(agents_).transpose();
     add_message_noise(sent_, channel_.noise, rng);
   }
-  if (with_values) net_.values(params, columns(ts.central_observations), agents_);
+  if (!with_values) return;
+  if (model_.critic_has_extra_inputs()) {
+    one_hot_actions(actions_, model_.env().actions, one_hot_);
+    fill_critic_inputs(model_, ts.central_observations, one_hot_, received_, critic_in_);
+    net_.values(params, critic_in_, agents_);
+  } else {
+    net_.values(params, columns(ts.central_observations), agents_);
+  }
 }
 
 void TeamActor::deliver(const envs::TimeStep& ts, Rng& rng) {
@@ -64,6 +75,14 @@ void TeamActor::values_of(std::span<const float> params, const envs::TimeStep& t
   if (model_.critic() == CriticKind::kLocal) {
     const ConstMatMap<float> recv(received_.data(), model_.received_size(), agents_);
     net_.act(params, columns(ts.observations), recv, agents_);
+  }
+  if (model_.critic_action_inputs() > 0) {
+    throw std::logic_error("TeamActor::values_of: a critic that sees actions bootstraps through act()");
+  }
+  if (model_.critic_has_extra_inputs()) {
+    fill_critic_inputs(model_, ts.central_observations, one_hot_, received_, critic_in_);
+    net_.values(params, critic_in_, agents_);
+    return;
   }
   net_.values(params, columns(ts.central_observations), agents_);
 }

@@ -26,7 +26,12 @@ class TeamActor {
   // with delivery failures, noise already in sent(), and jumbling.
   void deliver(const envs::TimeStep& ts, Rng& rng);
   // V of the state in `ts` with the messages delivered into it (the bootstrap of a segment).
+  // Not for a critic that sees the other agents' actions: those must be drawn first, by act(),
+  // as the original does (the bootstrap's actions are then the next step's).
   void values_of(std::span<const float> params, const envs::TimeStep& ts);
+  // The critic's input columns of the last act() with values (critic_input_size × N), when the
+  // model's critic has extra inputs; otherwise they are the central observations themselves.
+  const Mat<float>& critic_inputs() const { return critic_in_; }
 
   A3c3Net<float>& net() { return net_; }
   std::span<const int> actions() const { return actions_; }
@@ -46,6 +51,8 @@ class TeamActor {
   envs::DeliveryMap delivery_;
   std::vector<int> delivery_flat_;
   Eigen::VectorXf scratch_;
+  Mat<float> one_hot_;
+  Mat<float> critic_in_;
 };
 
 }  // namespace ssl::learning

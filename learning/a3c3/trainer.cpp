@@ -56,7 +56,7 @@ struct RunState {
 }  // namespace
 
 A3c3EnvSizes env_sizes(const envs::EnvSpec& spec) {
-  return {spec.observation_size, spec.central_observation_size, spec.num_actions, spec.num_senders};
+  return {spec.observation_size, spec.central_observation_size, spec.num_actions, spec.num_senders, spec.num_agents};
 }
 
 std::string observation_layout(const envs::EnvSpec& spec) {
@@ -105,6 +105,15 @@ TrainingReport train(const Experiment& e, const envs::EnvRegistry& registry, con
       throw CheckpointError(options.resume_from->string() + ": made for '" + c.observation_layout + "' with " +
                             std::to_string(c.optimizer.params.size()) + " parameters, this experiment builds '" +
                             layout + "' with " + std::to_string(model.parameter_count()));
+    }
+    // Equal parameter counts do not make equal networks (critic_inputs 1 and 2 can give the
+    // same critic width): the critic's inputs must be the ones it was trained on.
+    const A3c3Config was = parse_experiment(c.experiment_xml, options.resume_from->string()).a3c3;
+    if (was.critic_actions != e.a3c3.critic_actions || was.critic_messages != e.a3c3.critic_messages) {
+      throw CheckpointError(options.resume_from->string() + ": its critic was trained with critic_inputs " +
+                            std::to_string((was.critic_actions ? 1 : 0) + (was.critic_messages ? 2 : 0)) +
+                            ", this experiment asks for " +
+                            std::to_string((e.a3c3.critic_actions ? 1 : 0) + (e.a3c3.critic_messages ? 2 : 0)));
     }
     if (c.worker_episodes.size() != state.worker_episodes.size()) {
       throw CheckpointError(options.resume_from->string() + ": written by a run with " +

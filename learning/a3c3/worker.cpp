@@ -55,7 +55,11 @@ void A3c3Worker::record(int t, const envs::TimeStep& ts) {
     const int col = segment_.column(i, t);
     const std::size_t k = segment_.index(i, t);
     segment_.observations.col(col) = ts.observations.row(i).transpose();
-    segment_.central.col(col).head(ts.central_observations.cols()) = ts.central_observations.row(i).transpose();
+    if (model_.critic_has_extra_inputs()) {
+      segment_.central.col(col) = actor_.critic_inputs().col(i);
+    } else {
+      segment_.central.col(col).head(ts.central_observations.cols()) = ts.central_observations.row(i).transpose();
+    }
     if (model_.communicates()) {
       segment_.received.col(col) = actor_.received().row(i).transpose();
       segment_.sent.col(col) = actor_.sent().row(i).transpose();
@@ -77,8 +81,10 @@ EpisodeSummary A3c3Worker::run_episode(std::int64_t episode) {
   segment_.clear();
   double value_sum = 0.0;
   summary.env_metrics.reset(env_->spec().metric_names.size());
+  bool acted = false;  // the actions of *ts were drawn already, for a bootstrap
   while (true) {
-    actor_.act(local_, *ts, rng, false, true);
+    if (!acted) actor_.act(local_, *ts, rng, false, true);
+    acted = false;
     value_sum += static_cast<double>(actor_.net().value_output().leftCols(agents_).sum());
     const int t = segment_.size;
     record(t, *ts);
@@ -106,7 +112,14 @@ EpisodeSummary A3c3Worker::run_episode(std::int64_t episode) {
       if (zero) {
         std::fill(segment_.bootstrap.begin(), segment_.bootstrap.end(), 0.0f);
       } else {
-        actor_.values_of(local_, *ts);
+        if (model_.critic_action_inputs() > 0) {
+          // V(s', a'_-i) needs the next actions: they are drawn now, with the weights of this
+          // segment, and taken at the next step after the update (as the original does).
+          actor_.act(local_, *ts, rng, false, true);
+          acted = !done;
+        } else {
+          actor_.values_of(local_, *ts);
+        }
         for (int i = 0; i < agents_; ++i) segment_.bootstrap[static_cast<std::size_t>(i)] = actor_.net().value_output()(0, i);
       }
       if (segment_.size > (segment_.has_carry ? 1 : 0)) update(summary, episode, summary.steps);

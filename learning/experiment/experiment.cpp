@@ -22,7 +22,8 @@ constexpr Key kKeys[] = {
     {"algorithm", "name"},        {"algorithm", "gamma"},          {"algorithm", "learning_rate"},
     {"algorithm", "comm_size"},   {"algorithm", "n_step"},         {"algorithm", "entropy_coef"},
     {"algorithm", "value_coef"},  {"algorithm", "clip_norm"},      {"algorithm", "adam_beta1"},
-    {"algorithm", "adam_beta2"},  {"algorithm", "adam_epsilon"},   {"network", "comm_hidden"},
+    {"algorithm", "adam_beta2"},  {"algorithm", "adam_epsilon"},   {"algorithm", "critic_inputs"},
+    {"network", "comm_hidden"},
     {"network", "hidden1"},       {"network", "hidden2"},          {"network", "activation"},
     {"channel", "noise"},         {"channel", "delivery_failure"}, {"channel", "jumble"},
     {"original", "credit_map"},   {"original", "carry_training"},  {"original", "timeout_terminal"},
@@ -136,6 +137,15 @@ Experiment build(const core::XmlElement& root, const std::string& source) {
   c.adam.beta1 = alg.get<double>("adam_beta1");
   c.adam.beta2 = alg.get<double>("adam_beta2");
   c.adam.epsilon = alg.get<double>("adam_epsilon");
+  const int critic_inputs = alg.get<int>("critic_inputs");
+  c.critic_actions = (critic_inputs & 1) != 0;
+  c.critic_messages = (critic_inputs & 2) != 0;
+  if (critic_inputs != 0 && c.critic == CriticKind::kLocal) {
+    alg.fail("critic_inputs extend the centralized critic; a3c2's local critic has none");
+  }
+  if (c.critic_messages && c.comm_size == 0) {
+    alg.fail("critic_inputs " + std::to_string(critic_inputs) + " gives the critic the received messages, but comm_size is 0");
+  }
   const auto net = root.child("network");
   c.comm_hidden = net.get<int>("comm_hidden");
   c.hidden1 = net.get<int>("hidden1");
@@ -219,6 +229,7 @@ std::string experiment_to_xml(const Experiment& e) {
       {"algorithm.adam_beta1", num(c.adam.beta1)},
       {"algorithm.adam_beta2", num(c.adam.beta2)},
       {"algorithm.adam_epsilon", num(c.adam.epsilon)},
+      {"algorithm.critic_inputs", std::to_string((c.critic_actions ? 1 : 0) + (c.critic_messages ? 2 : 0))},
       {"network.comm_hidden", std::to_string(c.comm_hidden)},
       {"network.hidden1", std::to_string(c.hidden1)},
       {"network.hidden2", std::to_string(c.hidden2)},

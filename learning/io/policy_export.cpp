@@ -46,6 +46,7 @@ std::optional<A3c3EnvSizes> sizes_from_layout(const std::string& layout) {
     if (key == "central") s.central_observation = value, ++found;
     if (key == "actions") s.actions = value, ++found;
     if (key == "senders") s.senders = value, ++found;
+    if (key == "agents") s.agents = value;  // matters only to a critic that sees actions
   }
   if (found != 4) return std::nullopt;
   return s;

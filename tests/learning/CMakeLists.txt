@@ -12,6 +12,7 @@ ssl_add_test(learning_a3c3_tests
   SOURCES
     a3c3_net_test.cpp
     async_worker_test.cpp
+    critic_input_test.cpp
     message_credit_test.cpp
   LIBS ssl_learning)
 

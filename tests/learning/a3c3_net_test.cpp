@@ -57,6 +57,7 @@ struct LossCase {
   bool carry;
   bool original_carry;
   bool pooled;
+  bool critic_extras = false;  // the critic also sees the others' actions and the messages
 };
 
 class A3c3LossGradient : public ::testing::TestWithParam<LossCase> {};
@@ -67,7 +68,11 @@ TEST_P(A3c3LossGradient, MatchesFiniteDifferences) {
   const LossCase& lc = GetParam();
   A3c3Config config = small_config(3, lc.critic);
   config.original_carry_training = lc.original_carry;
-  const A3c3Model model({4, 5, 3, 2}, config);
+  config.critic_actions = config.critic_messages = lc.critic_extras;
+  const A3c3Model model({4, 5, 3, 2, 3}, config);
+  if (lc.critic_extras) {
+    EXPECT_EQ(model.critic_input_size(), 5 + 2 * 3 + 2 * 3);
+  }
   auto seg = random_segment(model, 3, 6, 17);
   seg.has_carry = lc.carry;
   auto params = initial(model, 23);
@@ -91,7 +96,8 @@ INSTANTIATE_TEST_SUITE_P(Variants, A3c3LossGradient,
                                            LossCase{"local_a3c2", CriticKind::kLocal, false, false, false},
                                            LossCase{"carry_fixed", CriticKind::kCentral, true, false, false},
                                            LossCase{"carry_original", CriticKind::kCentral, true, true, false},
-                                           LossCase{"pooled_mean", CriticKind::kCentral, false, false, true}),
+                                           LossCase{"pooled_mean", CriticKind::kCentral, false, false, true},
+                                           LossCase{"critic_inputs", CriticKind::kCentral, true, false, false, true}),
                          [](const auto& p) { return std::string(p.param.name); });
 
 // The returns are the plain discounted sums of a3c3.md §1.3: check the value loss by hand.

@@ -44,6 +44,18 @@ TEST(Experiment, OverridesAreAppliedAndValidated) {
   EXPECT_EQ(e.env_params[1].first, "intersections");
 }
 
+TEST(Experiment, CriticInputsSelectActionsAndMessages) {
+  EXPECT_FALSE(parse_experiment(valid(), "valid.xml").a3c3.critic_actions);  // default 0 (a3c3.md §1.1)
+  for (int k = 0; k < 4; ++k) {
+    const auto e = parse_experiment(valid(), "valid.xml", {"algorithm.critic_inputs=" + std::to_string(k)});
+    EXPECT_EQ(e.a3c3.critic_actions, (k & 1) != 0) << k;
+    EXPECT_EQ(e.a3c3.critic_messages, (k & 2) != 0) << k;
+    const auto again = parse_experiment(experiment_to_xml(e), "resolved.xml");
+    EXPECT_EQ(again.a3c3.critic_actions, e.a3c3.critic_actions) << k;
+    EXPECT_EQ(again.a3c3.critic_messages, e.a3c3.critic_messages) << k;
+  }
+}
+
 TEST(Experiment, ResolvedXmlParsesBackToTheSameExperiment) {
   const auto e = parse_experiment(valid(), "valid.xml", {"channel.noise=0.5", "algorithm.learning_rate=3.3e-5"});
   const auto again = parse_experiment(experiment_to_xml(e), "resolved.xml");
@@ -74,6 +86,10 @@ TEST(Experiment, InvalidFilesGiveClearErrors) {
       {"unknown_override", valid(), {"algorithm.gama=0.5"}, "unknown key 'algorithm.gama'"},
       {"override_range", valid(), {"workers.count=0"}, "count"},
       {"override_syntax", valid(), {"gamma"}, "expected key=value"},
+      {"critic_inputs_range", valid(), {"algorithm.critic_inputs=4"}, "critic_inputs"},
+      {"critic_inputs_local", valid(), {"algorithm.critic_inputs=1", "algorithm.name=a3c2"}, "local critic has none"},
+      {"critic_messages_without_comm", valid(), {"algorithm.critic_inputs=2", "algorithm.comm_size=0"},
+       "comm_size is 0"},
   };
   for (const auto& c : cases) {
     try {

@@ -83,6 +83,34 @@ TEST(Trainer, ResumeRefusesACheckpointOfOtherNetworks) {
   EXPECT_THROW(train(traffic(dir.path() / "a", 4, 1, {"network.hidden1=17"}), reg, resume), CheckpointError);
 }
 
+// critic_inputs 1 and 2 can build critics of the same width (here (10-1)·2 actions = 3 slots ·
+// 6 values): the parameter count alone would let the wrong one resume.
+TEST(Trainer, ResumeRefusesACheckpointOfOtherCriticInputs) {
+  ScratchDir dir("resume_critic");
+  const auto reg = test_registry();
+  const char* params = "<param name=\"num_cars\" value=\"10\"/><param name=\"intersections\" value=\"2\"/>";
+  auto run = [&](int episodes, const char* critic) {
+    return parse_experiment(experiment_text("poc/traffic", params, 6, 1, episodes, dir.path() / "a", 0), "t.xml",
+                            {critic});
+  };
+  const auto a = run(2, "algorithm.critic_inputs=1");
+  train(a, reg, {});
+  const auto b = run(4, "algorithm.critic_inputs=2");
+  auto sizes = [&](const Experiment& e) {
+    return A3c3Model(env_sizes(reg.make(e.env_name, env_params(e))->spec()), e.a3c3).parameter_count();
+  };
+  ASSERT_EQ(sizes(a), sizes(b));
+  TrainerOptions resume;
+  resume.resume_from = dir.path() / "a" / "checkpoint.ckpt";
+  try {
+    train(b, reg, resume);
+    ADD_FAILURE() << "resumed with other critic inputs";
+  } catch (const CheckpointError& e) {
+    EXPECT_NE(std::string(e.what()).find("critic_inputs 1"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(train(run(4, "algorithm.critic_inputs=1"), reg, resume).episodes, 4);
+}
+
 // A NaN loss stops training with a message that says where, before anything is applied, and the
 // checkpoint on disk is the last one written before it.
 TEST(Trainer, NanStopsTrainingAndKeepsTheLastGoodCheckpoint) {
@@ -135,7 +163,8 @@ TEST(Trainer, AblationsTrain) {
   ScratchDir dir("ablations");
   const auto reg = test_registry();
   for (const char* o : {"algorithm.comm_size=0", "algorithm.name=a3c2", "original.credit_map=true",
-                        "original.carry_training=true", "original.timeout_terminal=true", "original.pooled_update=true"}) {
+                        "original.carry_training=true", "original.timeout_terminal=true", "original.pooled_update=true",
+                        "algorithm.critic_inputs=3"}) {
     const auto r = train(traffic(dir.path() / "run", 3, 1, {o}), reg, {});
     EXPECT_EQ(r.episodes, 3) << o;
   }
