@@ -74,10 +74,13 @@ void register_poc_envs(EnvRegistry& registry) {
        {"intersections", ParamType::kInt, 6, 1, 12, "crossings per axis"},
        episode_cap(),
        {"original_central_state", ParamType::kBool, 0, 0, 0,
-        "the original's critic input with raw ids and its guard bug (a3c3.md quirk 12)"}},
+        "the original's critic input with raw ids and its guard bug (a3c3.md quirk 12)"},
+       {"queue_aware_heuristic", ParamType::kBool, 0, 0, 0,
+        "the heuristic baseline also looks down the queue, knowing which cars move in this very step "
+        "(stronger than the original's rule, and beyond what any car can know)"}},
       [](const ResolvedParams& p) { return std::make_unique<Traffic>(traffic_config(p)); },
       [](const ResolvedParams& p) {
-        return std::make_unique<TrafficHeuristic>(traffic_config(p).num_cars);
+        return std::make_unique<TrafficHeuristic>(traffic_config(p).num_cars, p.get_bool("queue_aware_heuristic"));
       }});
 }
 

@@ -125,7 +125,9 @@ void Traffic::on_step(std::span<const int> actions, TimeStep& out) {
   for (int i : order_) {
     const auto k = static_cast<std::size_t>(i);
     TrafficCar& c = state_.cars[k];
-    float r = kDefaultReward;  // every car, entered, waiting or gone
+    // Every car, entered, waiting or gone, earns the default; a stop or a blocked move replaces
+    // it (the original assigns the penalty, so a stop is -0.5, not 0.1 - 0.5).
+    float r = kDefaultReward;
     if (c.x >= border_ || c.y >= border_) {
       c.x = border_;
       c.y = border_;
@@ -143,14 +145,14 @@ void Traffic::on_step(std::span<const int> actions, TimeStep& out) {
         moved_[k] = 1;
       }
     } else if (actions[k] == kStop) {
-      r += kStopReward;
+      r = kStopReward;
       if (approach) stalls += 1.0F;
     } else if (!approach) {
       if (car_at(c.x + fx, c.y + fy) < 0) {
         move_car(i, c.x + fx, c.y + fy);
         moved_[k] = 1;
       } else {
-        r += kBlockedReward;
+        r = kBlockedReward;
       }
     } else {
       // Straight jumps the crossing cell; a turn lands diagonally, just past the crossing on
@@ -159,7 +161,7 @@ void Traffic::on_step(std::span<const int> actions, TimeStep& out) {
       const int ty = c.turn ? c.y + 1 : c.y + 2 * fy;
       const int blocker = car_at(tx, ty);
       if (blocker >= 0) {
-        r += c.turn ? kBlockedTurnReward : kBlockedStraightReward;
+        r = c.turn ? kBlockedTurnReward : kBlockedStraightReward;
         if (moved_[static_cast<std::size_t>(blocker)] != 0) collisions += 1.0F;
       } else {
         move_car(i, tx, ty);

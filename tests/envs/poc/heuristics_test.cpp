@@ -82,16 +82,20 @@ TEST(Heuristics, PursuitCornersThePrey) {
 }
 
 TEST(Heuristics, TrafficRuleAndQueueAwareness) {
+  // The registry's baseline is the original's rule alone: good, far above chance.
   const Means m = compare("poc/traffic");
-  EXPECT_GT(m.heuristic, 100.0);
+  EXPECT_GT(m.heuristic, 80.0);
   EXPECT_LT(m.random, -200.0);
-  // The original's rule alone is good; looking down the queue is better still.
+  // Looking down the queue (same-step knowledge, queue_aware_heuristic) is better still.
   const EnvRegistry registry = poc_registry();
   auto env = registry.make("poc/traffic");
-  TrafficHeuristic rule_only(40, false);
-  const double rule = mean_return(*env, rule_only, kEpisodes, kFirstSeed);
-  EXPECT_GT(rule, 80.0);
-  EXPECT_GT(m.heuristic, rule);
+  TrafficHeuristic queue_aware(40, true);
+  const double aware = mean_return(*env, queue_aware, kEpisodes, kFirstSeed);
+  EXPECT_GT(aware, m.heuristic);
+  EnvParams p;
+  p.set("queue_aware_heuristic", true);
+  auto from_registry = registry.make_heuristic("poc/traffic", p);
+  EXPECT_DOUBLE_EQ(mean_return(*env, *from_registry, kEpisodes, kFirstSeed), aware);
 }
 
 }  // namespace

@@ -86,7 +86,7 @@ TEST(Traffic, HandWorkedConflictAtACrossing) {
   EXPECT_EQ(env.state().cars[1].x, 2);
   EXPECT_EQ(env.state().cars[1].y, 1);
   EXPECT_FLOAT_EQ(ts.rewards(0), 0.1F);
-  EXPECT_FLOAT_EQ(ts.rewards(1), 0.1F - 5.0F);
+  EXPECT_FLOAT_EQ(ts.rewards(1), -5.0F);
   EXPECT_FLOAT_EQ(ts.rewards(5), 0.1F);  // parked cars still earn the default
   EXPECT_FLOAT_EQ(ts.metrics(Traffic::kCollisions), 1);
 }
@@ -109,7 +109,7 @@ TEST(Traffic, TheHeuristicGivesTurningCarsPriority) {
   EXPECT_EQ(env.state().cars[1].x, 3);
   EXPECT_EQ(env.state().cars[1].y, 2);
   EXPECT_TRUE(env.state().cars[1].horizontal);
-  EXPECT_FLOAT_EQ(ts.rewards(0), 0.1F - 0.5F);
+  EXPECT_FLOAT_EQ(ts.rewards(0), -0.5F);
   EXPECT_FLOAT_EQ(ts.rewards(1), 0.1F);
   EXPECT_FLOAT_EQ(ts.metrics(Traffic::kStalls), 1);
   EXPECT_FLOAT_EQ(ts.metrics(Traffic::kCollisions), 0);
@@ -149,8 +149,8 @@ TEST(Traffic, BlockedAndStoppingCarsPay) {
   std::vector<int> actions = all(40, Traffic::kGo);
   actions[1] = Traffic::kStop;
   const TimeStep& ts = env.step(actions);
-  EXPECT_FLOAT_EQ(ts.rewards(0), 0.1F - 1.0F);
-  EXPECT_FLOAT_EQ(ts.rewards(1), 0.1F - 0.5F);  // stopping at an approach is a stall
+  EXPECT_FLOAT_EQ(ts.rewards(0), -1.0F);
+  EXPECT_FLOAT_EQ(ts.rewards(1), -0.5F);  // stopping at an approach is a stall
   EXPECT_FLOAT_EQ(ts.rewards(2), 0.1F);
   EXPECT_FLOAT_EQ(ts.metrics(Traffic::kStalls), 1);
   EXPECT_EQ(env.state().cars[0].x, 3);
