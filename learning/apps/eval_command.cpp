@@ -83,6 +83,10 @@ int eval_command(int argc, char** argv, const envs::EnvRegistry& registry) {
       ->check(CLI::IsMember({"heuristic", "random"}))
       ->type_name("heuristic|random");
   app.add_option("--csv", csv, "write every episode's return to this file")->type_name("FILE");
+  std::vector<std::string> env_overrides;
+  app.add_option("--set", env_overrides,
+                 "score on a changed environment: env.param.NAME=value (e.g. a baseline's option); may be repeated")
+      ->type_name("env.param.NAME=value");
   core::add_log_options(app, log_settings);
   try {
     app.parse(argc, argv);
@@ -117,8 +121,15 @@ int eval_command(int argc, char** argv, const envs::EnvRegistry& registry) {
     } else {
       throw CheckpointError(p.error().message);
     }
-    const Experiment e = baselines_only ? load_experiment(checkpoint_file)
-                                        : parse_experiment(experiment_xml, checkpoint_file + " (embedded experiment)");
+    // Only the environment may change: the networks must stay those the weights were made for.
+    for (const auto& o : env_overrides) {
+      if (o.rfind("env.param.", 0) != 0) {
+        throw core::ConfigError(checkpoint_file, 0, "--set '" + o + "': ssl-eval changes env.param.NAME values only");
+      }
+    }
+    const Experiment e = baselines_only ? load_experiment(checkpoint_file, env_overrides)
+                                        : parse_experiment(experiment_xml, checkpoint_file + " (embedded experiment)",
+                                                           env_overrides);
     const auto params = env_params(e);
     auto env = registry.make(e.env_name, params);
     const A3c3Model model(env_sizes(env->spec()), e.a3c3);

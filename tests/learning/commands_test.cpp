@@ -50,6 +50,28 @@ TEST(Commands, BaselinesAreScoredFromAnExperimentFileAlone) {
   EXPECT_EQ(run(eval_command, {"ssl-eval", xml.string(), "--baseline", "greedy"}), 2);
 }
 
+// --set changes the environment a policy or a baseline is scored on, and nothing else.
+TEST(Commands, EvaluationCanChangeEnvironmentParameters) {
+  ScratchDir dir("commands_set");
+  const auto xml = dir.path() / "e.xml";
+  std::ofstream(xml) << testing::experiment_text("poc/traffic", "", 2, 1, 4, dir.path() / "run", 2);
+  auto heuristic_line = [&](std::vector<std::string> extra) {
+    std::vector<std::string> args{"ssl-eval", xml.string(), "--episodes", "5", "--baseline", "heuristic"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    ::testing::internal::CaptureStdout();
+    EXPECT_EQ(run(eval_command, args), 0);
+    const std::string out = ::testing::internal::GetCapturedStdout();
+    return out.substr(out.find("heuristic: mean return"), 40);
+  };
+  const std::string rule = heuristic_line({});
+  const std::string aware = heuristic_line({"--set", "env.param.queue_aware_heuristic=1"});
+  EXPECT_NE(rule, aware);
+  ::testing::internal::CaptureStderr();
+  EXPECT_EQ(run(eval_command, {"ssl-eval", xml.string(), "--baseline", "random", "--set", "algorithm.gamma=0.5"}), 1);
+  const std::string err = ::testing::internal::GetCapturedStderr();
+  EXPECT_NE(err.find("env.param.NAME values only"), std::string::npos) << err;
+}
+
 TEST(Commands, InvalidExperimentFailsWithAClearMessage) {
   ScratchDir dir("commands_bad");
   const auto xml = dir.path() / "bad.xml";
