@@ -2,6 +2,12 @@ add_executable(bench_skills bench_skills.cpp)
 target_include_directories(bench_skills PRIVATE ${PROJECT_SOURCE_DIR}/tests/behaviors)
 target_link_libraries(bench_skills PRIVATE ssl_behaviors ssl_server_bridge_standin ssl_compile_options)
 
+# Think time over a recorded 3 v 3 match, replayed per agent.
+add_executable(bench_think bench_think.cpp)
+target_include_directories(bench_think PRIVATE ${PROJECT_SOURCE_DIR}/tests/behaviors)
+target_link_libraries(bench_think PRIVATE ssl_behaviors ssl_server_bridge_standin ssl_compile_options)
+target_compile_definitions(bench_think PRIVATE SSL_BEHAVIORS_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/behaviors/data")
+
 # Skill tuners: CMA-ES on the in-process stand-in, writing patched skills files (see each one's
 # header comment for its use).
 foreach(t tune_walk tune_get_up tune_kick)
