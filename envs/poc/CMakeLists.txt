@@ -1,6 +1,7 @@
 ssl_add_layer(envs/poc
   SOURCES
     hidden_reward.cpp
+    hidden_reward_cycle_sweep.cpp
     hidden_reward_heuristic.cpp
     navigation.cpp
     navigation_heuristic.cpp

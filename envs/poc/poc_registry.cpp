@@ -1,6 +1,7 @@
 #include "envs/poc/poc_registry.hpp"
 
 #include "envs/poc/hidden_reward.hpp"
+#include "envs/poc/hidden_reward_cycle_sweep.hpp"
 #include "envs/poc/hidden_reward_heuristic.hpp"
 #include "envs/poc/navigation.hpp"
 #include "envs/poc/navigation_heuristic.hpp"
@@ -40,10 +41,13 @@ void register_poc_envs(EnvRegistry& registry) {
       "find an unseen target cell on a torus and gather on it (envs.md 3.1)",
       {{"grid_size", ParamType::kInt, 5, 2, 32, "side of the torus"},
        {"num_agents", ParamType::kInt, 4, 1, 16, "agents"},
-       episode_cap()},
+       episode_cap(),
+       {"memoryless_heuristic", ParamType::kBool, 0, 0, 0,
+        "the baseline is the memoryless cycle sweep instead of the sweep-and-gather with memory"}},
       [](const ResolvedParams& p) { return std::make_unique<HiddenReward>(hidden_reward_config(p)); },
-      [](const ResolvedParams& p) {
+      [](const ResolvedParams& p) -> std::unique_ptr<JointPolicy> {
         const HiddenRewardConfig c = hidden_reward_config(p);
+        if (p.get_bool("memoryless_heuristic")) return std::make_unique<HiddenRewardCycleSweep>(c.grid_size, c.num_agents);
         return std::make_unique<HiddenRewardHeuristic>(c.grid_size, c.num_agents);
       }});
   registry.add(EnvEntry{

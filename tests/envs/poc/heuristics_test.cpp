@@ -4,6 +4,7 @@
 
 #include "envs/api/episode_rollout.hpp"
 #include "envs/api/random_policy.hpp"
+#include "envs/poc/hidden_reward_cycle_sweep.hpp"
 #include "envs/poc/navigation_heuristic.hpp"
 #include "envs/poc/poc_registry.hpp"
 #include "envs/poc/pursuit.hpp"
@@ -34,6 +35,34 @@ TEST(Heuristics, HiddenRewardSweepAndGather) {
   // Gathering all 4 agents pays 16 a step; chance finds the target alone, late.
   EXPECT_GT(m.heuristic, 80.0);
   EXPECT_LT(m.random, 10.0);
+}
+
+// The memoryless sweep's moves form one cycle through every cell of the torus, for any size.
+TEST(Heuristics, CycleSweepVisitsEveryCellOnce) {
+  for (int n : {1, 2, 5, 7}) {
+    std::vector<int> seen(static_cast<std::size_t>(n * n), 0);
+    Cell c{0, 0};
+    for (int k = 0; k < n * n; ++k) {
+      ++seen[static_cast<std::size_t>(c.y * n + c.x)];
+      c = moved(c, cycle_sweep_move(c, n), n);
+    }
+    EXPECT_EQ(c, (Cell{0, 0})) << n;
+    for (int v : seen) EXPECT_EQ(v, 1) << n;
+  }
+}
+
+// Without memory the team does well, but not as well as the sweep that remembers what it saw.
+TEST(Heuristics, HiddenRewardMemorylessSweepTrailsTheOneWithMemory) {
+  const EnvRegistry registry = poc_registry();
+  auto env = registry.make("poc/hidden_reward");
+  EnvParams p;
+  p.set("memoryless_heuristic", true);
+  auto sweep = registry.make_heuristic("poc/hidden_reward", p);
+  auto memory = registry.make_heuristic("poc/hidden_reward");
+  const double memoryless = mean_return(*env, *sweep, kEpisodes, kFirstSeed);
+  const double with_memory = mean_return(*env, *memory, kEpisodes, kFirstSeed);
+  EXPECT_GT(memoryless, 80.0);
+  EXPECT_LT(memoryless, with_memory);
 }
 
 TEST(Heuristics, NavigationAssignmentCoversEveryLandmarkEveryTime) {
