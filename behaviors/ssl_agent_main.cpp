@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "behaviors/player/agent_loop.hpp"
+#include "behaviors/team/decision_clock.hpp"
 #include "core/logging/log_options.hpp"
 #include "core/logging/logging.hpp"
 
@@ -26,6 +27,8 @@ int main(int argc, char** argv) {
   std::string policy;
   std::string formation_file;
   ssl::behaviors::PolicyStrategyOptions policy_options;
+  std::string decision_cycles =
+      std::to_string(policy_options.min_decision_cycles) + ":" + std::to_string(policy_options.max_decision_cycles);
   app.add_option("--host", options.host, "server address")->capture_default_str();
   app.add_option("--port", options.port, "agent port")->capture_default_str();
   app.add_option("--team", options.team, "team name")->capture_default_str();
@@ -40,6 +43,15 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_flag("--sample-actions", policy_options.sample,
                "with --policy: draw actions from the policy's probabilities instead of the most likely one");
+  app.add_option("--decision-cycles", decision_cycles,
+                 "with --policy: MIN:MAX, the shortest and longest decision in 20 ms cycles; a new decision in "
+                 "between when the running behaviour is done (as the training environment decides)")
+      ->check([](const std::string& text) {
+        const auto clock = ssl::behaviors::parse_decision_cycles(text);
+        return clock ? std::string() : clock.error();
+      })
+      ->type_name("MIN:MAX")
+      ->capture_default_str();
   app.add_option("--formation", formation_file, "formation XML file (default: the shipped 11-player formation)");
   app.add_flag("--sync", options.sync, "sync mode: send (syn) every cycle");
   ssl::core::add_log_options(app, log_settings);
@@ -65,6 +77,9 @@ int main(int argc, char** argv) {
       // A policy that does not fit this agent's observation, actions or say channel is refused
       // before joining, rather than playing nonsense.
       policy_options.seed = static_cast<std::uint64_t>(options.unum) + 1;
+      const auto clock = ssl::behaviors::parse_decision_cycles(decision_cycles);  // checked by the parser
+      policy_options.min_decision_cycles = clock->min_cycles;
+      policy_options.max_decision_cycles = clock->max_cycles;
       auto p = ssl::behaviors::PolicyStrategy::load(policy, formation ? *formation : ssl::behaviors::default_formation(),
                                                     policy_options);
       if (!p) {
@@ -72,8 +87,9 @@ int main(int argc, char** argv) {
         return 2;
       }
       options.policy = std::make_shared<ssl::behaviors::PolicyStrategy>(std::move(*p));
-      log->info("policy {}: {} actions for a team of {}, messages of {} values", policy,
-                options.policy->actions().size(), policy_options.team_size, options.policy->policy().message_size());
+      log->info("policy {}: {} actions for a team of {}, messages of {} values, decisions of {} to {} cycles", policy,
+                options.policy->actions().size(), policy_options.team_size, options.policy->policy().message_size(),
+                policy_options.min_decision_cycles, policy_options.max_decision_cycles);
     }
     const auto r = ssl::behaviors::run_agent(options, g_stop);
     if (!r.joined) {

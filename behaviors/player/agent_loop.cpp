@@ -33,11 +33,14 @@ AgentLoopResult run_agent(const AgentLoopOptions& options, const std::atomic<boo
   const HeuristicStrategy strategy(options.formation ? *options.formation : default_formation());
   Decider decide = [&strategy](const agent::WorldState& w) { return strategy.decide(w); };
   agent::CommLayout comm;
-  if (options.policy) {
-    decide = [policy = options.policy](const agent::WorldState& w) { return policy->decide(w); };
-    comm = options.policy->comm_layout();
-  }
+  if (options.policy) comm = options.policy->comm_layout();
   Player player(options.type, options.team, default_skill_params(options.type), std::move(decide), comm);
+  if (options.policy) {
+    // The policy's clock reads what the player's behaviour reported, so it is wired to the player.
+    player.set_decider([policy = options.policy, &player](const agent::WorldState& w) {
+      return policy->decide(w, player.registry().status());
+    });
+  }
   server_bridge::Percept percept = hs->percept;
   std::string message;
   int last_get_up = 0;

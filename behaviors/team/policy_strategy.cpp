@@ -1,11 +1,27 @@
 #include "behaviors/team/policy_strategy.hpp"
 
+#include <optional>
+
 #include "agent/decision/observation.hpp"
 #include "agent/decision/received_messages.hpp"
 
 namespace ssl::behaviors {
 
 using agent::TeamPlayMode;
+
+namespace {
+
+std::optional<std::string> invalid_options(const PolicyStrategyOptions& options) {
+  if (options.team_size < 1 || options.team_size > agent::kTeamSize) {
+    return "team size " + std::to_string(options.team_size) + " (1 to 11)";
+  }
+  if (auto why = DecisionClock{options.min_decision_cycles, options.max_decision_cycles}.invalid()) {
+    return "decision cycles: " + *why;
+  }
+  return std::nullopt;
+}
+
+}  // namespace
 
 learning::PolicyExpectations soccer_policy_expectations(int team_size) {
   learning::PolicyExpectations e;
@@ -29,14 +45,13 @@ PolicyStrategy::PolicyStrategy(learning::Policy policy, const Formation& formati
       setup_(formation),
       actions_(agent::actions_for(options.team_size)),
       options_(options),
+      clock_{options.min_decision_cycles, options.max_decision_cycles},
       rng_(options.seed) {}
 
 core::Expected<PolicyStrategy, std::string> PolicyStrategy::load(const std::filesystem::path& file,
                                                                  const Formation& formation,
                                                                  const PolicyStrategyOptions& options) {
-  if (options.team_size < 1 || options.team_size > agent::kTeamSize) {
-    return core::Unexpected("team size " + std::to_string(options.team_size) + " (1 to 11)");
-  }
+  if (auto why = invalid_options(options)) return core::Unexpected(*why);
   auto p = learning::Policy::load(file, soccer_policy_expectations(options.team_size));
   if (!p) return core::Unexpected(p.error().message);
   return PolicyStrategy(std::move(*p), formation, options);
@@ -45,26 +60,33 @@ core::Expected<PolicyStrategy, std::string> PolicyStrategy::load(const std::file
 core::Expected<PolicyStrategy, std::string> PolicyStrategy::from_policy(learning::Policy policy,
                                                                         const Formation& formation,
                                                                         const PolicyStrategyOptions& options) {
-  if (options.team_size < 1 || options.team_size > agent::kTeamSize) {
-    return core::Unexpected("team size " + std::to_string(options.team_size) + " (1 to 11)");
-  }
+  if (auto why = invalid_options(options)) return core::Unexpected(*why);
   auto checked = learning::Policy::from_file(policy.file(), soccer_policy_expectations(options.team_size));
   if (!checked) return core::Unexpected(checked.error().message);
   return PolicyStrategy(std::move(policy), formation, options);
 }
 
-agent::Decision PolicyStrategy::decide(const agent::WorldState& w) {
+agent::Decision PolicyStrategy::decide(const agent::WorldState& w, Status status) {
   const auto m = w.game.team_play_mode;
   if (w.game.unum == 0 || m == TeamPlayMode::kGameOver || m == TeamPlayMode::kUnknown ||
       m == TeamPlayMode::kBeforeKickOff || m == TeamPlayMode::kOurGoal || m == TeamPlayMode::kTheirGoal) {
+    holding_ = false;
     return setup_.decide(w);
   }
   const agent::Observation obs = agent::build_observation(w);
   const std::vector<float> received = agent::received_messages(w, options_.team_size, policy_.message_size());
   const auto selection = options_.sample ? learning::ActionSelection::kSample : learning::ActionSelection::kGreedy;
+  // The network runs on every call for the message: in training every learner's message is
+  // refreshed at every step of the team, which comes far more often than its own decisions.
   learning::PolicyStep step = policy_.act(obs.features, received, selection, &rng_);
-  last_action_ = step.action;
-  agent::Decision d = agent::decision_for(actions_, step.action, w, formation_->position(w.game.unum, w.ball.position));
+  if (!holding_ || m != decided_mode_ || clock_.due(w.cycle - decided_cycle_, status)) {
+    last_action_ = step.action;
+    holding_ = true;
+    decided_cycle_ = w.cycle;
+    decided_mode_ = m;
+    ++decisions_;
+  }
+  agent::Decision d = agent::decision_for(actions_, last_action_, w, formation_->position(w.game.unum, w.ball.position));
   d.message = std::move(step.message);
   return d;
 }

@@ -13,3 +13,5 @@ add_test(NAME bench_policy_match.missing_policy COMMAND bench_policy_match --pol
 set_tests_properties(bench_policy_match.missing_policy PROPERTIES PASS_REGULAR_EXPRESSION "no such policy file")
 add_test(NAME bench_policy_match.bad_episodes COMMAND bench_policy_match --policy x.pol --episodes 0)
 set_tests_properties(bench_policy_match.bad_episodes PROPERTIES PASS_REGULAR_EXPRESSION "episodes")
+add_test(NAME bench_policy_match.bad_decision_cycles COMMAND bench_policy_match --policy x.pol --decision-cycles 50:20)
+set_tests_properties(bench_policy_match.bad_decision_cycles PROPERTIES PASS_REGULAR_EXPRESSION "shorter than the shortest")

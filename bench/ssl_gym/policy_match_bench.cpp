@@ -6,9 +6,12 @@
 // Prints the passes of every episode and their mean ± std, to be set beside
 // `ssl-eval policy.pol --greedy` (the env's own evaluation of the same file).
 //
-// What differs from the env, on purpose (it is what deployment means): the agents are separate
-// processes that are not told they were moved (their localization finds them again from
-// vision), and they decide at every decision point of their own behaviours.
+// The match is the scenario's as the env builds it (server, seed, noise, time limit), and the
+// agents hold their decisions by the scenario's decision lengths (ssl-agent --decision-cycles),
+// as the env does. What differs from the env, on purpose (it is what deployment means): the
+// agents are separate processes that are not told they were moved (their localization finds
+// them again from vision), and nothing tells them that an episode began, so a decision held
+// from the last one runs on until it is due.
 #include <fcntl.h>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -27,10 +30,13 @@
 #include <vector>
 
 #include "core/logging/log_options.hpp"
+#include "behaviors/team/decision_clock.hpp"
+#include "envs/api/env_registry.hpp"
 #include "server_bridge/net/monitor_client.hpp"
 #include "server_bridge/net/trainer_command.hpp"
 #include "ssl_gym/match/field_truth.hpp"
 #include "ssl_gym/match/match_config.hpp"
+#include "ssl_gym/match/match_env.hpp"
 #include "ssl_gym/match/task_formation.hpp"
 #include "ssl_gym/match/task_judge.hpp"
 #include "ssl_gym/pool/server_pool.hpp"
@@ -59,7 +65,23 @@ struct Options {
   std::uint64_t seed = 1;
   bool noise = true;
   bool sample = false;
+  std::string decision_cycles;  // MIN:MAX; empty: the scenario's default
 };
+
+// The scenario's match configuration for the bench's options, built as ssl-train builds it.
+ssl::gym::MatchConfig passing_config(const Options& o) {
+  ssl::envs::EnvRegistry registry;
+  ssl::gym::register_soccer_envs(registry);
+  ssl::envs::EnvParams params;
+  params.set("seed", static_cast<int>(o.seed)).set("noise", o.noise).set("time_limit_s", o.time_limit_s);
+  if (!o.decision_cycles.empty()) {
+    const auto clock = ssl::behaviors::parse_decision_cycles(o.decision_cycles);
+    if (!clock) throw std::runtime_error("--decision-cycles " + clock.error());
+    params.set("min_decision_cycles", clock->min_cycles).set("max_decision_cycles", clock->max_cycles);
+  }
+  const auto env = registry.make("soccer/passing", params);  // starts no server before a reset
+  return dynamic_cast<const ssl::gym::MatchEnv&>(*env).config();
+}
 
 class Agents {
  public:
@@ -199,13 +221,10 @@ int run(const Options& o) {
     std::cerr << "bench_policy_match: " << o.agent << ": not an executable ssl-agent\n";
     return 2;
   }
-  ssl::gym::SoccerTask task = ssl::gym::passing_task();
-  task.time_limit_s = o.time_limit_s;
-  ssl::gym::MatchConfig mc;  // the server as the environment starts it
+  const ssl::gym::MatchConfig mc = passing_config(o);
+  const ssl::gym::SoccerTask& task = mc.task;
   ssl::gym::PoolConfig pc;
   pc.command = mc.server;
-  pc.command.seed = o.seed;
-  pc.command.noise = o.noise;
   auto pool = ssl::gym::ServerPool::start(pc);
   if (!pool) {
     std::cerr << "bench_policy_match: server: " << pool.error().message << "\n";
@@ -244,6 +263,9 @@ int run(const Options& o) {
                                   o.policy,
                                   "--team-size",
                                   std::to_string(task.team_size()),
+                                  "--decision-cycles",
+                                  std::to_string(mc.min_decision_cycles) + ":" +
+                                      std::to_string(mc.max_decision_cycles),
                                   "--sync",
                                   "--formation",
                                   (work / "formation.xml").string(),
@@ -267,7 +289,7 @@ int run(const Options& o) {
   const auto t_start = Clock::now();
   double game_s = 0;
   for (int k = 0; k < o.episodes; ++k) {
-    const Episode e = play(h, task, judge, o.time_limit_s);
+    const Episode e = play(h, task, judge, task.time_limit_s);
     passes.push_back(e.passes);
     game_s += e.length_s;
     std::printf("episode %d: %d passes, %.1f s of game time, %s\n", k, e.passes, e.length_s, e.end);
@@ -302,7 +324,14 @@ int main(int argc, char** argv) {
   app.add_option("--episodes", o.episodes, "episodes (default 10)")->check(CLI::Range(1, 100000));
   app.add_option("--time-limit", o.time_limit_s, "game seconds per episode (default 100)")
       ->check(CLI::Range(1.0, 3600.0));
-  app.add_option("--seed", o.seed, "the stand-in's seed (default 1)");
+  app.add_option("--seed", o.seed, "the stand-in's seed (default 1)")->check(CLI::Range(0, 2147483647));
+  app.add_option("--decision-cycles", o.decision_cycles,
+                 "the policy's shortest and longest decision in cycles, as it was trained (default: the scenario's)")
+      ->type_name("MIN:MAX")
+      ->check([](const std::string& text) {
+        const auto clock = ssl::behaviors::parse_decision_cycles(text);
+        return clock ? std::string() : clock.error();
+      });
   app.add_option("--noise", o.noise, "vision noise on the stand-in (default true)");
   app.add_flag("--sample-actions", o.sample,
                "draw actions from the policy's softmax (default: the most likely)");

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "agent/decision/observation.hpp"
+#include "behaviors/team/decision_clock.hpp"
 #include "core/logging/logging.hpp"
 #include "server_bridge/net/trainer_command.hpp"
 #include "ssl_gym/match/task_formation.hpp"
@@ -26,6 +27,9 @@ constexpr const char* kOpponentTeam = "Scripted";
 envs::EnvSpec match_spec(const MatchConfig& c) {
   const int n = c.task.team_size();
   if (n < 1) throw std::invalid_argument("MatchEnv '" + c.task.name + "': no learning player");
+  if (auto why = behaviors::DecisionClock{c.min_decision_cycles, c.max_decision_cycles}.invalid()) {
+    throw std::invalid_argument("MatchEnv '" + c.task.name + "': " + *why);
+  }
   envs::EnvSpec s;
   s.name = c.task.name;
   s.num_agents = n;
@@ -238,13 +242,13 @@ void MatchEnv::on_reset(envs::TimeStep& out) {
 
 bool MatchEnv::due(int i) const {
   const auto elapsed = static_cast<int>(episode_cycles_ - decided_at_[static_cast<std::size_t>(i)]);
-  if (elapsed >= config_.max_decision_cycles) return true;
+  const behaviors::DecisionClock clock{config_.min_decision_cycles, config_.max_decision_cycles};
   // The heuristic decides inside the player at every decision point; the env's steps only
   // carry the clock, at the longest decision, so that the step cap does not end its episodes
   // before a policy's would.
-  if (heuristic_) return false;
-  if (elapsed < config_.min_decision_cycles) return false;
-  return session_->player(i).registry().status() == behaviors::Status::kDone;
+  if (heuristic_) return clock.expired(elapsed);
+  // The rule ssl-agent --policy plays by, so that a policy is asked where it was trained.
+  return clock.due(elapsed, session_->player(i).registry().status());
 }
 
 void MatchEnv::on_step(std::span<const int> actions, envs::TimeStep& out) {

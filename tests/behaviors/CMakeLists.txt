@@ -4,6 +4,7 @@ ssl_add_test(behaviors_tests
     walk_engine_test.cpp
     keyframes_test.cpp
     behaviour_registry_test.cpp
+    decision_clock_test.cpp
   LIBS ssl_behaviors)
 
 ssl_add_test(behaviors_standin_tests
@@ -27,3 +28,8 @@ ssl_add_test(behaviors_policy_tests
   SOURCES
     policy_strategy_test.cpp
   LIBS ssl_behaviors ssl_server_bridge_standin)
+
+# Decision lengths that make no sense are refused before joining, with what is wrong.
+add_test(NAME behaviors.agent_refuses_bad_decision_cycles COMMAND ssl-agent --decision-cycles 0:10)
+set_tests_properties(behaviors.agent_refuses_bad_decision_cycles PROPERTIES
+  PASS_REGULAR_EXPRESSION "--decision-cycles: '0:10': the shortest decision is 0 cycles \\(at least 1\\)")

@@ -1,6 +1,7 @@
 // A policy file drives a player on the in-process stand-in: the decisions are the ones the
-// network's most likely action maps to, its messages are said, and a policy made for another
-// observation layout or team is refused.
+// network's most likely action maps to, held between decision points as the training
+// environment holds them, its messages are said, and a policy made for another observation
+// layout or team is refused.
 #include "behaviors/team/policy_strategy.hpp"
 
 #include <gtest/gtest.h>
@@ -86,25 +87,28 @@ TEST(PolicyStrategy, DrivesAPlayerWithTheNetworksMostLikelyActions) {
   auto strategy = std::make_shared<PolicyStrategy>(std::move(*loaded));
   EXPECT_EQ(strategy->comm_layout().values, kMessage);
 
-  int checked = 0, mismatched = 0;
+  int checked = 0, mismatched = 0, calls = 0, chosen = 0;
   std::array<int, kActions> taken{};
-  Decider decide = [&](const agent::WorldState& w) {
-    const agent::Decision d = strategy->decide(w);
+  testing::SoloRobot robot(0, Decider{}, testing::quiet_sim(), strategy->comm_layout());
+  robot.player().set_decider([&](const agent::WorldState& w) {
+    const int before = strategy->decisions();
+    const agent::Decision d = strategy->decide(w, robot.player().registry().status());
     if (w.game.team_play_mode != agent::TeamPlayMode::kPlayOn) return d;
+    ++calls;
+    // Held or new, the decision is the action in force made from the current world.
+    const agent::Decision held = agent::decision_for(strategy->actions(), strategy->last_action(), w,
+                                                     formation.position(w.game.unum, w.ball.position));
+    if (d.behaviour != held.behaviour || (d.target.position - held.target.position).norm() > 1e-12) ++mismatched;
+    if (strategy->decisions() == before) return d;
+    ++chosen;
     const auto obs = agent::build_observation(w).features;
     if (const auto a = expected_action(obs)) {
-      const agent::Decision want =
-          agent::decision_for(strategy->actions(), *a, w, formation.position(w.game.unum, w.ball.position));
       ++checked;
       ++taken[static_cast<std::size_t>(*a)];
-      if (strategy->last_action() != *a || d.behaviour != want.behaviour ||
-          (d.target.position - want.target.position).norm() > 1e-12) {
-        ++mismatched;
-      }
+      if (strategy->last_action() != *a) ++mismatched;
     }
     return d;
-  };
-  testing::SoloRobot robot(0, decide, testing::quiet_sim(), strategy->comm_layout());
+  });
   robot.trainer(server_bridge::trainer::play_mode(server_bridge::PlayMode::kPlayOn));
   int says = 0;
   double worst_message = 0;
@@ -126,16 +130,93 @@ TEST(PolicyStrategy, DrivesAPlayerWithTheNetworksMostLikelyActions) {
   robot.place(-3, 0, 0);
   run(150);
   const BehaviourId on_our_half = robot.player().last_decision().behaviour;
-  std::printf("policy player: %d decisions checked, %d mismatched; stand %d, formation %d; %d says, message error %.4f\n",
-              checked, mismatched, taken[0], taken[4], says, worst_message);
-  EXPECT_GT(checked, 10);
+  std::printf("policy player: %d decision points, %d decisions (%d checked, %d mismatched); stand %d, formation %d; "
+              "%d says, message error %.4f\n",
+              calls, chosen, checked, mismatched, taken[0], taken[4], says, worst_message);
+  EXPECT_GT(checked, 5);
   EXPECT_EQ(mismatched, 0);
+  // A walk is a decision point on every cycle, but a decision lasts at least 10 of them.
+  EXPECT_GT(calls, 3 * chosen);
+  EXPECT_LE(chosen, 300 / strategy->clock().min_cycles + 2);
   EXPECT_GT(taken[4], 0);
   EXPECT_GT(taken[0], 0);
   EXPECT_EQ(on_their_half, BehaviourId::kWalkTo);
   EXPECT_EQ(on_our_half, BehaviourId::kStand);
   EXPECT_GT(says, 0);
   EXPECT_LT(worst_message, 1.0 / 63 + 1e-6);  // one 6-bit step
+}
+
+// A world in PlayOn where the synthetic network prefers the formation walk (x > 0) or
+// standing (x < 0).
+agent::WorldState world_at(int cycle, double self_x, agent::TeamPlayMode mode = agent::TeamPlayMode::kPlayOn) {
+  agent::WorldState w;
+  w.cycle = cycle;
+  w.game.unum = 2;
+  w.game.team_play_mode = mode;
+  w.self.pose.position = {self_x, 1.0};
+  w.self.localized = true;
+  w.ball.position = {0.5, -1.0};
+  return w;
+}
+
+TEST(PolicyStrategy, HoldsAnActionUntilTheClockSaysADecisionIsDue) {
+  auto p = learning::Policy::from_file(synthetic_policy());
+  ASSERT_TRUE(p) << p.error().message;
+  PolicyStrategyOptions options;
+  options.team_size = kTeam;
+  options.min_decision_cycles = 10;
+  options.max_decision_cycles = 100;
+  auto made = PolicyStrategy::from_policy(std::move(*p), default_formation(), options);
+  ASSERT_TRUE(made) << made.error();
+  PolicyStrategy& s = *made;
+  constexpr int kWalk = 4, kStand = 0;
+
+  // The first decision in PlayOn is due whatever the behaviour reports.
+  EXPECT_EQ(s.decide(world_at(500, 3.0), Status::kRunning).behaviour, BehaviourId::kWalkTo);
+  EXPECT_EQ(s.last_action(), kWalk);
+  EXPECT_EQ(s.decisions(), 1);
+  // The network now prefers standing, but the walk is held: a done behaviour before the
+  // shortest decision, and a running (abortable) one after it, are no reason to decide.
+  for (int c = 501; c < 510; ++c) EXPECT_EQ(s.decide(world_at(c, -3.0), Status::kDone).behaviour, BehaviourId::kWalkTo);
+  for (int c = 510; c < 550; ++c) EXPECT_EQ(s.decide(world_at(c, -3.0), Status::kRunning).behaviour, BehaviourId::kWalkTo);
+  EXPECT_EQ(s.decisions(), 1);
+  // Held, the action is made into a Decision from the current world: the formation position
+  // follows the ball.
+  agent::WorldState moved = world_at(550, -3.0);
+  moved.ball.position = {-6.0, 4.0};
+  const agent::Decision retargeted = s.decide(moved, Status::kRunning);
+  EXPECT_EQ(retargeted.behaviour, BehaviourId::kWalkTo);
+  EXPECT_LT((retargeted.target.position - default_formation().position(2, moved.ball.position)).norm(), 1e-12);
+  // Done after the shortest decision: decided again, and now it stands.
+  EXPECT_EQ(s.decide(world_at(551, -3.0), Status::kDone).behaviour, BehaviourId::kStand);
+  EXPECT_EQ(s.last_action(), kStand);
+  EXPECT_EQ(s.decisions(), 2);
+  // Still running at the longest decision: decided again all the same.
+  for (int c = 552; c < 651; ++c) EXPECT_EQ(s.decide(world_at(c, 3.0), Status::kRunning).behaviour, BehaviourId::kStand);
+  EXPECT_EQ(s.decide(world_at(651, 3.0), Status::kRunning).behaviour, BehaviourId::kWalkTo);
+  EXPECT_EQ(s.decisions(), 3);
+  // The set-up code takes over before the kick-off; back in PlayOn the first decision is due
+  // at once, however short the held one was.
+  s.decide(world_at(652, 3.0, agent::TeamPlayMode::kBeforeKickOff), Status::kRunning);
+  EXPECT_EQ(s.decisions(), 3);
+  EXPECT_EQ(s.decide(world_at(653, -3.0), Status::kRunning).behaviour, BehaviourId::kStand);
+  EXPECT_EQ(s.decisions(), 4);
+  // So is the first one after any other change of play mode.
+  EXPECT_EQ(s.decide(world_at(654, 3.0, agent::TeamPlayMode::kOurKickOff), Status::kRunning).behaviour,
+            BehaviourId::kWalkTo);
+  EXPECT_EQ(s.decisions(), 5);
+}
+
+TEST(PolicyStrategy, RefusesDecisionLengthsThatMakeNoSense) {
+  auto p = learning::Policy::from_file(synthetic_policy());
+  ASSERT_TRUE(p) << p.error().message;
+  PolicyStrategyOptions options;
+  options.team_size = kTeam;
+  options.min_decision_cycles = 50;
+  options.max_decision_cycles = 20;
+  auto made = PolicyStrategy::from_policy(std::move(*p), default_formation(), options);
+  ASSERT_FALSE(made);
+  EXPECT_NE(made.error().find("decision cycles"), std::string::npos) << made.error();
 }
 
 TEST(PolicyStrategy, RefusesAPolicyForAnotherObservationLayoutOrTeam) {
