@@ -15,3 +15,5 @@ add_test(NAME bench_policy_match.bad_episodes COMMAND bench_policy_match --polic
 set_tests_properties(bench_policy_match.bad_episodes PROPERTIES PASS_REGULAR_EXPRESSION "episodes")
 add_test(NAME bench_policy_match.bad_decision_cycles COMMAND bench_policy_match --policy x.pol --decision-cycles 50:20)
 set_tests_properties(bench_policy_match.bad_decision_cycles PROPERTIES PASS_REGULAR_EXPRESSION "shorter than the shortest")
+add_executable(bench_relocation relocation_bench.cpp)
+target_link_libraries(bench_relocation PRIVATE ssl_ssl_gym ssl_compile_options)

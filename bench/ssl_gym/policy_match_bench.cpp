@@ -8,10 +8,11 @@
 //
 // The match is the scenario's as the env builds it (server, seed, noise, time limit), and the
 // agents hold their decisions by the scenario's decision lengths (ssl-agent --decision-cycles),
-// as the env does. What differs from the env, on purpose (it is what deployment means): the
-// agents are separate processes that are not told they were moved (their localization finds
-// them again from vision), and nothing tells them that an episode began, so a decision held
-// from the last one runs on until it is due.
+// as the env does, and they are not told that they were moved (neither are the env's players
+// by default, MatchConfig::notify_moved). What differs from the env, on purpose (it is what
+// deployment means): the agents are separate processes, nothing tells them that an episode
+// began, so a decision held from the last one runs on until it is due, and they play while
+// the placement settles.
 #include <fcntl.h>
 #include <spawn.h>
 #include <sys/wait.h>

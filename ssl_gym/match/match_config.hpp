@@ -34,6 +34,13 @@ struct MatchConfig {
   // more, up to settle_limit_cycles, while a kick in motion finishes).
   int settle_cycles = 10;
   int settle_limit_cycles = 100;
+  // Whether a reset tells each learner and opponent where it was put (Player::notify_moved:
+  // localization restarts at the spot, the running behaviour is dropped, and so is a get-up
+  // started on stale fall filters while settling). An ssl-agent process is never told, so by
+  // default training is not either: a player moved standing finds itself again from vision
+  // within the settle time, and one moved lying ends up further off when told than when not
+  // (bench_relocation; ssl_gym/README.md, "Resets").
+  bool notify_moved = false;
   int placement_attempts = 3;
   int reset_attempts = 3;  // each after a server restart
   // The step watchdog (pool.expect_progress) fires before a connection's receive times out,

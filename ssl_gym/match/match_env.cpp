@@ -154,7 +154,7 @@ core::Expected<core::Ok, std::string> MatchEnv::place() {
     text += tc::ball_state({task.ball.x(), task.ball.y(), 0.042}, Eigen::Vector3d::Zero());
     text += tc::play_mode(server_bridge::PlayMode::kPlayOn);
     if (auto c = run_cycle(text); !c) return c;
-    for (std::size_t r = 0; r < spots.size(); ++r) {
+    for (std::size_t r = 0; config_.notify_moved && r < spots.size(); ++r) {
       session_->player(static_cast<int>(r)).notify_moved(to_team_frame(spots[r], keys_[r].side));
     }
     // Checked as soon as the monitor has shown a step after the move (every other step), not
@@ -178,7 +178,7 @@ core::Expected<core::Ok, std::string> MatchEnv::place() {
       if (auto c = run_cycle(); !c) return c;
       // The fall detector's filters still remember the robot lying before the move, and a
       // get-up started on that would throw the upright robot over: dropped while it stands.
-      for (std::size_t r = 0; r < spots.size(); ++r) {
+      for (std::size_t r = 0; config_.notify_moved && r < spots.size(); ++r) {
         auto& player = session_->player(static_cast<int>(r));
         if (player.registry().current() == agent::BehaviourId::kGetUp && truth_.uprightness[r] > kUpright) {
           player.notify_moved(to_team_frame(spots[r], keys_[r].side));

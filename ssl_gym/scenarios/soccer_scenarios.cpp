@@ -39,6 +39,8 @@ std::vector<envs::ParamSpec> common_params() {
       {"min_decision_cycles", ParamType::kInt, 10, 1, 1000, "shortest decision, in 20 ms cycles"},
       {"max_decision_cycles", ParamType::kInt, 100, 1, 10000, "longest decision, in 20 ms cycles"},
       {"control", ParamType::kInt, 0, 0, 1, "0: the learners' actions, 1: the heuristic team (actions ignored)"},
+      {"notify_moved", ParamType::kBool, 0, 0, 1,
+       "tell the players where a reset put them (an ssl-agent process is not told)"},
   };
 }
 
@@ -57,6 +59,7 @@ MatchConfig config_from(SoccerTask task, const envs::ResolvedParams& p) {
   c.min_decision_cycles = p.get_int("min_decision_cycles");
   c.max_decision_cycles = std::max(c.min_decision_cycles, p.get_int("max_decision_cycles"));
   c.heuristic_control = p.get_int("control") == 1;
+  c.notify_moved = p.get_bool("notify_moved");
   return c;
 }
 

@@ -18,7 +18,7 @@ SoccerTask keepaway_task(const Eigen::Vector2d& taker = Eigen::Vector2d::Zero())
 // Parameters (all optional): server (0 the stand-in, 1 rcssserver3d: the executable named by
 // SSL_RCSSSERVER3D, else "rcssserver3d" on the PATH), seed (the server's), noise (vision
 // noise on the stand-in), time_limit_s, max_episode_steps, min_decision_cycles,
-// max_decision_cycles, and for Keep-Away taker_x, taker_y.
+// max_decision_cycles, control, notify_moved, and for Keep-Away taker_x, taker_y.
 void register_soccer_envs(envs::EnvRegistry& registry);
 
 }  // namespace ssl::gym

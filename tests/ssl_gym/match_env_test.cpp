@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <numbers>
 #include <vector>
@@ -93,6 +94,35 @@ TEST(PassingMatch, APassMadeByAKickToATeammateIsRewardedOnce) {
   EXPECT_EQ(passes, 1);
   EXPECT_EQ(rewarded_steps, 1);
   EXPECT_FLOAT_EQ(total, 1.0F);
+}
+
+// Each learner's own estimate of itself against the ground truth of the last cycle.
+double worst_localization_m(MatchEnv& env) {
+  double worst = 0;
+  for (int i = 0; i < env.spec().num_agents; ++i) {
+    const auto& self = env.session()->player(i).world().self;
+    worst = std::max(worst, (self.pose.position - *env.truth().robots[static_cast<std::size_t>(i)]).norm());
+  }
+  return worst;
+}
+
+// The first reset moves the players 9 to 20 m from where they joined. Untold (the default, as
+// for an ssl-agent process), they find themselves from vision while settling; told, they start
+// where they were put.
+TEST(PassingMatch, APlayerMovedByAResetFindsItselfWhetherToldOrNot) {
+  for (const bool notify : {false, true}) {
+    MatchConfig config = quick(passing_task(), 4.0);
+    config.notify_moved = notify;
+    MatchEnv env(config);
+    env.reset(1);
+    const double at_reset_m = worst_localization_m(env);
+    env.step(std::vector<int>{kStand, kStand, kStand});
+    const double after_m = worst_localization_m(env);
+    std::printf("notify_moved=%d: worst localization error %.2f m at the reset's end, %.2f m %.2f s later\n", notify,
+                at_reset_m, after_m, env.sim_time_s());
+    EXPECT_LT(at_reset_m, notify ? 0.2 : 1.0) << notify;
+    EXPECT_LT(after_m, 0.5) << notify;
+  }
 }
 
 TEST(KeepAwayMatch, EndsWithMinusTenWhenTheTakerReachesTheBall) {
