@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "agent/decision/observation.hpp"
+#include "behaviors/team/decision_clock.hpp"
 #include "core/logging/logging.hpp"
 #include "server_bridge/net/trainer_command.hpp"
 #include "ssl_gym/match/task_formation.hpp"
@@ -26,6 +27,9 @@ constexpr const char* kOpponentTeam = "Scripted";
 envs::EnvSpec match_spec(const MatchConfig& c) {
   const int n = c.task.team_size();
   if (n < 1) throw std::invalid_argument("MatchEnv '" + c.task.name + "': no learning player");
+  if (auto why = behaviors::DecisionClock{c.min_decision_cycles, c.max_decision_cycles}.invalid()) {
+    throw std::invalid_argument("MatchEnv '" + c.task.name + "': " + *why);
+  }
   envs::EnvSpec s;
   s.name = c.task.name;
   s.num_agents = n;
@@ -150,7 +154,7 @@ core::Expected<core::Ok, std::string> MatchEnv::place() {
     text += tc::ball_state({task.ball.x(), task.ball.y(), 0.042}, Eigen::Vector3d::Zero());
     text += tc::play_mode(server_bridge::PlayMode::kPlayOn);
     if (auto c = run_cycle(text); !c) return c;
-    for (std::size_t r = 0; r < spots.size(); ++r) {
+    for (std::size_t r = 0; config_.notify_moved && r < spots.size(); ++r) {
       session_->player(static_cast<int>(r)).notify_moved(to_team_frame(spots[r], keys_[r].side));
     }
     // Checked as soon as the monitor has shown a step after the move (every other step), not
@@ -174,7 +178,7 @@ core::Expected<core::Ok, std::string> MatchEnv::place() {
       if (auto c = run_cycle(); !c) return c;
       // The fall detector's filters still remember the robot lying before the move, and a
       // get-up started on that would throw the upright robot over: dropped while it stands.
-      for (std::size_t r = 0; r < spots.size(); ++r) {
+      for (std::size_t r = 0; config_.notify_moved && r < spots.size(); ++r) {
         auto& player = session_->player(static_cast<int>(r));
         if (player.registry().current() == agent::BehaviourId::kGetUp && truth_.uprightness[r] > kUpright) {
           player.notify_moved(to_team_frame(spots[r], keys_[r].side));
@@ -238,13 +242,13 @@ void MatchEnv::on_reset(envs::TimeStep& out) {
 
 bool MatchEnv::due(int i) const {
   const auto elapsed = static_cast<int>(episode_cycles_ - decided_at_[static_cast<std::size_t>(i)]);
-  if (elapsed >= config_.max_decision_cycles) return true;
+  const behaviors::DecisionClock clock{config_.min_decision_cycles, config_.max_decision_cycles};
   // The heuristic decides inside the player at every decision point; the env's steps only
   // carry the clock, at the longest decision, so that the step cap does not end its episodes
   // before a policy's would.
-  if (heuristic_) return false;
-  if (elapsed < config_.min_decision_cycles) return false;
-  return session_->player(i).registry().status() == behaviors::Status::kDone;
+  if (heuristic_) return clock.expired(elapsed);
+  // The rule ssl-agent --policy plays by, so that a policy is asked where it was trained.
+  return clock.due(elapsed, session_->player(i).registry().status());
 }
 
 void MatchEnv::on_step(std::span<const int> actions, envs::TimeStep& out) {
