@@ -15,7 +15,7 @@
   <network comm_hidden="40" hidden1="80" hidden2="40" activation="relu"/>
   <channel noise="0" delivery_failure="0" jumble="0"/>
   <original credit_map="false" carry_training="false" timeout_terminal="false" pooled_update="false"/>
-  <workers count="1" sharing="locked"/>
+  <workers count="1" sharing="striped"/>
   <budget env_steps="0" episodes="500000"/>
   <output dir="runs/poc_pursuit" checkpoint_every="500"/>
 </experiment>

@@ -18,7 +18,7 @@
   <network comm_hidden="20" hidden1="40" hidden2="20" activation="relu"/>
   <channel noise="0" delivery_failure="0" jumble="0"/>
   <original credit_map="false" carry_training="false" timeout_terminal="false" pooled_update="false"/>
-  <workers count="2" sharing="locked"/>
+  <workers count="2" sharing="striped"/>
   <budget env_steps="0" episodes="20000"/>
   <output dir="runs/soccer_keepaway" checkpoint_every="100"/>
 </experiment>

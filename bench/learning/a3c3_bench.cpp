@@ -13,6 +13,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <iostream>
 #include <map>
 #include <sstream>
 #include <string>
@@ -28,6 +29,15 @@
 #include "learning/optim/shared_parameters.hpp"
 
 namespace {
+
+ssl::learning::SharingMode sharing_arg(std::int64_t a) {
+  using ssl::learning::SharingMode;
+  return a == 0 ? SharingMode::kHogwild : a == 1 ? SharingMode::kLocked : SharingMode::kStriped;
+}
+const char* sharing_name(ssl::learning::SharingMode m) {
+  using ssl::learning::SharingMode;
+  return m == SharingMode::kHogwild ? "hogwild" : m == SharingMode::kLocked ? "locked" : "striped";
+}
 
 using namespace ssl::learning;
 
@@ -85,7 +95,7 @@ Segment<float> random_segment(const A3c3Model& model, int agents, int size) {
 }
 
 void BM_A3c3Update(benchmark::State& state) {
-  const auto sharing = state.range(0) == 0 ? SharingMode::kHogwild : SharingMode::kLocked;
+  const auto sharing = sharing_arg(state.range(0));
   const A3c3Config config = traffic_config();
   const A3c3Model model(kTraffic, config);
   AlignedFloats local(model.parameter_count());
@@ -115,9 +125,9 @@ void BM_A3c3Update(benchmark::State& state) {
   state.counters["MFLOP/update"] = flops / 1e6;
   state.counters["GFLOP/s"] = benchmark::Counter(flops / 1e9, benchmark::Counter::kIsIterationInvariantRate);
   state.counters["params"] = static_cast<double>(model.parameter_count());
-  state.SetLabel(sharing == SharingMode::kHogwild ? "hogwild Adam" : "locked Adam");
+  state.SetLabel(std::string(sharing_name(sharing)) + " Adam");
 }
-BENCHMARK(BM_A3c3Update)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_A3c3Update)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond);
 
 // The same update without the Adam steps: what the networks themselves cost.
 void BM_A3c3GradientsOnly(benchmark::State& state) {
@@ -144,7 +154,7 @@ BENCHMARK(BM_A3c3GradientsOnly)->Unit(benchmark::kMicrosecond);
 
 // The optimizer's share of an update: clip and Adam on the actor-critic and communicator ranges.
 void BM_ClipAndAdam(benchmark::State& state) {
-  const auto sharing = state.range(0) == 0 ? SharingMode::kHogwild : SharingMode::kLocked;
+  const auto sharing = sharing_arg(state.range(0));
   const A3c3Config config = traffic_config();
   const A3c3Model model(kTraffic, config);
   SharedParameters global(std::vector<float>(model.parameter_count(), 0.5f), config.adam, sharing);
@@ -159,9 +169,9 @@ void BM_ClipAndAdam(benchmark::State& state) {
     clip_by_global_norm<float>(cg, config.clip_norm);
     global.apply(cg, cr);
   }
-  state.SetLabel(sharing == SharingMode::kHogwild ? "hogwild" : "locked");
+  state.SetLabel(sharing_name(sharing));
 }
-BENCHMARK(BM_ClipAndAdam)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ClipAndAdam)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond);
 
 // The actor alone at batch 1 (trunk, policy head, softmax): the acting cost of one agent.
 void BM_ActorForwardBatch1(benchmark::State& state) {
@@ -205,19 +215,19 @@ void BM_ActAndMessageBatch1(benchmark::State& state) {
 BENCHMARK(BM_ActAndMessageBatch1)->Unit(benchmark::kNanosecond);
 
 // Whole training runs to a fixed budget of env steps (args: env 0 = Navigation / 1 = Traffic,
-// workers, sharing 0 = hogwild / 1 = locked).
+// workers, sharing 0 = hogwild / 1 = locked / 2 = striped).
 void BM_TrainingThroughput(benchmark::State& state) {
   const bool traffic = state.range(0) == 1;
   const int workers = static_cast<int>(state.range(1));
-  const bool locked = state.range(2) == 1;
+  const SharingMode mode = sharing_arg(state.range(2));
   static const ssl::envs::EnvRegistry registry = ssl::envs::poc::poc_registry();
   const auto out = std::filesystem::temp_directory_path() / ("bench_a3c3_" + std::to_string(::getpid()));
   std::ostringstream x;
   x << "<experiment name=\"bench\" seed=\"1\"><env name=\"" << (traffic ? "poc/traffic" : "poc/navigation") << "\"/>"
     << "<algorithm gamma=\"" << (traffic ? "0.01" : "0.9") << "\" learning_rate=\"1e-4\" comm_size=\""
     << (traffic ? 5 : 10) << "\"/><network/><channel/><original/>"
-    << "<workers count=\"" << workers << "\" sharing=\"" << (locked ? "locked" : "hogwild") << "\"/>"
-    << "<budget env_steps=\"" << (traffic ? 20000 : 200000) << "\"/>"
+    << "<workers count=\"" << workers << "\" sharing=\"" << sharing_name(mode) << "\"/>"
+    << "<budget env_steps=\"" << (traffic ? 50000 : 500000) << "\"/>"
     << "<output dir=\"" << out.string() << "\" checkpoint_every=\"0\"/></experiment>";
   const Experiment e = parse_experiment(x.str(), "bench.xml");
   double steps = 0, seconds = 0, cpu = 0;
@@ -235,15 +245,19 @@ void BM_TrainingThroughput(benchmark::State& state) {
   // run got per wall second (2.0 = both cores) and the steps per CPU second tell them apart.
   state.counters["cores_used"] = cpu / seconds;
   state.counters["steps/cpu_s"] = steps / cpu;
-  g_cores_used[std::string(traffic ? "traffic" : "navigation") + (locked ? "/locked" : "/hogwild") + "/" +
-               std::to_string(workers)] = cpu / seconds;
-  const std::string key = std::string(traffic ? "traffic" : "navigation") + (locked ? "/locked" : "/hogwild");
-  g_steps_per_s[key + "/" + std::to_string(workers)] = rate;
+  const std::string key = std::string(traffic ? "traffic" : "navigation") + "/" + sharing_name(mode);
+  // The best of the repetitions: other tenants of the machine only ever slow a run down.
+  const std::string slot = key + "/" + std::to_string(workers);
+  if (rate > g_steps_per_s[slot]) {
+    g_steps_per_s[slot] = rate;
+    g_cores_used[slot] = cpu / seconds;
+  }
   state.SetLabel(key + ", " + std::to_string(workers) + " worker(s)");
 }
 BENCHMARK(BM_TrainingThroughput)
-    ->ArgsProduct({{0, 1}, {1, 2}, {0, 1}})
+    ->ArgsProduct({{0, 1}, {1, 2}, {0, 1, 2}})
     ->Iterations(1)
+    ->Repetitions(3)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
@@ -269,11 +283,14 @@ int main(int argc, char** argv) {
     }
   } reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
+  // The console reporter writes through std::cout and may leave a colour code open: start the
+  // summary on a clean line of its own.
+  std::cout << "\x1b[0m" << std::endl;
   for (const char* env : {"navigation", "traffic"}) {
-    for (const char* mode : {"hogwild", "locked"}) {
+    for (const char* mode : {"hogwild", "locked", "striped"}) {
       const std::string k = std::string(env) + "/" + mode;
       if (g_steps_per_s.contains(k + "/1") && g_steps_per_s.contains(k + "/2")) {
-        std::printf("training %s: %.0f env steps/s with 1 worker, %.0f with 2: %.2fx (target >= 1.8x); "
+        std::printf("training %s (best of 3 runs each): %.0f env steps/s with 1 worker, %.0f with 2: %.2fx (target >= 1.8x); "
                     "cores obtained %.2f and %.2f\n",
                     k.c_str(), g_steps_per_s[k + "/1"], g_steps_per_s[k + "/2"],
                     g_steps_per_s[k + "/2"] / g_steps_per_s[k + "/1"], g_cores_used[k + "/1"], g_cores_used[k + "/2"]);

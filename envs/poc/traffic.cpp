@@ -53,6 +53,7 @@ Traffic::Traffic(const TrafficConfig& config)
       border_(kRoadSize * config.intersections + 2),
       grid_(static_cast<std::size_t>(border_ * border_), -1),
       order_(static_cast<std::size_t>(config.num_cars)),
+      lane_next_(static_cast<std::size_t>(2 * config.intersections), 0),
       moved_(static_cast<std::size_t>(config.num_cars)) {
   if (config.num_cars < 1 || config.intersections < 1) {
     throw std::invalid_argument("Traffic: num_cars and intersections must be positive");
@@ -85,7 +86,8 @@ void Traffic::on_reset(TimeStep& out) {
   // (one cell, plus one more while a draw exceeds 0.5). Per car, in index order, its intent
   // is drawn, then the gap behind it.
   const int lanes = 2 * config_.intersections;
-  std::vector<int> next(static_cast<std::size_t>(lanes), 0);
+  std::vector<int>& next = lane_next_;  // kept, so that a reset does not allocate
+  std::fill(next.begin(), next.end(), 0);
   for (int i = 0; i < config_.num_cars; ++i) {
     const int lane = std::min(lane_of(i, config_.num_cars, config_.intersections), lanes - 1);
     TrafficCar& c = state_.cars[static_cast<std::size_t>(i)];
@@ -113,11 +115,14 @@ void Traffic::on_step(std::span<const int> actions, TimeStep& out) {
                                [this](const TrafficCar& c) { return parked(c); });
   // Front-most first (by -(x+y), ties in index order), so a car that moves frees or takes a
   // cell before the cars behind it decide.
+  // std::sort with the index as tie-break is that stable order without stable_sort's buffer
+  // (an allocation every step).
   std::iota(order_.begin(), order_.end(), 0);
-  std::stable_sort(order_.begin(), order_.end(), [this](int a, int b) {
+  std::sort(order_.begin(), order_.end(), [this](int a, int b) {
     const TrafficCar& ca = state_.cars[static_cast<std::size_t>(a)];
     const TrafficCar& cb = state_.cars[static_cast<std::size_t>(b)];
-    return ca.x + ca.y > cb.x + cb.y;
+    const int ka = ca.x + ca.y, kb = cb.x + cb.y;
+    return ka != kb ? ka > kb : a < b;
   });
   std::fill(moved_.begin(), moved_.end(), std::uint8_t{0});
   float collisions = 0.0F;

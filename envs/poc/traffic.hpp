@@ -79,6 +79,7 @@ class Traffic final : public MultiAgentEnv {
   std::vector<int> grid_;
   // Scratch, kept to avoid allocating per step.
   std::vector<int> order_;
+  std::vector<int> lane_next_;  // reset: the next free coordinate of each lane's queue
   std::vector<std::uint8_t> moved_;
 };
 

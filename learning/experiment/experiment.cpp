@@ -162,7 +162,8 @@ Experiment build(const core::XmlElement& root, const std::string& source) {
   c.pooled_update = orig.get<bool>("pooled_update");
   const auto w = root.child("workers");
   e.workers = w.get<int>("count");
-  e.sharing = w.get<std::string>("sharing") == "locked" ? SharingMode::kLocked : SharingMode::kHogwild;
+  const auto sharing = w.get<std::string>("sharing");  // the schema's enumeration
+  e.sharing = sharing == "locked" ? SharingMode::kLocked : sharing == "striped" ? SharingMode::kStriped : SharingMode::kHogwild;
   const auto b = root.child("budget");
   e.budget_env_steps = b.get<std::int64_t>("env_steps");
   e.budget_episodes = b.get<std::int64_t>("episodes");
@@ -242,7 +243,9 @@ std::string experiment_to_xml(const Experiment& e) {
       {"original.timeout_terminal", flag(c.original_timeout_terminal)},
       {"original.pooled_update", flag(c.pooled_update)},
       {"workers.count", std::to_string(e.workers)},
-      {"workers.sharing", e.sharing == SharingMode::kLocked ? "locked" : "hogwild"},
+      {"workers.sharing", e.sharing == SharingMode::kLocked    ? "locked"
+                          : e.sharing == SharingMode::kStriped ? "striped"
+                                                               : "hogwild"},
       {"budget.env_steps", std::to_string(e.budget_env_steps)},
       {"budget.episodes", std::to_string(e.budget_episodes)},
       {"output.dir", e.output_dir.string()},

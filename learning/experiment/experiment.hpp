@@ -25,7 +25,7 @@ struct Experiment {
   std::vector<std::pair<std::string, std::string>> env_params;  // as written, checked by the registry
   A3c3Config a3c3;
   int workers = 1;
-  SharingMode sharing = SharingMode::kLocked;
+  SharingMode sharing = SharingMode::kStriped;
   std::int64_t budget_env_steps = 0;  // 0: no bound; totals over all workers (Decision 8)
   std::int64_t budget_episodes = 0;
   std::filesystem::path output_dir;

@@ -62,6 +62,7 @@ void expect_episode_without_allocation(const char* env_name, int comm, CriticKin
 // is the environment's and not the learner's.
 TEST(TrainingLoop, AnEpisodeDoesNotAllocate) {
   expect_episode_without_allocation("poc/navigation", 10, CriticKind::kCentral, SharingMode::kLocked);
+  expect_episode_without_allocation("poc/traffic", 5, CriticKind::kCentral, SharingMode::kStriped);
   expect_episode_without_allocation("poc/hidden_reward", 0, CriticKind::kLocal, SharingMode::kHogwild);
   expect_episode_without_allocation("poc/pursuit", 10, CriticKind::kCentral, SharingMode::kHogwild);
 }

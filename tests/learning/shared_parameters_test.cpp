@@ -13,7 +13,7 @@ namespace {
 // the slices they update (a3c3.md §1.5: actor-critic and communicator steps share t).
 TEST(SharedParameters, ModesAgreeWithPlainAdamAndShareTheStepCounter) {
   const AdamConfig config{0.05, 0.9, 0.999, 1e-8};
-  for (auto mode : {SharingMode::kHogwild, SharingMode::kLocked}) {
+  for (auto mode : {SharingMode::kHogwild, SharingMode::kLocked, SharingMode::kStriped}) {
     SharedParameters shared({1, 2, 3}, config, mode);
     std::vector<float> p = {1, 2, 3}, m(3, 0.0f), v(3, 0.0f);
     const std::vector<float> g01 = {0.5f, -0.25f};
@@ -44,6 +44,50 @@ TEST(SharedParameters, SnapshotRestoresEverything) {
   b.copy_to(pb);
   EXPECT_EQ(pa, pb);
   EXPECT_THROW(b.restore(AdamSnapshot{{1}, {1}, {1}, 1}), std::invalid_argument);
+}
+
+// Striped locks split an update at stripe boundaries (1024 floats): ranges across them, and
+// ones starting off a boundary, give the locked mode's bits.
+TEST(SharedParameters, StripedUpdatesAcrossStripesMatchTheLockedOnes) {
+  const AdamConfig config{0.01, 0.9, 0.999, 1e-8};
+  std::vector<float> initial(3000);
+  for (std::size_t i = 0; i < initial.size(); ++i) initial[i] = 0.001f * static_cast<float>(i);
+  SharedParameters locked(initial, config, SharingMode::kLocked);
+  SharedParameters striped(initial, config, SharingMode::kStriped);
+  for (const ParamRange r : {ParamRange{0, 3000}, ParamRange{1000, 1500}, ParamRange{17, 1030}, ParamRange{2047, 2}}) {
+    std::vector<float> g(r.size);
+    for (std::size_t i = 0; i < g.size(); ++i) g[i] = std::sin(0.1f * static_cast<float>(i + r.offset));
+    EXPECT_EQ(locked.apply(g, r), striped.apply(g, r));
+  }
+  std::vector<float> a(3000), b(3000);
+  locked.copy_to(a);
+  striped.copy_to(b);
+  EXPECT_EQ(a, b);
+  EXPECT_EQ(locked.snapshot().v, striped.snapshot().v);
+}
+
+// Concurrent lock-free or striped updates all land on the step counter and leave finite
+// parameters; striped ones are whole per stripe, so with equal gradients every element of a
+// stripe has seen the same number of steps.
+TEST(SharedParameters, StripedUpdatesFromManyThreads) {
+  SharedParameters shared(std::vector<float>(2500, 0.0f), {}, SharingMode::kStriped);
+  std::vector<std::thread> threads;
+  for (int w = 0; w < 4; ++w) {
+    threads.emplace_back([&shared] {
+      std::vector<float> g(2500, 1.0f);
+      std::vector<float> local(2500);
+      for (int i = 0; i < 200; ++i) {
+        shared.apply(g, {0, 2500});
+        shared.copy_to(local);
+      }
+    });
+  }
+  for (auto& t : threads) t.join();
+  const auto snap = shared.snapshot();
+  EXPECT_EQ(snap.step, 800);
+  for (float x : snap.params) EXPECT_TRUE(std::isfinite(x));
+  // Equal gradients: every element got 800 updates with the same g, so m is equal everywhere.
+  for (float m : snap.m) EXPECT_EQ(m, snap.m[0]);
 }
 
 // Concurrent lock-free updates all land on the step counter and leave finite parameters.

@@ -52,7 +52,9 @@ TEST(Trainer, SharingModesGiveTheSameSingleWorkerRun) {
   const auto reg = test_registry();
   train(traffic(dir.path() / "h", 6, 1, {"workers.sharing=hogwild"}), reg, {});
   train(traffic(dir.path() / "l", 6, 1, {"workers.sharing=locked"}), reg, {});
+  train(traffic(dir.path() / "s", 6, 1, {"workers.sharing=striped"}), reg, {});
   EXPECT_EQ(read_text(dir.path() / "h" / "metrics.csv"), read_text(dir.path() / "l" / "metrics.csv"));
+  EXPECT_EQ(read_text(dir.path() / "s" / "metrics.csv"), read_text(dir.path() / "l" / "metrics.csv"));
   EXPECT_EQ(read_policy_file(dir.path() / "h" / "policy.pol")->actor.params,
             read_policy_file(dir.path() / "l" / "policy.pol")->actor.params);
 }
@@ -137,7 +139,7 @@ TEST(Trainer, NanStopsTrainingAndKeepsTheLastGoodCheckpoint) {
 }
 
 TEST(Trainer, TwoWorkersShareTheBudgetExactly) {
-  for (auto sharing : {"hogwild", "locked"}) {
+  for (auto sharing : {"hogwild", "locked", "striped"}) {
     ScratchDir dir(std::string("two_workers_") + sharing);
     const auto reg = test_registry();
     const auto r = train(traffic(dir.path() / "run", 10, 2, {std::string("workers.sharing=") + sharing}), reg, {});
