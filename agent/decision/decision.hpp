@@ -31,6 +31,10 @@ struct Decision {
   Pose2 target;
   double strength = 0;
   std::vector<float> message;  // communicator output to say, layout values in [-1, 1]
+  // A decision just made rather than one held from an earlier decision point: a behaviour that
+  // has finished starts again when a fresh decision picks it once more (a second kick to the
+  // same teammate is a second kick), while a held one leaves it done.
+  bool fresh = false;
 
   static Decision stand() { return {}; }
   static Decision walk_to(const Pose2& t) { return {BehaviourId::kWalkTo, t, 0, {}}; }

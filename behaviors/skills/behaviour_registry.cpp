@@ -54,7 +54,8 @@ SkillOutput BehaviourRegistry::step(const agent::Decision& decision, const Skill
   Behaviour* b = find(chosen.behaviour);
   SkillOutput out;
   if (!b) return out;
-  if (!started_ || chosen.behaviour != current_ || (status_ == Status::kDone && chosen.behaviour == BehaviourId::kGetUp)) {
+  const bool again = status_ == Status::kDone && (chosen.behaviour == BehaviourId::kGetUp || decision.fresh);
+  if (!started_ || chosen.behaviour != current_ || again) {
     b->start(ctx, chosen);
     current_ = chosen.behaviour;
     started_ = true;

@@ -79,7 +79,9 @@ agent::Decision PolicyStrategy::decide(const agent::WorldState& w, Status status
   // The network runs on every call for the message: in training every learner's message is
   // refreshed at every step of the team, which comes far more often than its own decisions.
   learning::PolicyStep step = policy_.act(obs.features, received, selection, &rng_);
+  bool fresh = false;
   if (!holding_ || m != decided_mode_ || clock_.due(w.cycle - decided_cycle_, status)) {
+    fresh = true;
     last_action_ = step.action;
     holding_ = true;
     decided_cycle_ = w.cycle;
@@ -88,6 +90,7 @@ agent::Decision PolicyStrategy::decide(const agent::WorldState& w, Status status
   }
   agent::Decision d = agent::decision_for(actions_, last_action_, w, formation_->position(w.game.unum, w.ball.position));
   d.message = std::move(step.message);
+  d.fresh = fresh;
   return d;
 }
 

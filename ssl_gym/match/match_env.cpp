@@ -60,6 +60,7 @@ MatchEnv::MatchEnv(MatchConfig config)
   action_.assign(static_cast<std::size_t>(n), 0);
   decided_at_.assign(static_cast<std::size_t>(n), 0);
   due_.assign(static_cast<std::size_t>(n), 1);
+  fresh_.assign(static_cast<std::size_t>(n), 0);
 }
 
 MatchEnv::~MatchEnv() {
@@ -72,9 +73,15 @@ std::unique_ptr<envs::MultiAgentEnv> MatchEnv::clone() const { return std::make_
 pid_t MatchEnv::server_pid() const { return pool_ ? pool_->pid(0) : -1; }
 
 // The one place where an action index becomes a Decision (agent/decision/soccer_actions.hpp).
-agent::Decision MatchEnv::learner_decision(int i, const agent::WorldState& w) const {
+agent::Decision MatchEnv::learner_decision(int i, const agent::WorldState& w) {
   if (heuristic_) return heuristic_->decide(w);
-  return agent::decision_for(actions_, action_[static_cast<std::size_t>(i)], w, formation_[static_cast<std::size_t>(i)]);
+  const auto k = static_cast<std::size_t>(i);
+  agent::Decision d = agent::decision_for(actions_, action_[k], w, formation_[k]);
+  // As PolicyStrategy marks the decisions it makes anew in ssl-agent: the first hand-over of
+  // a new action restarts a finished behaviour.
+  d.fresh = fresh_[k] != 0;
+  fresh_[k] = 0;
+  return d;
 }
 
 core::Expected<core::Ok, std::string> MatchEnv::connect() {
@@ -259,6 +266,7 @@ void MatchEnv::on_step(std::span<const int> actions, envs::TimeStep& out) {
     if (!due_[k]) continue;
     action_[k] = actions[k];
     decided_at_[k] = episode_cycles_;
+    fresh_[k] = 1;
     ++deciding;
   }
   out.metrics(kDecisions) = static_cast<float>(deciding);

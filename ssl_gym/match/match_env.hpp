@@ -74,7 +74,7 @@ class MatchEnv final : public envs::MultiAgentEnv {
   bool due(int i) const;
   void update_truth();
   void write(envs::TimeStep& out);
-  agent::Decision learner_decision(int i, const agent::WorldState& w) const;
+  agent::Decision learner_decision(int i, const agent::WorldState& w);
 
   MatchConfig config_;
   agent::SoccerActionSet actions_;
@@ -88,6 +88,7 @@ class MatchEnv final : public envs::MultiAgentEnv {
   std::vector<int> action_;
   std::vector<std::uint64_t> decided_at_;
   std::vector<std::uint8_t> due_;
+  std::vector<std::uint8_t> fresh_;  // the action of this learner is new, not yet handed to its player
   FieldTruth truth_;
   double judged_time_s_ = -1;
   std::uint64_t episode_cycles_ = 0;

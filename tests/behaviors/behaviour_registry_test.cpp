@@ -112,6 +112,25 @@ TEST(BehaviourRegistry, RestartDropsEvenANonAbortableBehaviour) {
   EXPECT_EQ(f.kick->starts, 3);
 }
 
+// A finished kick stays finished while the same decision is held, and starts again when a
+// fresh decision picks it once more (what a learned player's next decision means).
+TEST(BehaviourRegistry, AFreshDecisionRestartsAFinishedBehaviour) {
+  Fixture f;
+  const Decision kick = Decision::kick_to({1, 0}, 0.5);
+  for (int i = 0; i < 5; ++i) f.step(kick);
+  ASSERT_EQ(f.reg.status(), Status::kDone);
+  f.step(kick);
+  f.step(kick);
+  EXPECT_EQ(f.kick->starts, 1) << "held: done stays done";
+  Decision again = kick;
+  again.fresh = true;
+  f.step(again);
+  EXPECT_EQ(f.kick->starts, 2);
+  EXPECT_EQ(f.reg.status(), Status::kRunning);
+  f.step(again);  // a running behaviour is not restarted, fresh or not
+  EXPECT_EQ(f.kick->starts, 2);
+}
+
 TEST(BehaviourRegistry, UnknownBehaviourFallsBackToStandWhenPresent) {
   Fixture f;
   f.step(Decision{BehaviourId::kDribbleTo, {}, 0, {}});

@@ -171,13 +171,17 @@ TEST(PolicyStrategy, HoldsAnActionUntilTheClockSaysADecisionIsDue) {
   PolicyStrategy& s = *made;
   constexpr int kWalk = 4, kStand = 0;
 
-  // The first decision in PlayOn is due whatever the behaviour reports.
-  EXPECT_EQ(s.decide(world_at(500, 3.0), Status::kRunning).behaviour, BehaviourId::kWalkTo);
+  // The first decision in PlayOn is due whatever the behaviour reports; a decision made anew
+  // is fresh (a finished behaviour it picks again starts again), a held one is not.
+  const agent::Decision first = s.decide(world_at(500, 3.0), Status::kRunning);
+  EXPECT_EQ(first.behaviour, BehaviourId::kWalkTo);
+  EXPECT_TRUE(first.fresh);
+  EXPECT_FALSE(s.decide(world_at(501, 3.0), Status::kRunning).fresh);
   EXPECT_EQ(s.last_action(), kWalk);
   EXPECT_EQ(s.decisions(), 1);
   // The network now prefers standing, but the walk is held: a done behaviour before the
   // shortest decision, and a running (abortable) one after it, are no reason to decide.
-  for (int c = 501; c < 510; ++c) EXPECT_EQ(s.decide(world_at(c, -3.0), Status::kDone).behaviour, BehaviourId::kWalkTo);
+  for (int c = 502; c < 510; ++c) EXPECT_EQ(s.decide(world_at(c, -3.0), Status::kDone).behaviour, BehaviourId::kWalkTo);
   for (int c = 510; c < 550; ++c) EXPECT_EQ(s.decide(world_at(c, -3.0), Status::kRunning).behaviour, BehaviourId::kWalkTo);
   EXPECT_EQ(s.decisions(), 1);
   // Held, the action is made into a Decision from the current world: the formation position
