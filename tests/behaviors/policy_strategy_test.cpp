@@ -159,14 +159,19 @@ agent::WorldState world_at(int cycle, double self_x, agent::TeamPlayMode mode = 
   return w;
 }
 
-TEST(PolicyStrategy, HoldsAnActionUntilTheClockSaysADecisionIsDue) {
+// The synthetic policy in a strategy with the given decision lengths.
+core::Expected<PolicyStrategy, std::string> strategy_with_clock(int min_cycles, int max_cycles) {
   auto p = learning::Policy::from_file(synthetic_policy());
-  ASSERT_TRUE(p) << p.error().message;
+  if (!p) return core::Unexpected(p.error().message);
   PolicyStrategyOptions options;
   options.team_size = kTeam;
-  options.min_decision_cycles = 10;
-  options.max_decision_cycles = 100;
-  auto made = PolicyStrategy::from_policy(std::move(*p), default_formation(), options);
+  options.min_decision_cycles = min_cycles;
+  options.max_decision_cycles = max_cycles;
+  return PolicyStrategy::from_policy(std::move(*p), default_formation(), options);
+}
+
+TEST(PolicyStrategy, HoldsAnActionUntilTheClockSaysADecisionIsDue) {
+  auto made = strategy_with_clock(10, 100);
   ASSERT_TRUE(made) << made.error();
   PolicyStrategy& s = *made;
   constexpr int kWalk = 4, kStand = 0;
@@ -212,13 +217,7 @@ TEST(PolicyStrategy, HoldsAnActionUntilTheClockSaysADecisionIsDue) {
 }
 
 TEST(PolicyStrategy, RefusesDecisionLengthsThatMakeNoSense) {
-  auto p = learning::Policy::from_file(synthetic_policy());
-  ASSERT_TRUE(p) << p.error().message;
-  PolicyStrategyOptions options;
-  options.team_size = kTeam;
-  options.min_decision_cycles = 50;
-  options.max_decision_cycles = 20;
-  auto made = PolicyStrategy::from_policy(std::move(*p), default_formation(), options);
+  auto made = strategy_with_clock(50, 20);
   ASSERT_FALSE(made);
   EXPECT_NE(made.error().find("decision cycles"), std::string::npos) << made.error();
 }
