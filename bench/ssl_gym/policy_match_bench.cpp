@@ -30,8 +30,8 @@
 #include <thread>
 #include <vector>
 
-#include "core/logging/log_options.hpp"
 #include "behaviors/team/decision_clock.hpp"
+#include "core/logging/log_options.hpp"
 #include "envs/api/env_registry.hpp"
 #include "server_bridge/net/monitor_client.hpp"
 #include "server_bridge/net/trainer_command.hpp"
