@@ -1,5 +1,6 @@
 ssl_add_layer(behaviors
   SOURCES
+    motion/foot_kick.cpp
     motion/joint_targets.cpp
     motion/keyframes.cpp
     motion/leg_ik.cpp

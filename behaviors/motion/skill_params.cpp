@@ -103,6 +103,17 @@ SkillParams read(const core::XmlDocument& doc) {
     kp.ball_side_m = k.get<double>("ball_side_m");
     kp.motion.name = kp.name;
     kp.motion.frames = read_frames(k);
+    for (const auto& f : k.children("foot")) {
+      FootFrame ff;
+      ff.duration_s = f.get_in<double>("duration_s", 0.0, 10.0);
+      ff.sway_m = f.get_in<double>("sway_m", -0.15, 0.15);
+      ff.forward_m = f.get_in<double>("forward_m", -0.3, 0.3);
+      ff.side_m = f.get_in<double>("side_m", -0.15, 0.3);
+      ff.lift_m = f.get_in<double>("lift_m", 0.0, 0.3);
+      ff.pitch_rad = f.get_in<double>("pitch_deg", -90.0, 90.0) * std::numbers::pi / 180.0;
+      ff.lean_rad = f.get_in<double>("lean_deg", -60.0, 60.0) * std::numbers::pi / 180.0;
+      kp.foot_frames.push_back(ff);
+    }
     p.kicks.push_back(std::move(kp));
   }
   for (const auto& m : root.children("motion")) {

@@ -7,6 +7,7 @@
 #include <string_view>
 #include <vector>
 
+#include "behaviors/motion/foot_kick.hpp"
 #include "behaviors/motion/joint_targets.hpp"
 #include "behaviors/motion/keyframes.hpp"
 
@@ -75,7 +76,9 @@ struct KickParams {
   double max_distance_m = 0;
   double ball_forward_m = 0.17;  // ball ahead of the torso centre when the kick starts
   double ball_side_m = 0.06;     // right of the centre, for the right foot (mirrored for the left)
-  KeyframeSequence motion;       // right-leg kick
+  // A right-leg kick: foot-space frames when there are any, else joint keyframes.
+  KeyframeSequence motion;
+  std::vector<FootFrame> foot_frames;
 };
 
 struct SkillParams {

@@ -161,24 +161,33 @@ JointTargets WalkEngine::step(const WalkCommand& command, double dt, const agent
 
 JointTargets WalkEngine::stand_pose(const agent::TorsoTilt& tilt) { return pose({}, {}, 0, 0, 0, tilt, gait(0)); }
 
+JointTargets WalkEngine::foot_pose(const FootKickPose& p, const agent::TorsoTilt& tilt) {
+  Gait g = gait(0);
+  g.torso_lean_rad += p.lean_rad;
+  return pose({p.left_forward_m, p.left_left_m, 0}, {p.right_forward_m, p.right_left_m, 0}, p.left_lift_m, p.right_lift_m,
+              p.sway_m, tilt, g, p.left_pitch_rad, p.right_pitch_rad);
+}
+
 JointTargets WalkEngine::pose(const FootOffset& left, const FootOffset& right, double lift_left_m, double lift_right_m,
-                              double sway_m, const agent::TorsoTilt& tilt, const Gait& g) {
+                              double sway_m, const agent::TorsoTilt& tilt, const Gait& g, double pitch_left_rad,
+                              double pitch_right_rad) {
   const auto& p = params_->posture;
   // Foot poses in a level frame at the torso (x right, y forward, z up, the torso frame of
   // spawn), then tilted by the wanted lean into the torso frame.
   const Eigen::Matrix3d lean(Eigen::AngleAxisd(g.torso_lean_rad, Eigen::Vector3d::UnitX()));
-  auto foot = [&](const Eigen::Isometry3d& spawn, const FootOffset& off, double side, double lift) {
+  auto foot = [&](const Eigen::Isometry3d& spawn, const FootOffset& off, double side, double lift, double pitch) {
     Eigen::Vector3d pos = spawn.translation();
     pos.x() += side * g.foot_spread_m - off.left_m + sway_m;
     pos.y() += g.foot_forward_m + off.forward_m;
     pos.z() = -g.foot_height_m + lift;
     Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-    t.linear() = lean * Eigen::AngleAxisd(off.yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    t.linear() = lean * Eigen::AngleAxisd(off.yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix() *
+                 Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitX()).toRotationMatrix();
     t.translation() = lean * pos;
     return t;
   };
-  ik_.solve(Leg::kLeft, foot(spawn_left_, left, -1, lift_left_m), solution_, 8);
-  ik_.solve(Leg::kRight, foot(spawn_right_, right, 1, lift_right_m), solution_, 8);
+  ik_.solve(Leg::kLeft, foot(spawn_left_, left, -1, lift_left_m, pitch_left_rad), solution_, 8);
+  ik_.solve(Leg::kRight, foot(spawn_right_, right, 1, lift_right_m, pitch_right_rad), solution_, 8);
   JointTargets t;
   for (auto leg : {Leg::kLeft, Leg::kRight})
     for (auto j : leg_joints(leg)) t[j] = solution_[server_bridge::index_of(j)];

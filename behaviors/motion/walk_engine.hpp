@@ -14,6 +14,7 @@
 
 #include "agent/imu/orientation_filter.hpp"
 #include "behaviors/motion/joint_targets.hpp"
+#include "behaviors/motion/foot_kick.hpp"
 #include "behaviors/motion/leg_ik.hpp"
 #include "behaviors/motion/skill_params.hpp"
 
@@ -43,6 +44,9 @@ class WalkEngine {
   JointTargets step(const WalkCommand& command, double dt, const agent::TorsoTilt& tilt);
   // The standing posture (the walk's pose with feet together and no sway).
   JointTargets stand_pose(const agent::TorsoTilt& tilt);
+  // The standing posture with the feet and torso where a foot kick has them (foot_kick.hpp).
+  // The gait is left as it was; reset() before walking on.
+  JointTargets foot_pose(const FootKickPose& p, const agent::TorsoTilt& tilt);
 
   // Both feet back in place (after a stop command has been walked out).
   bool at_rest() const;
@@ -64,7 +68,8 @@ class WalkEngine {
   Gait gait(double b) const;
 
   JointTargets pose(const FootOffset& left, const FootOffset& right, double lift_left_m, double lift_right_m,
-                    double sway_m, const agent::TorsoTilt& tilt, const Gait& g);
+                    double sway_m, const agent::TorsoTilt& tilt, const Gait& g, double pitch_left_rad = 0,
+                    double pitch_right_rad = 0);
   void begin_step(const WalkCommand& command);
 
   LegIk ik_;

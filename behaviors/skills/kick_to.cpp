@@ -96,21 +96,33 @@ Status KickTo::step(const SkillContext& ctx, SkillOutput& out) {
         aligned_cycles_ = 0;
         return Status::kRunning;
       }
-      {
-        const auto& motion = left_foot_ ? left_motions_[kick_] : ctx.params.kicks[kick_].motion;
+      if (k.foot_frames.empty()) {
+        const auto& motion = left_foot_ ? left_motions_[kick_] : k.motion;
         player_.start(motion, ctx.world.self.joints);
-        ++kicks_started_;
-        phase_ = Phase::kKick;
       }
+      kick_elapsed_s_ = 0;
+      ++kicks_started_;
+      phase_ = Phase::kKick;
       return Status::kRunning;
     }
-    case Phase::kKick:
-      out.targets = player_.step(ctx.dt_s);
-      if (player_.done()) {
+    case Phase::kKick: {
+      const auto& frames = ctx.params.kicks[kick_].foot_frames;
+      bool done = false;
+      if (frames.empty()) {
+        out.targets = player_.step(ctx.dt_s);
+        done = player_.done();
+      } else {
+        kick_elapsed_s_ += ctx.dt_s;
+        out.targets = engine_->foot_pose(foot_kick_pose(frames, kick_elapsed_s_, left_foot_ ? Leg::kLeft : Leg::kRight),
+                                         ctx.world.self.tilt);
+        done = kick_elapsed_s_ >= total_s(frames);
+      }
+      if (done) {
         engine_->reset();
         phase_ = Phase::kDone;
       }
       return Status::kRunning;
+    }
     case Phase::kDone:
       out.targets = engine_->stand_pose(ctx.world.self.tilt);
       return Status::kDone;

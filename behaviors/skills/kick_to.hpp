@@ -1,7 +1,8 @@
 #pragma once
 // Kick the ball toward a field point: approach the spot behind the ball for the chosen foot
 // (WalkTo as a sub-behaviour, then fine alignment on the ball's egocentric position), stop,
-// and play the kick motion of the kick whose range holds the distance (short or long). The
+// and play the kick motion of the kick whose range holds the distance (short or long): its
+// foot-space frames (foot_kick.hpp) or its joint keyframes. The
 // approach is abortable; the motion is not. kDribbleTo walks through the ball instead.
 #include <vector>
 
@@ -32,7 +33,8 @@ class KickTo final : public Behaviour {
   Phase phase_ = Phase::kApproach;
   std::size_t kick_ = 0;
   bool left_foot_ = false;
-  KeyframePlayer player_;
+  KeyframePlayer player_;       // a joint-keyframe kick
+  double kick_elapsed_s_ = 0;   // into a foot-space kick
   int kicks_started_ = 0;
   int aligned_cycles_ = 0;
   // While stopped: the ball as seen, averaged, judged without the walk's sway in it.

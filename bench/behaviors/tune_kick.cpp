@@ -1,12 +1,14 @@
-// Kick keyframe optimisation on the in-process stand-in: CMA-ES over the middle frames of one
-// kick (both legs' pitch and roll joints and each frame's duration) and the ball's placement
-// relative to the torso, scored by ground truth: how far the ball ends up along the kick
-// direction, less its sideways error, with a fall costing more than any distance earns.
+// Kick optimisation on the in-process stand-in, scored by ground truth: how far the ball ends up
+// along the kick direction, less its sideways error, with a fall costing more than any distance
+// earns. CMA-ES searches the ball's placement relative to the torso and, for a foot-space kick
+// (foot_kick.hpp), every number of every foot frame; for a joint-keyframe kick, the middle
+// frames (both legs' pitch and roll joints and each frame's duration).
 //
 //   tune_kick TYPE NAME [--generations N] [--seed K] [--sigma S] [--trials T] [--out FILE]
 //
-// The first frame (the stance the kick starts from) and the last one (the stand it ends in)
-// stay as they are in the file; the recovery before it is tuned, so the kick ends standing. It starts from $SSL_SKILLS_DIR/skills_typeN.xml when that is set.
+// Keyframe kicks keep their first frame (the stance the kick starts from) and their last one
+// (the stand it ends in) as they are in the file; the recovery before it is tuned, so the kick
+// ends standing. It starts from $SSL_SKILLS_DIR/skills_typeN.xml when that is set.
 #include <Eigen/Dense>
 
 #include <algorithm>
@@ -30,6 +32,7 @@ namespace {
 using namespace ssl;
 using behaviors::JointTargets;
 using behaviors::KeyframeSequence;
+using behaviors::FootFrame;
 using behaviors::KickParams;
 using server_bridge::JointId;
 using behaviors::testing::SoloRobot;
@@ -58,7 +61,45 @@ double from_unit(double u, double lo, double hi) { return lo + std::clamp(u, 0.0
 
 int tuned_frames(const KickParams& k) { return std::max(0, static_cast<int>(k.motion.frames.size()) - 2); }
 
+// Foot-space frames: every field of every frame, in these ranges.
+struct FootRange {
+  double FootFrame::*field;
+  double lo, hi;
+};
+const FootRange kFootRanges[] = {
+    {&behaviors::FootFrame::duration_s, 0.04, 0.8}, {&behaviors::FootFrame::sway_m, -0.02, 0.09},
+    {&behaviors::FootFrame::forward_m, -0.15, 0.25}, {&behaviors::FootFrame::side_m, -0.05, 0.12},
+    {&behaviors::FootFrame::lift_m, 0.0, 0.12},      {&behaviors::FootFrame::pitch_rad, -0.7, 0.7},
+    {&behaviors::FootFrame::lean_rad, -0.35, 0.5},
+};
+constexpr int kFootFields = static_cast<int>(std::size(kFootRanges));
+
+KickParams decode_foot(const Eigen::VectorXd& x, const KickParams& base) {
+  KickParams k = base;
+  const int n = static_cast<int>(base.foot_frames.size());
+  for (int f = 0; f < n; ++f)
+    for (int i = 0; i < kFootFields; ++i)
+      k.foot_frames[static_cast<std::size_t>(f)].*kFootRanges[i].field =
+          from_unit(x[f * kFootFields + i], kFootRanges[i].lo, kFootRanges[i].hi);
+  k.ball_forward_m = from_unit(x[n * kFootFields], kForwardLo, kForwardHi);
+  k.ball_side_m = from_unit(x[n * kFootFields + 1], kSideLo, kSideHi);
+  return k;
+}
+
+Eigen::VectorXd encode_foot(const KickParams& k) {
+  const int n = static_cast<int>(k.foot_frames.size());
+  Eigen::VectorXd x(n * kFootFields + 2);
+  for (int f = 0; f < n; ++f)
+    for (int i = 0; i < kFootFields; ++i)
+      x[f * kFootFields + i] = unit(k.foot_frames[static_cast<std::size_t>(f)].*kFootRanges[i].field,
+                                    kFootRanges[i].lo, kFootRanges[i].hi);
+  x[n * kFootFields] = unit(k.ball_forward_m, kForwardLo, kForwardHi);
+  x[n * kFootFields + 1] = unit(k.ball_side_m, kSideLo, kSideHi);
+  return x;
+}
+
 KickParams decode(const Eigen::VectorXd& x, const KickParams& base) {
+  if (!base.foot_frames.empty()) return decode_foot(x, base);
   KickParams k = base;
   const int n = tuned_frames(base);
   for (int f = 0; f < n; ++f) {
@@ -73,6 +114,7 @@ KickParams decode(const Eigen::VectorXd& x, const KickParams& base) {
 }
 
 Eigen::VectorXd encode(const KickParams& k) {
+  if (!k.foot_frames.empty()) return encode_foot(k);
   const int n = tuned_frames(k);
   Eigen::VectorXd x = Eigen::VectorXd::Constant(n * kPerFrame + 2, 0.5);
   JointTargets carried;
@@ -122,9 +164,15 @@ Outcome attempt(SoloRobot& robot, const behaviors::SkillParams& params, const Ki
   const Eigen::Vector2d placed = Eigen::Vector2d(t0.torso_m.x(), t0.torso_m.y()) +
                                  Eigen::Vector2d(k.ball_forward_m, -k.ball_side_m) + offset;
   robot.trainer(server_bridge::trainer::ball_state({placed.x(), placed.y(), 0.042}, {0, 0, 0}));
-  behaviors::KeyframePlayer player;
-  player.start(k.motion, robot.player().world().self.joints);
-  while (!player.done()) act(player.step(0.02));
+  if (k.foot_frames.empty()) {
+    behaviors::KeyframePlayer player;
+    player.start(k.motion, robot.player().world().self.joints);
+    while (!player.done()) act(player.step(0.02));
+  } else {
+    for (double t = 0.02; t < behaviors::total_s(k.foot_frames) + 0.02; t += 0.02)
+      act(engine.foot_pose(behaviors::foot_kick_pose(k.foot_frames, t, behaviors::Leg::kRight),
+                           robot.player().world().self.tilt));
+  }
   if (g_trace) std::printf("  settled uprightness %.2f; after the kick %.2f\n", t0.uprightness, robot.truth().uprightness);
   Outcome o;
   Eigen::Vector3d last(placed.x(), placed.y(), 0);
@@ -156,7 +204,14 @@ std::string kick_xml(const KickParams& k, const std::string& original) {
   bench::set_attribute(open, "kick", "ball_forward_m", k.ball_forward_m);
   bench::set_attribute(open, "kick", "ball_side_m", k.ball_side_m);
   std::string x = "  " + open + "\n";
-  char buf[160];
+  char buf[200];
+  for (const auto& f : k.foot_frames) {
+    std::snprintf(buf, sizeof buf,
+                  "    <foot duration_s=\"%.3f\" sway_m=\"%.4f\" forward_m=\"%.4f\" side_m=\"%.4f\" lift_m=\"%.4f\" "
+                  "pitch_deg=\"%.1f\" lean_deg=\"%.1f\"/>\n",
+                  f.duration_s, f.sway_m, f.forward_m, f.side_m, f.lift_m, f.pitch_rad * kDeg, f.lean_rad * kDeg);
+    x += buf;
+  }
   for (const auto& f : k.motion.frames) {
     std::snprintf(buf, sizeof buf, "    <frame duration_s=\"%.3f\">\n", f.duration_s);
     x += buf;
@@ -215,8 +270,9 @@ int main(int argc, char** argv) {
   const KickParams* base = nullptr;
   for (const auto& k : params.kicks)
     if (k.name == name) base = &k;
-  if (!base || tuned_frames(*base) < 1) {
-    std::fprintf(stderr, "no kick '%s' with at least 3 frames in type %d's skills\n", name.c_str(), type);
+  if (!base || (base->foot_frames.empty() && tuned_frames(*base) < 1)) {
+    std::fprintf(stderr, "no kick '%s' with foot frames or at least 3 keyframes in type %d's skills\n", name.c_str(),
+                 type);
     return 2;
   }
   SoloRobot robot(type, [](const agent::WorldState&) { return agent::Decision::stand(); });
