@@ -31,6 +31,7 @@ Formation read(const core::XmlDocument& doc) {
   f.ball_attraction_y = root.get_in<double>("ball_attraction_y", 0.0, 1.0);
   f.set_play_distance_m = root.get_in<double>("set_play_distance_m", 0.0, 10.0);
   f.shoot_distance_m = root.get_in<double>("shoot_distance_m", 0.0, 30.0);
+  if (root.has_attribute("pass_distance_m")) f.pass_distance_m = root.get_in<double>("pass_distance_m", 0.0, 30.0);
   f.goalie_kick_distance_m = root.get_in<double>("goalie_kick_distance_m", 0.0, 10.0);
   for (const auto& p : root.children("player")) {
     const int unum = p.get_in<int>("unum", 1, 11);

@@ -25,6 +25,7 @@ struct Formation {
   double ball_attraction_y = 0.4;
   double set_play_distance_m = 2.2;       // kept from the ball in the opponents' set plays
   double shoot_distance_m = 9;            // closer to the goal than this: shoot
+  double pass_distance_m = 8;             // passes go to teammates at most this far from the ball
   double goalie_kick_distance_m = 2.5;    // the goalie leaves its line for balls this close
 
   const FormationSlot& slot(int unum) const;

@@ -76,7 +76,7 @@ Eigen::Vector2d HeuristicStrategy::kick_target(const agent::WorldState& w) const
   for (int i = 0; i < agent::kTeamSize; ++i) {
     const auto& t = w.teammates[static_cast<std::size_t>(i)];
     if (i + 1 == w.game.unum || !t.known() || t.fallen) continue;
-    if (t.position.x() <= best_x || (t.position - ball).norm() > 8.0) continue;
+    if (t.position.x() <= best_x || (t.position - ball).norm() > formation_->pass_distance_m) continue;
     bool marked = false;
     for (const auto& o : w.opponents)
       if (o.known() && (o.position - t.position).norm() < 1.0) marked = true;

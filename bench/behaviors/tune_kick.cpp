@@ -4,7 +4,7 @@
 // (foot_kick.hpp), every number of every foot frame; for a joint-keyframe kick, the middle
 // frames (both legs' pitch and roll joints and each frame's duration).
 //
-//   tune_kick TYPE NAME [--generations N] [--seed K] [--sigma S] [--trials T] [--out FILE]
+//   tune_kick TYPE NAME [--generations N] [--seed K] [--sigma S] [--trials T] [--target D] [--out FILE]
 //
 // Keyframe kicks keep their first frame (the stance the kick starts from) and their last one
 // (the stand it ends in) as they are in the file; the recovery before it is tuned, so the kick
@@ -74,11 +74,15 @@ const FootRange kFootRanges[] = {
 };
 constexpr int kFootFields = static_cast<int>(std::size(kFootRanges));
 
+// The last frame is the stand the kick ends in: only its duration is tuned, so the walk takes
+// over from a kick that ended where the walk's stand is.
+int tuned_fields(int frame, int frames) { return frame == frames - 1 ? 1 : kFootFields; }
+
 KickParams decode_foot(const Eigen::VectorXd& x, const KickParams& base) {
   KickParams k = base;
   const int n = static_cast<int>(base.foot_frames.size());
   for (int f = 0; f < n; ++f)
-    for (int i = 0; i < kFootFields; ++i)
+    for (int i = 0; i < tuned_fields(f, n); ++i)
       k.foot_frames[static_cast<std::size_t>(f)].*kFootRanges[i].field =
           from_unit(x[f * kFootFields + i], kFootRanges[i].lo, kFootRanges[i].hi);
   k.ball_forward_m = from_unit(x[n * kFootFields], kForwardLo, kForwardHi);
@@ -88,9 +92,9 @@ KickParams decode_foot(const Eigen::VectorXd& x, const KickParams& base) {
 
 Eigen::VectorXd encode_foot(const KickParams& k) {
   const int n = static_cast<int>(k.foot_frames.size());
-  Eigen::VectorXd x(n * kFootFields + 2);
+  Eigen::VectorXd x = Eigen::VectorXd::Constant(n * kFootFields + 2, 0.5);  // untuned slots stay put
   for (int f = 0; f < n; ++f)
-    for (int i = 0; i < kFootFields; ++i)
+    for (int i = 0; i < tuned_fields(f, n); ++i)
       x[f * kFootFields + i] = unit(k.foot_frames[static_cast<std::size_t>(f)].*kFootRanges[i].field,
                                     kFootRanges[i].lo, kFootRanges[i].hi);
   x[n * kFootFields] = unit(k.ball_forward_m, kForwardLo, kForwardHi);
@@ -139,6 +143,7 @@ struct Outcome {
 };
 
 bool g_trace = false;  // --trace on: uprightness around each attempt
+double g_target_m = 0;  // --target D: score the distance's closeness to D instead of its length
 
 // `offset` shifts the ball from the wanted placement (the approach is never exact).
 Outcome attempt(SoloRobot& robot, const behaviors::SkillParams& params, const KickParams& k,
@@ -193,7 +198,8 @@ Outcome attempt(SoloRobot& robot, const behaviors::SkillParams& params, const Ki
   o.side_m = last.y() - placed.y();
   // A fall costs more than any distance earns, and less the longer the robot stayed up, so
   // the search has a slope toward kicks it survives.
-  o.score = o.distance_m - 0.5 * std::abs(o.side_m) - (o.fell ? 4.0 + 4.0 * (0.6 - std::max(lowest, -1.0)) : 0.0);
+  const double reach = g_target_m > 0 ? -std::abs(o.distance_m - g_target_m) : o.distance_m;
+  o.score = reach - 0.5 * std::abs(o.side_m) - (o.fell ? 4.0 + 4.0 * (0.6 - std::max(lowest, -1.0)) : 0.0);
   return o;
 }
 
@@ -238,7 +244,7 @@ void write_kick(const KickParams& k, int type, const std::string& out) {
 
 int main(int argc, char** argv) {
   if (argc < 3) {
-    std::fprintf(stderr, "usage: tune_kick TYPE NAME [--generations N] [--seed K] [--sigma S] [--trials T] [--out FILE]\n");
+    std::fprintf(stderr, "usage: tune_kick TYPE NAME [--generations N] [--seed K] [--sigma S] [--trials T] [--target D] [--out FILE]\n");
     return 2;
   }
   const int type = std::atoi(argv[1]);
@@ -257,6 +263,7 @@ int main(int argc, char** argv) {
     else if (a == "--out") out = argv[i + 1];
     else if (a == "--trace") g_trace = std::string_view(argv[i + 1]) == "on";
     else if (a == "--probe") probe = std::atof(argv[i + 1]);
+    else if (a == "--target") g_target_m = std::atof(argv[i + 1]);
     else {
       std::fprintf(stderr, "unknown option %s\n", argv[i]);
       return 2;

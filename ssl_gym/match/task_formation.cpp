@@ -37,7 +37,7 @@ std::string formation_xml(const std::vector<Eigen::Vector2d>& homes) {
   out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
       << "<formation ball_attraction_x=\"0\" ball_attraction_y=\"0\" set_play_distance_m=\""
       << f.set_play_distance_m << "\" shoot_distance_m=\"" << f.shoot_distance_m
-      << "\" goalie_kick_distance_m=\"" << f.goalie_kick_distance_m << "\">\n";
+      << "\" pass_distance_m=\"" << f.pass_distance_m << "\" goalie_kick_distance_m=\"" << f.goalie_kick_distance_m << "\">\n";
   for (std::size_t i = 0; i < homes.size(); ++i) {
     const auto& s = f.slots[i];
     out << "  <player unum=\"" << i + 1 << "\" role=\"midfielder\" x=\"" << s.home.x() << "\" y=\""
