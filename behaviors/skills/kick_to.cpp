@@ -76,7 +76,16 @@ Status KickTo::approach(const SkillContext& ctx, SkillOutput& out) {
   return Status::kRunning;
 }
 
+void KickTo::hold_head(const SkillParams& params, JointTargets& targets) {
+  targets[JointId::kNeckYaw] = 0.0;
+  targets[JointId::kNeckPitch] = params.head.pitch_rad;
+}
+
 Status KickTo::step(const SkillContext& ctx, SkillOutput& out) {
+  if (phase_ != Phase::kApproach) {
+    hold_head(ctx.params, out.targets);
+    out.owns_head = true;
+  }
   switch (phase_) {
     case Phase::kApproach:
       return approach(ctx, out);

@@ -21,6 +21,9 @@ class KickTo final : public Behaviour {
   Status step(const SkillContext& ctx, SkillOutput& out) override;
   bool abortable() const override { return phase_ != Phase::kKick; }
   int kicks_started() const { return kicks_started_; }
+  // The head while the kick stops and kicks: straight ahead at the scan's pitch. A scanning
+  // head moves the centre of mass and twists the torso, and the kick is tuned without that.
+  static void hold_head(const SkillParams& params, JointTargets& targets);
 
  private:
   enum class Phase { kApproach, kStop, kKick, kDone };

@@ -64,13 +64,17 @@ WalkRun walk(int type, const behaviors::WalkCommand& cmd, double seconds, Locali
   double heading = start.heading_rad, turned = 0;
   const int cycles = static_cast<int>(seconds / 0.02);
   for (int i = 0; i < cycles; ++i) {
-    const auto& w = robot.player().world();
-    server_bridge::Action a;
-    behaviors::write_commands(
-        behaviors::p_control(engine.step(cmd, 0.02, w.self.tilt), w.self.joints, robot.player().model(), params.control),
-        robot.player().model(), a);
-    robot.cycle(a);
+    // The action is made after the player has perceived the cycle, as the skills make it.
+    robot.cycle_with([&] {
+      const auto& w = robot.player().world();
+      server_bridge::Action a;
+      behaviors::write_commands(
+          behaviors::p_control(engine.step(cmd, 0.02, w.self.tilt), w.self.joints, robot.player().model(), params.control),
+          robot.player().model(), a);
+      return a;
+    });
     if (i % 10 == 0) {
+      const auto& w = robot.player().world();
       const auto t = robot.truth();
       turned += agent::wrap_angle(t.heading_rad - heading);
       heading = t.heading_rad;

@@ -155,11 +155,15 @@ Outcome attempt(SoloRobot& robot, const behaviors::SkillParams& params, const Ke
   player.start(seq, robot.player().world().self.joints);
   const agent::ForwardKinematics fk(model);
   behaviors::WalkEngine engine(fk, params);
-  auto act = [&](const JointTargets& t) {
-    server_bridge::Action a;
-    behaviors::write_commands(
-        behaviors::p_control(t, robot.player().world().self.joints, model, params.control), model, a);
-    robot.cycle(a);
+  // The targets are made after the player has perceived the cycle, as the skills make them.
+  auto act = [&](auto&& make_targets) {
+    robot.cycle_with([&] {
+      const JointTargets t = make_targets();
+      server_bridge::Action a;
+      behaviors::write_commands(
+          behaviors::p_control(t, robot.player().world().self.joints, model, params.control), model, a);
+      return a;
+    });
   };
   int cycle = 0;
   // The best torso pose reached during the motion: partial credit for getting part of the way,
@@ -185,10 +189,12 @@ Outcome attempt(SoloRobot& robot, const behaviors::SkillParams& params, const Ke
         deg(JointId::kRAnklePitch), self.foot_contact[0] ? 1 : 0, self.foot_contact[1] ? 1 : 0);
   };
   while (!player.done()) {
-    JointTargets t = player.step(0.02);
-    t[JointId::kNeckYaw] = 0.0;
-    t[JointId::kNeckPitch] = 0.0;
-    act(t);
+    act([&] {
+      JointTargets t = player.step(0.02);
+      t[JointId::kNeckYaw] = 0.0;
+      t[JointId::kNeckPitch] = 0.0;
+      return t;
+    });
     ++cycle;
     trace(player.frame_index());
     if (!squat_seen && player.frame_index() + 1 >= seq.frames.size()) {
@@ -211,7 +217,7 @@ Outcome attempt(SoloRobot& robot, const behaviors::SkillParams& params, const Ke
   const int hold = 50;
   const JointTargets final_pose = player.step(0);
   for (int i = 0; i < hold; ++i) {
-    act(g_roll ? final_pose : engine.stand_pose(robot.player().world().self.tilt));
+    act([&] { return g_roll ? final_pose : engine.stand_pose(robot.player().world().self.tilt); });
     ++cycle;
     trace(seq.frames.size());
     if (g_roll && i % 5 == 4 && i >= hold / 2) {

@@ -23,6 +23,7 @@
 
 #include "behaviors/motion/keyframes.hpp"
 #include "behaviors/motion/walk_engine.hpp"
+#include "behaviors/skills/kick_to.hpp"
 #include "cma_es.hpp"
 #include "skills_file_patch.hpp"
 #include "solo_robot.hpp"
@@ -145,45 +146,66 @@ struct Outcome {
 bool g_trace = false;  // --trace on: uprightness around each attempt
 double g_target_m = 0;  // --target D: score the distance's closeness to D instead of its length
 
-// `offset` shifts the ball from the wanted placement (the approach is never exact).
+// `offset` shifts the ball from the wanted placement (the approach is never exact); `left`
+// kicks a foot-space kick with the left foot, the offset mirrored with it.
 Outcome attempt(SoloRobot& robot, const behaviors::SkillParams& params, const KickParams& k,
-                const Eigen::Vector2d& offset) {
+                const Eigen::Vector2d& offset, bool left = false) {
+  left = left && !k.foot_frames.empty();
+  const double side = left ? -k.ball_side_m : k.ball_side_m;  // right of the torso, for the right foot
   const Eigen::Vector2d ball(-6.0, 0.0);
   const auto& model = robot.player().model();
   const agent::ForwardKinematics fk(model);
   behaviors::WalkEngine engine(fk, params);
-  auto act = [&](const JointTargets& t) {
-    server_bridge::Action a;
-    behaviors::write_commands(behaviors::p_control(t, robot.player().world().self.joints, model, params.control), model,
-                              a);
-    robot.cycle(a);
+  // The targets are made after the player has perceived the cycle, as the skills make them.
+  auto act = [&](auto&& make_targets) {
+    robot.cycle_with([&] {
+      JointTargets t = make_targets();
+      behaviors::KickTo::hold_head(params, t);  // as the skill holds it
+      server_bridge::Action a;
+      behaviors::write_commands(behaviors::p_control(t, robot.player().world().self.joints, model, params.control),
+                                model, a);
+      return a;
+    });
   };
+  auto stand = [&] { return engine.stand_pose(robot.player().world().self.tilt); };
   robot.trainer(server_bridge::trainer::ball_position({-1, 8, 0.042}));  // out of the way while settling
   // Placed twice: a robot the last attempt left on the ground first gets back into the stand pose.
   for (int round = 0; round < 2; ++round) {
-    robot.place(ball.x() - k.ball_forward_m, ball.y() + k.ball_side_m, 0);
-    for (int i = 0; i < 40; ++i) act(engine.stand_pose(robot.player().world().self.tilt));
+    robot.place(ball.x() - k.ball_forward_m, ball.y() + side, 0);
+    for (int i = 0; i < 40; ++i) act(stand);
   }
   // The ball where the torso now really is, plus the offset.
   const auto t0 = robot.truth();
   const Eigen::Vector2d placed = Eigen::Vector2d(t0.torso_m.x(), t0.torso_m.y()) +
-                                 Eigen::Vector2d(k.ball_forward_m, -k.ball_side_m) + offset;
+                                 Eigen::Vector2d(k.ball_forward_m, -side) +
+                                 Eigen::Vector2d(offset.x(), left ? -offset.y() : offset.y());
   robot.trainer(server_bridge::trainer::ball_state({placed.x(), placed.y(), 0.042}, {0, 0, 0}));
+  if (g_trace) {
+    const auto t = robot.truth();
+    const auto bb = robot.ball_truth();
+    const Eigen::Vector3d rel = t.torso_rotation.transpose() * (*bb - t.torso_m);
+    std::printf("kick start: ball rel fwd %.3f left %.3f torso z %.3f joints:", rel.y(), -rel.x(), t.torso_m.z());
+    for (double a : robot.player().world().self.joints) std::printf(" %.1f", a * 57.3);
+    std::printf("\n");
+  }
   if (k.foot_frames.empty()) {
     behaviors::KeyframePlayer player;
     player.start(k.motion, robot.player().world().self.joints);
-    while (!player.done()) act(player.step(0.02));
+    while (!player.done()) act([&] { return player.step(0.02); });
   } else {
     for (double t = 0.02; t < behaviors::total_s(k.foot_frames) + 0.02; t += 0.02)
-      act(engine.foot_pose(behaviors::foot_kick_pose(k.foot_frames, t, behaviors::Leg::kRight),
-                           robot.player().world().self.tilt));
+      act([&] {
+        return engine.foot_pose(
+            behaviors::foot_kick_pose(k.foot_frames, t, left ? behaviors::Leg::kLeft : behaviors::Leg::kRight),
+            robot.player().world().self.tilt);
+      });
   }
   if (g_trace) std::printf("  settled uprightness %.2f; after the kick %.2f\n", t0.uprightness, robot.truth().uprightness);
   Outcome o;
   Eigen::Vector3d last(placed.x(), placed.y(), 0);
   double lowest = robot.truth().uprightness;
   for (int i = 0; i < 300; ++i) {
-    act(engine.stand_pose(robot.player().world().self.tilt));
+    act(stand);
     if (i % 10 == 9) {
       const auto b = robot.ball_truth();
       lowest = std::min(lowest, robot.truth().uprightness);
@@ -195,7 +217,7 @@ Outcome attempt(SoloRobot& robot, const behaviors::SkillParams& params, const Ki
   }
   o.fell = lowest < 0.6;
   o.distance_m = last.x() - placed.x();
-  o.side_m = last.y() - placed.y();
+  o.side_m = (last.y() - placed.y()) * (left ? -1 : 1);  // outward of the kicking foot
   // A fall costs more than any distance earns, and less the longer the robot stayed up, so
   // the search has a slope toward kicks it survives.
   const double reach = g_target_m > 0 ? -std::abs(o.distance_m - g_target_m) : o.distance_m;
@@ -244,7 +266,7 @@ void write_kick(const KickParams& k, int type, const std::string& out) {
 
 int main(int argc, char** argv) {
   if (argc < 3) {
-    std::fprintf(stderr, "usage: tune_kick TYPE NAME [--generations N] [--seed K] [--sigma S] [--trials T] [--target D] [--out FILE]\n");
+    std::fprintf(stderr, "usage: tune_kick TYPE NAME [--generations N] [--seed K] [--sigma S] [--trials T] [--target D] [--foot left] [--out FILE]\n");
     return 2;
   }
   const int type = std::atoi(argv[1]);
@@ -254,6 +276,8 @@ int main(int argc, char** argv) {
   double sigma = 0.15;
   std::string out;
   double probe = 0;  // --probe DX: one attempt with the ball DX further ahead, then exit
+  double probe_side = 0;  // --probe-side DY: and DY toward the body's centre line
+  bool left = false;  // --foot left: the probe kicks with the left foot
   for (int i = 3; i + 1 < argc; i += 2) {
     const std::string_view a = argv[i];
     if (a == "--generations") generations = std::atoi(argv[i + 1]);
@@ -263,7 +287,9 @@ int main(int argc, char** argv) {
     else if (a == "--out") out = argv[i + 1];
     else if (a == "--trace") g_trace = std::string_view(argv[i + 1]) == "on";
     else if (a == "--probe") probe = std::atof(argv[i + 1]);
+    else if (a == "--probe-side") probe_side = std::atof(argv[i + 1]);
     else if (a == "--target") g_target_m = std::atof(argv[i + 1]);
+    else if (a == "--foot") left = std::string_view(argv[i + 1]) == "left";
     else {
       std::fprintf(stderr, "unknown option %s\n", argv[i]);
       return 2;
@@ -285,18 +311,19 @@ int main(int argc, char** argv) {
   SoloRobot robot(type, [](const agent::WorldState&) { return agent::Decision::stand(); });
   robot.trainer(server_bridge::trainer::play_mode(server_bridge::PlayMode::kPlayOn));
   if (probe != 0) {
-    const Outcome o = attempt(robot, params, *base, {probe, 0});
+    const Outcome o = attempt(robot, params, *base, {probe, probe_side}, left);
     std::printf("probe %.3f: ball %.2f m ahead, %.2f m to the side%s\n", probe, o.distance_m, o.side_m,
                 o.fell ? ", fell" : "");
     return 0;
   }
-  // Placement errors the approach leaves (kick_tolerance_m): each trial uses the next one.
+  // Placement errors the approach leaves (kick_tolerance_m): each trial uses the next one, and
+  // foot-space kicks alternate the feet (KickTo kicks with either).
   const double tol = params.approach.kick_tolerance_m;
   const std::vector<Eigen::Vector2d> offsets = {{0, 0}, {tol * 0.6, 0}, {0, tol * 0.6}, {-tol * 0.6, -tol * 0.6}};
   auto evaluate = [&](const KickParams& k, Outcome* first = nullptr) {
     double sum = 0;
     for (int t = 0; t < trials; ++t) {
-      const Outcome o = attempt(robot, params, k, offsets[static_cast<std::size_t>(t) % offsets.size()]);
+      const Outcome o = attempt(robot, params, k, offsets[static_cast<std::size_t>(t) % offsets.size()], t % 2 == 1);
       if (first && t == 0) *first = o;
       sum += o.score;
     }
@@ -329,8 +356,9 @@ int main(int argc, char** argv) {
   }
   const KickParams k = decode(best_x, *base);
   std::printf("best: score %.3f; repeats with placement errors:\n", best);
-  for (const auto& off : offsets) {
-    const Outcome o = attempt(robot, params, k, off);
+  for (std::size_t i = 0; i < offsets.size(); ++i) {
+    const auto& off = offsets[i];
+    const Outcome o = attempt(robot, params, k, off, i % 2 == 1);
     std::printf("  offset (%.3f, %.3f): ball %.2f m ahead, %.2f m to the side%s\n", off.x(), off.y(), o.distance_m,
                 o.side_m, o.fell ? ", fell" : "");
   }

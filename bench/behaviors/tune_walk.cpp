@@ -99,17 +99,23 @@ Trial walk(SoloRobot& robot, const SkillParams& p, const behaviors::WalkCommand&
   const agent::ForwardKinematics fk(robot.player().model());
   behaviors::WalkEngine engine(fk, p);
   robot.place(-8, 0, 0);
-  auto act = [&](const behaviors::JointTargets& t) {
-    server_bridge::Action a;
-    behaviors::write_commands(behaviors::p_control(t, robot.player().world().self.joints, robot.player().model(), p.control),
-                              robot.player().model(), a);
-    robot.cycle(a);
+  // The targets are made after the player has perceived the cycle, as the skills make them.
+  auto act = [&](auto&& make_targets) {
+    robot.cycle_with([&] {
+      const behaviors::JointTargets t = make_targets();
+      server_bridge::Action a;
+      behaviors::write_commands(
+          behaviors::p_control(t, robot.player().world().self.joints, robot.player().model(), p.control),
+          robot.player().model(), a);
+      return a;
+    });
   };
+  auto stand = [&] { return engine.stand_pose(robot.player().world().self.tilt); };
   // Placed twice: a robot that lay on the ground after the last run is first brought into the
   // stand pose, so every run starts from a settled stand, as a walk in a game does.
-  for (int i = 0; i < 25; ++i) act(engine.stand_pose(robot.player().world().self.tilt));
+  for (int i = 0; i < 25; ++i) act(stand);
   robot.place(-8, 0, 0);
-  for (int i = 0; i < 40; ++i) act(engine.stand_pose(robot.player().world().self.tilt));
+  for (int i = 0; i < 40; ++i) act(stand);
   const auto start = robot.truth();
   Trial r;
   double heading = start.heading_rad, turned = 0;
@@ -120,7 +126,7 @@ Trial walk(SoloRobot& robot, const SkillParams& p, const behaviors::WalkCommand&
   const double max_turn = engine.max_speed().turn_rad_s;
   for (int i = 0; i < cycles; ++i) {
     if (i == moving) command = behaviors::WalkCommand{};
-    act(engine.step(command, 0.02, robot.player().world().self.tilt));
+    act([&] { return engine.step(command, 0.02, robot.player().world().self.tilt); });
     if (i % 10 == 9 || i == cycles - 1) {
       last = robot.truth();
       turned += agent::wrap_angle(last.heading_rad - heading);

@@ -82,14 +82,16 @@ class SoloRobot {
   void cycle(const std::optional<server_bridge::Action>& raw = std::nullopt) {
     server_bridge::Action a = player_.think(percept_);
     if (raw) a = *raw;
-    last_action_ = a;
-    std::string msg;
-    auto r = server_bridge::encode_action(a, player_.model(), true, msg);
-    if (!r) throw std::runtime_error(r.error());
-    if (!connection_->send(msg)) throw std::runtime_error("send failed");
-    auto c = connection_->receive_cycle();
-    if (!c) throw std::runtime_error(c.error().message);
-    if (auto err = decoder_.decode(c->payload, percept_)) throw std::runtime_error(err->message);
+    send_and_receive(a);
+  }
+  // Runs one cycle with the action `make` returns after the player has perceived this cycle's
+  // message: a tuner driving the joints from the world model sees what the player's own
+  // skills see. (A raw action made before cycle() is a cycle behind: its P control reads the
+  // joint angles and tilt of the message before, which the skills never do.)
+  template <class Make>
+  void cycle_with(Make&& make) {
+    player_.think(percept_);
+    send_and_receive(make());
   }
   void run(int cycles) {
     for (int i = 0; i < cycles; ++i) cycle();
@@ -124,6 +126,17 @@ class SoloRobot {
   const server_bridge::Action& last_action() const { return last_action_; }
 
  private:
+  void send_and_receive(const server_bridge::Action& a) {
+    last_action_ = a;
+    std::string msg;
+    auto r = server_bridge::encode_action(a, player_.model(), true, msg);
+    if (!r) throw std::runtime_error(r.error());
+    if (!connection_->send(msg)) throw std::runtime_error("send failed");
+    auto c = connection_->receive_cycle();
+    if (!c) throw std::runtime_error(c.error().message);
+    if (auto err = decoder_.decode(c->payload, percept_)) throw std::runtime_error(err->message);
+  }
+
   InProcessServer server_;
   int type_;
   Player player_;
