@@ -7,189 +7,21 @@
   <fast_walk step_period_s="0.1334" double_support="0.2474" lift_m="0.05716" sway_m="0.004554" max_forward_m="0.06064" step_change_m="0.02396" balance_gain="-0.2186" foot_height_m="0.3439" foot_forward_m="-0.04" foot_spread_m="-0.005025" torso_lean_deg="7.334" blend_per_step="0.3131"/>
   <head scan_amplitude_deg="100" scan_period_s="4" pitch_deg="-20"/>
   <approach position_tolerance_m="0.15" heading_tolerance_deg="12" slow_down_m="0.4" turn_gain="1.2" kick_tolerance_m="0.03"/>
-  <kick name="short" min_distance_m="0" max_distance_m="5" ball_forward_m="0.14" ball_side_m="0.05">
-    <frame duration_s="0.5">
-      <joint name="rlj3" deg="23"/>
-      <joint name="llj3" deg="23"/>
-      <joint name="rlj4" deg="-46"/>
-      <joint name="llj4" deg="-46"/>
-      <joint name="rlj5" deg="23"/>
-      <joint name="llj5" deg="23"/>
-      <joint name="rlj2" deg="0"/>
-      <joint name="llj2" deg="0"/>
-      <joint name="rlj6" deg="0"/>
-      <joint name="llj6" deg="0"/>
-      <joint name="rlj1" deg="0"/>
-      <joint name="llj1" deg="0"/>
-      <joint name="rlj2" deg="-10"/>
-      <joint name="llj2" deg="-10"/>
-      <joint name="rlj6" deg="10"/>
-      <joint name="llj6" deg="10"/>
-      <joint name="raj1" deg="-90"/>
-      <joint name="laj1" deg="-90"/>
-      <joint name="raj2" deg="-10"/>
-      <joint name="laj2" deg="10"/>
-      <joint name="raj3" deg="0"/>
-      <joint name="laj3" deg="0"/>
-      <joint name="raj4" deg="30"/>
-      <joint name="laj4" deg="-30"/>
-    </frame>
-    <frame duration_s="0.3">
-      <joint name="llj3" deg="23"/>
-      <joint name="llj4" deg="-46"/>
-      <joint name="llj5" deg="23"/>
-      <joint name="rlj3" deg="30"/>
-      <joint name="rlj4" deg="-90"/>
-      <joint name="rlj5" deg="60"/>
-    </frame>
-    <frame duration_s="0.3">
-      <joint name="llj3" deg="23"/>
-      <joint name="llj4" deg="-46"/>
-      <joint name="llj5" deg="23"/>
-      <joint name="rlj3" deg="0"/>
-      <joint name="rlj4" deg="-100"/>
-      <joint name="rlj5" deg="70"/>
-    </frame>
-    <frame duration_s="0.3">
-      <joint name="llj3" deg="23"/>
-      <joint name="llj4" deg="-46"/>
-      <joint name="llj5" deg="23"/>
-      <joint name="rlj3" deg="60"/>
-      <joint name="rlj4" deg="-15"/>
-      <joint name="rlj5" deg="0"/>
-    </frame>
-    <frame duration_s="0.3">
-      <joint name="llj3" deg="23"/>
-      <joint name="llj4" deg="-46"/>
-      <joint name="llj5" deg="23"/>
-      <joint name="rlj3" deg="30"/>
-      <joint name="rlj4" deg="-70"/>
-      <joint name="rlj5" deg="40"/>
-    </frame>
-    <frame duration_s="0.4">
-      <joint name="rlj3" deg="23"/>
-      <joint name="llj3" deg="23"/>
-      <joint name="rlj4" deg="-46"/>
-      <joint name="llj4" deg="-46"/>
-      <joint name="rlj5" deg="23"/>
-      <joint name="llj5" deg="23"/>
-      <joint name="rlj2" deg="0"/>
-      <joint name="llj2" deg="0"/>
-      <joint name="rlj6" deg="0"/>
-      <joint name="llj6" deg="0"/>
-      <joint name="rlj1" deg="0"/>
-      <joint name="llj1" deg="0"/>
-      <joint name="rlj2" deg="-10"/>
-      <joint name="llj2" deg="-10"/>
-      <joint name="rlj6" deg="10"/>
-      <joint name="llj6" deg="10"/>
-    </frame>
-    <frame duration_s="0.4">
-      <joint name="rlj3" deg="23"/>
-      <joint name="llj3" deg="23"/>
-      <joint name="rlj4" deg="-46"/>
-      <joint name="llj4" deg="-46"/>
-      <joint name="rlj5" deg="23"/>
-      <joint name="llj5" deg="23"/>
-      <joint name="rlj2" deg="0"/>
-      <joint name="llj2" deg="0"/>
-      <joint name="rlj6" deg="0"/>
-      <joint name="llj6" deg="0"/>
-      <joint name="rlj1" deg="0"/>
-      <joint name="llj1" deg="0"/>
-    </frame>
+  <kick name="short" min_distance_m="0" max_distance_m="5" ball_forward_m="0.1602" ball_side_m="0.04604" angle_deg="0">
+    <foot duration_s="0.414" sway_m="0.0496" forward_m="0.0318" side_m="0.0147" lift_m="0.0095" pitch_deg="-17.3" lean_deg="-12.6"/>
+    <foot duration_s="0.260" sway_m="0.0625" forward_m="-0.0194" side_m="0.0013" lift_m="0.0137" pitch_deg="-2.8" lean_deg="7.9"/>
+    <foot duration_s="0.140" sway_m="0.0619" forward_m="0.1967" side_m="-0.0371" lift_m="0.0349" pitch_deg="-17.3" lean_deg="-6.3"/>
+    <foot duration_s="0.470" sway_m="0.0443" forward_m="0.0197" side_m="0.0262" lift_m="0.0161" pitch_deg="-7.0" lean_deg="-19.1"/>
+    <foot duration_s="0.379" sway_m="0.0447" forward_m="0.0490" side_m="-0.0252" lift_m="0.0147" pitch_deg="18.6" lean_deg="-11.9"/>
+    <foot duration_s="0.216" sway_m="0.0000" forward_m="0.0000" side_m="0.0000" lift_m="0.0000" pitch_deg="0.0" lean_deg="0.0"/>
   </kick>
-  <kick name="long" min_distance_m="5" max_distance_m="40" ball_forward_m="0.14" ball_side_m="0.05">
-    <frame duration_s="0.5">
-      <joint name="rlj3" deg="23"/>
-      <joint name="llj3" deg="23"/>
-      <joint name="rlj4" deg="-46"/>
-      <joint name="llj4" deg="-46"/>
-      <joint name="rlj5" deg="23"/>
-      <joint name="llj5" deg="23"/>
-      <joint name="rlj2" deg="0"/>
-      <joint name="llj2" deg="0"/>
-      <joint name="rlj6" deg="0"/>
-      <joint name="llj6" deg="0"/>
-      <joint name="rlj1" deg="0"/>
-      <joint name="llj1" deg="0"/>
-      <joint name="rlj2" deg="-10"/>
-      <joint name="llj2" deg="-10"/>
-      <joint name="rlj6" deg="10"/>
-      <joint name="llj6" deg="10"/>
-      <joint name="raj1" deg="-90"/>
-      <joint name="laj1" deg="-90"/>
-      <joint name="raj2" deg="-10"/>
-      <joint name="laj2" deg="10"/>
-      <joint name="raj3" deg="0"/>
-      <joint name="laj3" deg="0"/>
-      <joint name="raj4" deg="30"/>
-      <joint name="laj4" deg="-30"/>
-    </frame>
-    <frame duration_s="0.3">
-      <joint name="llj3" deg="23"/>
-      <joint name="llj4" deg="-46"/>
-      <joint name="llj5" deg="23"/>
-      <joint name="rlj3" deg="30"/>
-      <joint name="rlj4" deg="-90"/>
-      <joint name="rlj5" deg="60"/>
-    </frame>
-    <frame duration_s="0.25">
-      <joint name="llj3" deg="23"/>
-      <joint name="llj4" deg="-46"/>
-      <joint name="llj5" deg="23"/>
-      <joint name="rlj3" deg="0"/>
-      <joint name="rlj4" deg="-100"/>
-      <joint name="rlj5" deg="70"/>
-    </frame>
-    <frame duration_s="0.15">
-      <joint name="llj3" deg="23"/>
-      <joint name="llj4" deg="-46"/>
-      <joint name="llj5" deg="23"/>
-      <joint name="rlj3" deg="60"/>
-      <joint name="rlj4" deg="-15"/>
-      <joint name="rlj5" deg="0"/>
-    </frame>
-    <frame duration_s="0.3">
-      <joint name="llj3" deg="23"/>
-      <joint name="llj4" deg="-46"/>
-      <joint name="llj5" deg="23"/>
-      <joint name="rlj3" deg="30"/>
-      <joint name="rlj4" deg="-70"/>
-      <joint name="rlj5" deg="40"/>
-    </frame>
-    <frame duration_s="0.4">
-      <joint name="rlj3" deg="23"/>
-      <joint name="llj3" deg="23"/>
-      <joint name="rlj4" deg="-46"/>
-      <joint name="llj4" deg="-46"/>
-      <joint name="rlj5" deg="23"/>
-      <joint name="llj5" deg="23"/>
-      <joint name="rlj2" deg="0"/>
-      <joint name="llj2" deg="0"/>
-      <joint name="rlj6" deg="0"/>
-      <joint name="llj6" deg="0"/>
-      <joint name="rlj1" deg="0"/>
-      <joint name="llj1" deg="0"/>
-      <joint name="rlj2" deg="-10"/>
-      <joint name="llj2" deg="-10"/>
-      <joint name="rlj6" deg="10"/>
-      <joint name="llj6" deg="10"/>
-    </frame>
-    <frame duration_s="0.4">
-      <joint name="rlj3" deg="23"/>
-      <joint name="llj3" deg="23"/>
-      <joint name="rlj4" deg="-46"/>
-      <joint name="llj4" deg="-46"/>
-      <joint name="rlj5" deg="23"/>
-      <joint name="llj5" deg="23"/>
-      <joint name="rlj2" deg="0"/>
-      <joint name="llj2" deg="0"/>
-      <joint name="rlj6" deg="0"/>
-      <joint name="llj6" deg="0"/>
-      <joint name="rlj1" deg="0"/>
-      <joint name="llj1" deg="0"/>
-    </frame>
+  <kick name="long" min_distance_m="5" max_distance_m="40" ball_forward_m="0.1749" ball_side_m="0.06064" angle_deg="5.5">
+    <foot duration_s="0.562" sway_m="0.0449" forward_m="0.0279" side_m="0.0001" lift_m="0.0082" pitch_deg="-11.0" lean_deg="-3.0"/>
+    <foot duration_s="0.354" sway_m="0.0870" forward_m="-0.0508" side_m="0.0080" lift_m="0.0148" pitch_deg="2.9" lean_deg="14.7"/>
+    <foot duration_s="0.118" sway_m="0.0454" forward_m="0.2336" side_m="0.0070" lift_m="0.0238" pitch_deg="-21.4" lean_deg="-2.0"/>
+    <foot duration_s="0.396" sway_m="0.0556" forward_m="-0.0438" side_m="0.0029" lift_m="0.0149" pitch_deg="-7.8" lean_deg="3.1"/>
+    <foot duration_s="0.297" sway_m="0.0697" forward_m="0.0750" side_m="-0.0016" lift_m="0.0186" pitch_deg="-0.2" lean_deg="2.4"/>
+    <foot duration_s="0.409" sway_m="0.0000" forward_m="0.0000" side_m="0.0000" lift_m="0.0000" pitch_deg="0.0" lean_deg="0.0"/>
   </kick>
   <motion name="get_up_front">
     <frame duration_s="0.243">

@@ -101,6 +101,7 @@ SkillParams read(const core::XmlDocument& doc) {
     kp.max_distance_m = k.get<double>("max_distance_m");
     kp.ball_forward_m = k.get<double>("ball_forward_m");
     kp.ball_side_m = k.get<double>("ball_side_m");
+    if (k.has_attribute("angle_deg")) kp.angle_rad = k.get_in<double>("angle_deg", -45.0, 45.0) * std::numbers::pi / 180.0;
     kp.motion.name = kp.name;
     kp.motion.frames = read_frames(k);
     for (const auto& f : k.children("foot")) {

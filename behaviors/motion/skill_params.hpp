@@ -76,6 +76,7 @@ struct KickParams {
   double max_distance_m = 0;
   double ball_forward_m = 0.17;  // ball ahead of the torso centre when the kick starts
   double ball_side_m = 0.06;     // right of the centre, for the right foot (mirrored for the left)
+  double angle_rad = 0;          // the ball leaves this far toward the support foot's side of the heading
   // A right-leg kick: foot-space frames when there are any, else joint keyframes.
   KeyframeSequence motion;
   std::vector<FootFrame> foot_frames;

@@ -29,8 +29,6 @@ Status KickTo::approach(const SkillContext& ctx, SkillOutput& out) {
   const Eigen::Vector2d to_target = target_ - ball;
   const double distance = to_target.norm();
   const Eigen::Vector2d dir = distance > 1e-6 ? Eigen::Vector2d(to_target / distance) : Eigen::Vector2d(1, 0);
-  const double heading = std::atan2(dir.y(), dir.x());
-  heading_ = heading;
   kick_ = 0;
   for (std::size_t i = 0; i < p.kicks.size(); ++i)
     if (&p.kicks[i] == &p.kick_for(distance)) kick_ = i;
@@ -39,8 +37,13 @@ Status KickTo::approach(const SkillContext& ctx, SkillOutput& out) {
   const Eigen::Vector2d rel_ball = w.self.pose.to_relative(ball);
   if (rel_ball.norm() > 0.5) left_foot_ = w.self.pose.to_relative(ball + dir).y() > rel_ball.y();
   const double side = left_foot_ ? k.ball_side_m : -k.ball_side_m;
-  const Eigen::Vector2d normal(-dir.y(), dir.x());
-  const Eigen::Vector2d spot = ball - dir * k.ball_forward_m - normal * side;
+  // The ball leaves the kick angle_rad toward the support foot's side: face that far the other
+  // way, so that it goes to the target.
+  const double heading = std::atan2(dir.y(), dir.x()) + (left_foot_ ? k.angle_rad : -k.angle_rad);
+  heading_ = heading;
+  const Eigen::Vector2d facing(std::cos(heading), std::sin(heading));
+  const Eigen::Vector2d normal(-facing.y(), facing.x());
+  const Eigen::Vector2d spot = ball - facing * k.ball_forward_m - normal * side;
   const auto max = engine_->max_speed();
   WalkCommand c;
   if (dribble_) {
@@ -63,13 +66,16 @@ Status KickTo::approach(const SkillContext& ctx, SkillOutput& out) {
     c.left_m_s = std::clamp(2.0 * err.y(), -precise.left_m_s, precise.left_m_s);
     c.turn_rad_s = std::clamp(1.0 * heading_error, -precise.turn_rad_s * 0.5, precise.turn_rad_s * 0.5);
     // The sway moves the ball sideways in view by a few centimetres: stop when roughly in
-    // place and judge the placement standing still.
-    const bool near = err.norm() < p.approach.kick_tolerance_m && std::abs(heading_error) < 0.25;
+    // place and judge the placement standing still. Aligning to a tighter tolerance than the
+    // judgement's keeps a robot at the edge of it from stopping, being refused and stopping
+    // again without ever stepping.
+    const bool near = err.norm() < 0.8 * p.approach.kick_tolerance_m && std::abs(heading_error) < 0.1;
     aligned_cycles_ = near ? aligned_cycles_ + 1 : 0;
     if (aligned_cycles_ >= 3) {
       phase_ = Phase::kStop;
       settled_sum_.setZero();
       settled_cycles_ = 0;
+      rest_cycles_ = 0;
     }
   }
   out.targets = engine_->step(c, ctx.dt_s, w.self.tilt);
@@ -92,11 +98,14 @@ Status KickTo::step(const SkillContext& ctx, SkillOutput& out) {
     case Phase::kStop: {
       out.targets = engine_->step(WalkCommand{}, ctx.dt_s, ctx.world.self.tilt);
       if (!engine_->at_rest()) return Status::kRunning;
+      ++rest_cycles_;
       if (ctx.world.ball.seen_this_cycle) {
         settled_sum_ += ctx.world.ball.relative;
         ++settled_cycles_;
       }
-      if (settled_cycles_ < 8) return Status::kRunning;
+      // The kicks are tuned from a robot that has stood still for 0.8 s: the sway of the last
+      // steps dies out first.
+      if (settled_cycles_ < 8 || rest_cycles_ < kRestCycles) return Status::kRunning;
       const auto& k = ctx.params.kicks[kick_];
       const Eigen::Vector2d want(k.ball_forward_m, left_foot_ ? k.ball_side_m : -k.ball_side_m);
       const bool placed = (settled_sum_ / settled_cycles_ - want).norm() < ctx.params.approach.kick_tolerance_m;

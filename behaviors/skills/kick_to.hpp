@@ -43,6 +43,8 @@ class KickTo final : public Behaviour {
   // While stopped: the ball as seen, averaged, judged without the walk's sway in it.
   Eigen::Vector2d settled_sum_ = Eigen::Vector2d::Zero();
   int settled_cycles_ = 0;
+  int rest_cycles_ = 0;                 // standing still, walk at rest
+  static constexpr int kRestCycles = 40;
   double heading_ = 0;
 };
 

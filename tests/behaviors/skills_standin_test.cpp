@@ -173,26 +173,28 @@ TEST_P(KickOnStandin, ShortKickMovesTheBallTowardTheTarget) {
   kick_toward(GetParam(), 3.0, &dist, &dir, &fell);
   std::printf("short kick type %d: %.2f m, direction error %.1f deg%s\n", GetParam(), dist, dir * 180 / M_PI,
               fell ? ", fell" : "");
-  EXPECT_GT(dist, 0.5);
-  EXPECT_LT(std::abs(dir), 0.6);
+  EXPECT_FALSE(fell);
+  EXPECT_GT(dist, 2.5) << "far enough for a pass (envs.md 3.6: more than 2 m)";
+  EXPECT_LT(std::abs(dir), 0.3);
 }
 
-// Disabled: the long kick beats the short one on types 0 and 2 only so far (see the bench).
-TEST_P(KickOnStandin, DISABLED_LongKickGoesFurtherThanTheShortOne) {
+TEST_P(KickOnStandin, LongKickGoesFurtherThanTheShortOne) {
   double short_dist = 0, long_dist = 0, dir = 0;
   bool fell = false;
   kick_toward(GetParam(), 3.0, &short_dist, &dir, &fell);
   kick_toward(GetParam(), 12.0, &long_dist, &dir, &fell);
   std::printf("long kick type %d: %.2f m (short %.2f m), direction error %.1f deg%s\n", GetParam(), long_dist,
               short_dist, dir * 180 / M_PI, fell ? ", fell" : "");
-  EXPECT_GT(long_dist, short_dist);
-  EXPECT_LT(std::abs(dir), 0.6);
+  EXPECT_FALSE(fell);
+  EXPECT_GT(long_dist, short_dist + 1.5);
+  EXPECT_GT(long_dist, 5.0);
+  EXPECT_LT(std::abs(dir), 0.3);
 }
 
-// Only type 0's short kick is reliable on the stand-in so far: the others' distances swing with
-// the approach's last centimetres and with the build's floating point (type 2 makes 1.35 m in
-// Release and 0.3 m under ASan), and bench_skills prints every type's figures.
-INSTANTIATE_TEST_SUITE_P(TunedTypes, KickOnStandin, ::testing::Values(0));
+// Types 0 and 2 (the matches of ssl_gym play type 0). Type 1's short kick works from its spot
+// but the approach leaves it about 2 cm short sideways and its small side steps do not close
+// that, so it never kicks; bench_skills prints every type's figures.
+INSTANTIATE_TEST_SUITE_P(TunedTypes, KickOnStandin, ::testing::Values(0, 2));
 
 }  // namespace
 }  // namespace ssl::behaviors
