@@ -98,6 +98,19 @@ void MonitorState::apply_game_items(const SexpView& items) {
       game_.team_left = std::string(value.atom());
     } else if (name == "team_right") {
       game_.team_right = std::string(value.atom());
+    } else if (name == "foul") {
+      // (foul index type team unum): whole numbers, a known type and team.
+      const auto index = core::parse_int(item.child(1).atom());
+      const auto type = core::parse_int(item.child(2).atom());
+      const auto team = core::parse_int(item.child(3).atom());
+      const auto unum = core::parse_int(item.child(4).atom());
+      const auto kind = type ? foul_type_from_index(*type) : std::nullopt;
+      const Side side = team ? side_from_team_index(*team) : Side::kUnknown;
+      if (item.size() == 5 && index && *index > 0 && kind && side != Side::kUnknown && unum && *unum >= 0) {
+        fouls_.push_back({*index, *kind, side, *unum});
+      } else {
+        ++unknown_items_;
+      }
     } else if (number && item.size() == 2) {
       parameters_[std::string(name)] = *number;
     } else {

@@ -15,6 +15,7 @@
 
 #include "core/expected.hpp"
 #include "server_bridge/codec/sexp_parser.hpp"
+#include "server_bridge/net/foul.hpp"
 #include "server_bridge/percept/play_mode.hpp"
 
 namespace ssl::server_bridge {
@@ -60,6 +61,8 @@ class MonitorState {
   const std::vector<std::string>& play_modes() const { return play_modes_; }
   const MonitorGameState& game() const { return game_; }
   const GroundTruth& truth() const { return truth_; }
+  // Every (foul ...) item received, in order (each foul is sent once, by the next message).
+  const std::vector<Foul>& fouls() const { return fouls_; }
   int unknown_items() const { return unknown_items_; }
 
  private:
@@ -83,6 +86,7 @@ class MonitorState {
   MonitorGameState game_;
   std::vector<Node> nodes_;  // depth-first order
   GroundTruth truth_;
+  std::vector<Foul> fouls_;
   int unknown_items_ = 0;
   SexpDocument doc_;
 };

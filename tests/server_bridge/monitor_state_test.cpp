@@ -92,5 +92,33 @@ TEST(MonitorState, MismatchedPartialUpdateIsAnErrorAndKeepsTheScene) {
   EXPECT_FALSE(s.apply("garbage"));
 }
 
+TEST(MonitorState, FoulItemsAreCollectedInOrder) {
+  MonitorState s;
+  ASSERT_TRUE(s.apply(testing::golden("monitor_header_no_agents")));
+  // SoccerRuleItem: (foul index type team unum), team 1 left, 2 right, types as EFoulType.
+  auto kind = s.apply("((time 12.34)(play_mode 3)(foul 1 4 1 2)(foul 2 6 2 5))");
+  ASSERT_TRUE(kind) << kind.error();
+  EXPECT_EQ(*kind, MonitorUpdate::kGameStateOnly);
+  ASSERT_TRUE(s.apply("((time 12.38)(foul 3 1 1 7))"));
+  const std::vector<Foul> expected{{1, FoulType::kIncapable, Side::kLeft, 2},
+                                   {2, FoulType::kCharging, Side::kRight, 5},
+                                   {3, FoulType::kTouching, Side::kLeft, 7}};
+  EXPECT_EQ(s.fouls(), expected);
+  EXPECT_EQ(s.game().play_mode, PlayMode::kPlayOn);
+  EXPECT_EQ(foul_type_name(s.fouls()[1].type), "charging");
+}
+
+TEST(MonitorState, MalformedFoulItemsAreSkipped) {
+  for (const char* item : {"(foul)", "(foul 1 4 1)", "(foul 1 4 1 2 7)", "(foul x 4 1 2)", "(foul 0 4 1 2)",
+                           "(foul -3 4 1 2)", "(foul 1 9 1 2)", "(foul 1 -1 1 2)", "(foul 1 4 0 2)", "(foul 1 4 3 2)",
+                           "(foul 1 4 1 -2)", "(foul 1 4.5 1 2)", "(foul 99999999999999999999 4 1 2)", "(foul 1 4 1 (2))"}) {
+    MonitorState s;
+    auto kind = s.apply(std::string("((time 1)") + item + ")");
+    ASSERT_TRUE(kind) << item << ": " << kind.error();
+    EXPECT_TRUE(s.fouls().empty()) << item;
+    EXPECT_EQ(s.unknown_items(), 1) << item;
+  }
+}
+
 }  // namespace
 }  // namespace ssl::server_bridge
