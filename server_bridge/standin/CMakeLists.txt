@@ -16,6 +16,8 @@ ssl_add_layer(server_bridge/standin
     rules/referee_placement.cpp
     rules/referee_pass_mode.cpp
     rules/referee_fouls.cpp
+    rules/referee_contacts.cpp
+    rules/referee_reposition.cpp
     rules/beam_rule.cpp
     rules/self_collision.cpp
     rules/team_roster.cpp

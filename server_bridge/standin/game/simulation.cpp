@@ -305,8 +305,11 @@ void Simulation::step() {
   }
   world_.step();
   time_s_ += kStepS;
-  apply(referee_.step(referee_view()));
-  check_self_collisions();
+  const RefereeActions actions = referee_.step(referee_view());
+  apply(actions);
+  // The rule aspect records self-collision fouls before the ones its foul pass enforces.
+  record_fouls(check_self_collisions());
+  record_fouls(actions.fouls);
   if (referee_.play_mode() != before) {
     log()->info("{} at {:.2f} s, score {}:{}", server_bridge::play_mode_name(referee_.play_mode()), referee_.game_time_s(),
                 referee_.score_left(), referee_.score_right());
@@ -316,9 +319,27 @@ void Simulation::step() {
   }
 }
 
+void Simulation::record_fouls(const std::vector<CommittedFoul>& fouls) {
+  for (const CommittedFoul& f : fouls) {
+    fouls_.push_back({static_cast<int>(fouls_.size() + 1), f.type, f.side, f.unum});
+    log()->debug("foul {}: {} by {} {}", fouls_.size(), server_bridge::foul_type_name(f.type),
+                 f.side == Side::kLeft ? "left" : "right", f.unum);
+  }
+}
+
+// (foul index type team unum) for each foul no monitor message has carried yet.
+void Simulation::append_new_fouls(std::string& items) {
+  for (; fouls_reported_ < fouls_.size(); ++fouls_reported_) {
+    const server_bridge::Foul& f = fouls_[fouls_reported_];
+    items += "(foul " + std::to_string(f.index) + ' ' + std::to_string(static_cast<int>(f.type)) + ' ' +
+             std::to_string(server_bridge::team_index(f.side)) + ' ' + std::to_string(f.unum) + ')';
+  }
+}
+
 // The rule aspect's self-collision pass runs after the play-mode update of the same cycle, so
 // it sees this cycle's pause flag and game time; freezes act on the commands of the next cycle.
-void Simulation::check_self_collisions() {
+// A hit that froze anything is a foul of the robot's (left team's first).
+std::vector<CommittedFoul> Simulation::check_self_collisions() {
   std::vector<SelfCollisionRobot> robots;
   for (const auto& c : clients_) {
     // Only agents with a team are checked (GetAgentStates by team).
@@ -349,6 +370,16 @@ void Simulation::check_self_collisions() {
     }
     world_.set_frozen(change.robot, change.joint, change.frozen);
   }
+  std::vector<CommittedFoul> fouls;
+  for (const Side side : {Side::kLeft, Side::kRight}) {
+    for (const auto& hit : events.hits) {
+      if (hit.frozen.empty()) continue;
+      for (const auto& c : clients_) {
+        if (c && c->robot == hit.robot && c->side == side) fouls.push_back({FoulType::kSelfCollision, side, c->unum});
+      }
+    }
+  }
+  return fouls;
 }
 
 // What was said in the last act phase reaches the listeners (protocol.md 7).
@@ -394,6 +425,23 @@ RefereeView Simulation::referee_view() const {
   RefereeView v;
   v.ball_m = world_.ball_position();
   v.ball_velocity_m_s = world_.ball_velocity();
+  // The left GoalBox's recorder is asked first (BallStateAspect::UpdateGoalState).
+  v.ball_in_goal_box = world_.ball_in_goal_box(0) ? Side::kLeft : world_.ball_in_goal_box(1) ? Side::kRight : Side::kUnknown;
+  std::vector<const Client*> by_robot;
+  for (const auto& c : clients_) {
+    if (!c || c->robot < 0) continue;
+    if (by_robot.size() <= static_cast<std::size_t>(c->robot)) by_robot.resize(static_cast<std::size_t>(c->robot) + 1, nullptr);
+    by_robot[static_cast<std::size_t>(c->robot)] = c.get();
+  }
+  for (const RobotContactPoint& k : world_.robot_contacts()) {
+    const auto owner = [&](int robot) -> const Client* {
+      return robot >= 0 && static_cast<std::size_t>(robot) < by_robot.size() ? by_robot[static_cast<std::size_t>(robot)] : nullptr;
+    };
+    const Client* a = owner(k.robot_a);
+    const Client* b = owner(k.robot_b);
+    if (!a || !b || a->side == Side::kUnknown || b->side == Side::kUnknown) continue;
+    v.robot_contacts.push_back({a->side, a->unum, b->side, b->unum, k.point_m, k.handlers});
+  }
   for (const auto& c : clients_) {
     if (!c || c->robot < 0) continue;
     ++v.agent_count;
@@ -402,10 +450,10 @@ RefereeView Simulation::referee_view() const {
     r.side = c->side;
     r.unum = c->unum;
     r.torso_m = world_.torso_pose(c->robot).position_m;
-    const auto& model = world_.model(c->robot);
-    for (std::size_t b = 0; b < model.bodies.size(); ++b) {
-      r.bounds_m.extend(world_.body_pose(c->robot, static_cast<int>(b)).position_m.head<2>());
-    }
+    // The colliders' bounding box (GetAgentBoundingBox) and its footprint (GetAgentBoundingRect).
+    r.box_m = world_.collider_bounds(c->robot);
+    r.bounds_m = Eigen::AlignedBox2d(r.box_m.min().head<2>(), r.box_m.max().head<2>());
+    r.velocity_m_s = world_.torso_velocity_m_s(c->robot);
     r.touches_ball = world_.touched_ball(c->robot);
     v.robots.push_back(r);
     if (c->pass_requested) v.pass_requests.push_back({c->side, c->unum});
@@ -476,7 +524,7 @@ SceneSnapshot Simulation::snapshot() const {
   return scene;
 }
 
-std::string Simulation::monitor_header() const {
+std::string Simulation::monitor_header() {
   std::string out =
       "((FieldLength 30)(FieldWidth 20)(FieldHeight 40)(GoalWidth 2.1)(GoalDepth 0.6)(GoalHeight 0.8)(BorderSize 0)"
       "(FreeKickDistance 2)(WaitBeforeKickOff 30)(AgentRadius 0.4)(BallRadius 0.042)(BallMass 0.026)"
@@ -493,7 +541,9 @@ std::string Simulation::monitor_header() const {
   if (!right.empty()) out += "(team_right " + right + ")";
   out += "(half " + std::to_string(referee_.half()) + ")(score_left " + std::to_string(referee_.score_left()) +
          ")(score_right " + std::to_string(referee_.score_right()) + ")(play_mode " +
-         std::to_string(static_cast<int>(referee_.play_mode())) + "))";
+         std::to_string(static_cast<int>(referee_.play_mode())) + ")";
+  append_new_fouls(out);
+  out += ')';
   const SceneSnapshot scene = snapshot();
   SceneGraphWriter fresh;  // a header always carries the whole graph
   fresh.write(scene, true, out);
@@ -511,6 +561,7 @@ std::string Simulation::monitor_update(bool full) {
   if (reported_.half != referee_.half()) out += "(half " + std::to_string(referee_.half()) + ")";
   if (reported_.team_left != left && !left.empty()) out += "(team_left " + left + ")";
   if (reported_.team_right != right && !right.empty()) out += "(team_right " + right + ")";
+  append_new_fouls(out);
   out += ')';
   reported_ = {mode, referee_.score_left(), referee_.score_right(), referee_.half(), left, right};
   scene_cache_->writer.write(snapshot(), full || scene_changed_, out);

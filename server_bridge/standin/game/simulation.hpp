@@ -58,10 +58,16 @@ class Simulation {
   // A trainer (kill ...) took this client's robot off the field; the server closes it.
   bool killed(int client) const;
 
-  std::string monitor_header() const;
-  // The periodic monitor message: changed game items, and the scene graph, whole when its
-  // structure changed since the last call (or `full`), else only the transforms that moved.
+  // A new monitor's first message. Like every monitor message it carries the fouls recorded
+  // since the last one sent to any monitor (the server's single SoccerRuleItem), so it
+  // takes them from the others.
+  std::string monitor_header();
+  // The periodic monitor message: changed game items, new fouls, and the scene graph, whole
+  // when its structure changed since the last call (or `full`), else only the transforms that
+  // moved.
   std::string monitor_update(bool full);
+  // Every foul recorded so far, numbered from 1 (SoccerRuleAspect::GetFouls).
+  const std::vector<server_bridge::Foul>& fouls() const { return fouls_; }
 
   double time_s() const { return time_s_; }
   double game_time_s() const { return referee_.game_time_s(); }
@@ -80,7 +86,9 @@ class Simulation {
   void sense(Client& c, const VisionWorld& seen, std::vector<server_bridge::HeardMessage> heard);
   void route_says(std::vector<std::vector<server_bridge::HeardMessage>>& heard);
   void apply(const RefereeActions& actions);
-  void check_self_collisions();
+  std::vector<CommittedFoul> check_self_collisions();
+  void record_fouls(const std::vector<CommittedFoul>& fouls);
+  void append_new_fouls(std::string& items);
   RefereeView referee_view() const;
   VisionWorld vision_world() const;
   Client* find_robot(server_bridge::Side side, int unum);
@@ -102,6 +110,8 @@ class Simulation {
   bool quit_requested_ = false;
   bool scene_changed_ = true;
   std::unique_ptr<SceneCache> scene_cache_;
+  std::vector<server_bridge::Foul> fouls_;
+  std::size_t fouls_reported_ = 0;  // how many of fouls_ some monitor message has carried
   struct Reported {
     server_bridge::PlayMode play_mode = server_bridge::PlayMode::kUnknown;
     int score_left = -1;

@@ -13,12 +13,13 @@ using server_bridge::JointId;
 using server_bridge::RobotModel;
 
 struct PhysicsWorld::GeomInfo {
-  enum class Kind { kStatic, kField, kBall, kRobot };
+  enum class Kind { kStatic, kField, kBall, kRobot, kGoalBox };
   Kind kind = Kind::kStatic;
   MaterialId material = MaterialId::kDefault;
   int robot = -1;
   int body = -1;
   int touch_sensor = -1;
+  int goal = -1;  // a GoalBox: 0 left, 1 right
 };
 
 namespace {
@@ -79,9 +80,16 @@ PhysicsWorld::PhysicsWorld() {
   make_static_box({24.99, 0, 0}, {1, 51, 1});
   make_static_box({0, 25, 0}, {50.98, 1, 1});
   make_static_box({0, -25, 0}, {50.98, 1, 1});
-  // Goals (protocol.md 13.2): side posts over the full depth, back wall, top plate. The
-  // goal box used for goal detection is not solid; the referee does that geometry itself.
+  // Goals (protocol.md 13.2): side posts over the full depth, back wall, top plate, and the
+  // GoalBox: depth and width one ball diameter short of the goal's, not solid, it only records
+  // the ball touching it (a RecorderHandler), which is the referee's first goal test.
   for (const double s : {-1.0, 1.0}) {
+    dGeomID box = dCreateBox(space_, 0.6 - 2 * kBallRadiusM, 2.1 - 2 * kBallRadiusM, 0.8);
+    dGeomSetPosition(box, s * 15.3, 0, 0.4);
+    GeomInfo goal_box{GeomInfo::Kind::kGoalBox, MaterialId::kDefault};
+    goal_box.goal = s < 0 ? 0 : 1;
+    geom_infos_.push_back(goal_box);
+    dGeomSetData(box, &geom_infos_.back());
     make_static_box({s * 15.3, 1.07, 0.4}, {0.6, 0.04, 0.8});
     make_static_box({s * 15.3, -1.07, 0.4}, {0.6, 0.04, 0.8});
     make_static_box({s * 15.58, 0, 0.4}, {0.04, 2.1, 0.8});
@@ -279,6 +287,22 @@ void PhysicsWorld::place_ball(const Eigen::Vector3d& p) {
   dBodyEnable(ball_);
 }
 
+Eigen::Vector3d PhysicsWorld::torso_velocity_m_s(int robot) const {
+  return to_eigen(dBodyGetLinearVel(robots_.at(static_cast<std::size_t>(robot))->torso()));
+}
+
+Eigen::AlignedBox3d PhysicsWorld::collider_bounds(int robot) const {
+  Eigen::AlignedBox3d box;
+  for (dGeomID g : robots_.at(static_cast<std::size_t>(robot))->geoms) {
+    if (!g) continue;
+    dReal aabb[6];
+    dGeomGetAABB(g, aabb);
+    box.extend(Eigen::Vector3d(aabb[0], aabb[2], aabb[4]));
+    box.extend(Eigen::Vector3d(aabb[1], aabb[3], aabb[5]));
+  }
+  return box;
+}
+
 Eigen::Vector3d PhysicsWorld::ball_position() const { return to_eigen(dBodyGetPosition(ball_)); }
 Eigen::Vector3d PhysicsWorld::ball_velocity() const { return to_eigen(dBodyGetLinearVel(ball_)); }
 
@@ -296,6 +320,15 @@ void PhysicsWorld::collide_pair(dGeomID a, dGeomID b) {
   GeomInfo* ia = info(a);
   GeomInfo* ib = info(b);
   if (!ia || !ib) return;
+  if (ia->kind == GeomInfo::Kind::kGoalBox || ib->kind == GeomInfo::Kind::kGoalBox) {
+    // Only the ball is looked for in the GoalBox; nothing there is solid.
+    const GeomInfo* box = ia->kind == GeomInfo::Kind::kGoalBox ? ia : ib;
+    const GeomInfo* other = box == ia ? ib : ia;
+    if (other->kind != GeomInfo::Kind::kBall) return;
+    dContactGeom probe;
+    if (dCollide(a, b, 1, &probe, sizeof(dContactGeom)) > 0) ball_in_goal_box_[static_cast<std::size_t>(box->goal)] = true;
+    return;
+  }
   const bool a_static = ia->kind == GeomInfo::Kind::kStatic || ia->kind == GeomInfo::Kind::kField;
   const bool b_static = ib->kind == GeomInfo::Kind::kStatic || ib->kind == GeomInfo::Kind::kField;
   if (a_static && b_static) return;
@@ -321,6 +354,14 @@ void PhysicsWorld::collide_pair(dGeomID a, dGeomID b) {
   if (ball_touch) {
     const GeomInfo* robot_part = ia->kind == GeomInfo::Kind::kRobot ? ia : ib;
     robots_[static_cast<std::size_t>(robot_part->robot)]->touched_ball = true;
+  }
+  if (ia->kind == GeomInfo::Kind::kRobot && ib->kind == GeomInfo::Kind::kRobot) {
+    // The AgentCollisionHandlers that hear of it: every robot collider but the feet and toes.
+    const int handlers = (ia->touch_sensor < 0 ? 1 : 0) + (ib->touch_sensor < 0 ? 1 : 0);
+    for (int i = 0; handlers > 0 && i < n; ++i) {
+      const dContactGeom& g = contact[static_cast<std::size_t>(i)].geom;
+      robot_contacts_.push_back({ia->robot, ib->robot, Eigen::Vector3d(g.pos[0], g.pos[1], g.pos[2]), handlers});
+    }
   }
   for (int i = 0; i < n; ++i) {
     dContact& c = contact[static_cast<std::size_t>(i)];
@@ -383,6 +424,8 @@ void PhysicsWorld::step() {
     dBodyAddTorque(ball_, -kBallAngularDrag * w.x(), -kBallAngularDrag * w.y(), -kBallAngularDrag * w.z());
   }
   contacts_last_step_ = 0;
+  robot_contacts_.clear();
+  ball_in_goal_box_ = {false, false};
   dSpaceCollide(space_, this, &PhysicsWorld::near_callback);
   dWorldStep(world_, kStepS);
   time_s_ += kStepS;

@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include <array>
 #include <deque>
 #include <memory>
 #include <optional>
@@ -20,6 +21,15 @@ namespace ssl::standin {
 inline constexpr double kStepS = 0.02;
 inline constexpr double kBallRadiusM = 0.042;
 inline constexpr double kBallMassKg = 0.026;
+
+// One contact point between two robots in the last step, and how many of the two colliders
+// carry the real server's AgentCollisionHandler (all but feet and toes; protocol.md 13.4).
+struct RobotContactPoint {
+  int robot_a = -1;
+  int robot_b = -1;
+  Eigen::Vector3d point_m = Eigen::Vector3d::Zero();
+  int handlers = 0;
+};
 
 struct BodyPose {
   Eigen::Vector3d position_m = Eigen::Vector3d::Zero();
@@ -63,6 +73,9 @@ class PhysicsWorld {
   BodyPose body_pose(int robot, int body) const;
   BodyPose torso_pose(int robot) const { return body_pose(robot, 0); }
   Eigen::Vector3d gyro_rad_s(int robot) const;  // torso frame
+  Eigen::Vector3d torso_velocity_m_s(int robot) const;  // world
+  // The world-axis bounding box of the robot's colliders (SoccerBase::GetAgentBoundingBox).
+  Eigen::AlignedBox3d collider_bounds(int robot) const;
   Eigen::Vector3d accelerometer_m_s2(int robot) const { return robots_.at(robot)->accelerometer_m_s2; }
   const std::vector<TouchSensorState>& touch_sensors(int robot) const { return robots_.at(robot)->touch; }
   bool touched_ball(int robot) const { return robots_.at(robot)->touched_ball; }
@@ -78,6 +91,9 @@ class PhysicsWorld {
 
   double time_s() const { return time_s_; }
   std::size_t contacts_last_step() const { return contacts_last_step_; }
+  const std::vector<RobotContactPoint>& robot_contacts() const { return robot_contacts_; }
+  // The ball touched the left (0) or right (1) goal's GoalBox in the last step (protocol.md 13.2).
+  bool ball_in_goal_box(int goal) const { return ball_in_goal_box_.at(static_cast<std::size_t>(goal)); }
 
  private:
   struct GeomInfo;
@@ -104,6 +120,8 @@ class PhysicsWorld {
   std::vector<FootFeedback> foot_feedback_;
   double time_s_ = 0;
   std::size_t contacts_last_step_ = 0;
+  std::vector<RobotContactPoint> robot_contacts_;
+  std::array<bool, 2> ball_in_goal_box_{false, false};
 };
 
 }  // namespace ssl::standin

@@ -16,6 +16,7 @@ Referee::Referee(RuleParams params, std::uint64_t seed, RefereeMode mode)
   const double aw = (params_.penalty_width + params_.goal_width) / 2;
   left_area_ = Eigen::AlignedBox2d(Eigen::Vector2d(-hl, -aw), Eigen::Vector2d(-hl + params_.penalty_length, aw));
   right_area_ = Eigen::AlignedBox2d(Eigen::Vector2d(hl - params_.penalty_length, -aw), Eigen::Vector2d(hl, aw));
+  reset_fouls();
 }
 
 double Referee::mode_time_s() const {
@@ -49,7 +50,7 @@ void Referee::kick_off(Side side) {
 }
 
 Referee::Cycle Referee::begin(const RefereeView& view) const {
-  Cycle c{view.ball_m, view.ball_velocity_m_s, view.robots, view.agent_count, view.ball_in_goal_box, {}};
+  Cycle c{view.ball_m, view.ball_velocity_m_s, view.robots, view.agent_count, view.ball_in_goal_box, {}, &view};
   return c;
 }
 
@@ -68,6 +69,8 @@ void Referee::record_ball(const RefereeView& view) {
 }
 
 RefereeActions Referee::step(const RefereeView& view) {
+  // The robots' collision handlers ran during the physics step.
+  record_contacts(view);
   Cycle c = begin(view);
   // The (pass) effector acts before the physics step, on the referee state of the last cycle.
   if (mode_ == RefereeMode::kOn) {
@@ -147,6 +150,7 @@ void Referee::update(Cycle& c) {
     case PlayMode::kOffsideRight:
     case PlayMode::kUnknown: break;
   }
+  record_velocities(c);
   automatic_referee(c);
 }
 

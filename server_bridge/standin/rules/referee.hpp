@@ -5,10 +5,10 @@
 // robot placements the world must apply; the play mode, scores and game time it keeps are what
 // the GS perceptor reports.
 //
-// Not modelled (they need contact details the view does not carry): charging fouls, touching
-// groups; and the "safe reposition" search the server runs after a move
-// (GetSafeReposition), so robots go exactly to the computed targets. The self-collision freeze
-// is its own rule (self_collision.hpp).
+// Fouls (referee_fouls.cpp, referee_contacts.cpp): fallen robots, illegal defence, crowding
+// (off by default, as in the real server), touching groups and charging; every robot the
+// referee moves goes through the server's safe-reposition search (referee_reposition.cpp).
+// The self-collision freeze is its own rule (self_collision.hpp).
 #include <array>
 #include <cstdint>
 #include <optional>
@@ -64,7 +64,6 @@ class Referee {
     Agent agent;
     double time_s = 0;
   };
-  enum class Foul : std::uint8_t { kNone, kIllegalDefence, kIncapable };
   struct PlayerFouls {
     int ground = 0;
     int not_standing = 0;
@@ -72,7 +71,27 @@ class Referee {
     int inside_own_area = 0;
     int prev_inside_own_area = 0;
     int foul_time = 0;
-    Foul last = Foul::kNone;
+    FoulType last = FoulType::kNone;
+    int time_since_ball_touch = 0;  // cycles (playerTimeSinceLastBallTouch)
+    int charging_time = 0;          // cycles since the last charging check (playerChargingTime)
+  };
+  // What the foul counters' resets leave alone.
+  struct PlayerMotion {
+    int time_since_moved = 50;  // cycles since the referee last moved it (1 s at start)
+    std::array<Eigen::Vector3d, 3> velocities{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+  };
+  // A left player's contacts with one opponent since the last reset: the mean contact point.
+  struct OppCollision {
+    int unum = 0;
+    Eigen::Vector3d point_m = Eigen::Vector3d::Zero();
+    int count = 0;
+  };
+  // AgentState's touch groups: `group` indexes touch_groups_ (-1: the empty set a robot has
+  // before its first reset, which does not even hold the robot itself); `old_size` is the size
+  // its group had at the last reset.
+  struct TouchState {
+    int group = -1;
+    int old_size = 0;
   };
   struct PassState {
     double last_time_in_pass_mode = -1000;
@@ -91,6 +110,7 @@ class Referee {
     int agent_count = 0;
     Side ball_in_goal_box = Side::kUnknown;
     RefereeActions actions;
+    const RefereeView* view = nullptr;  // the positions at the start of the cycle
   };
 
   static std::size_t team(Side s) { return s == Side::kRight ? 1 : 0; }
@@ -101,7 +121,9 @@ class Referee {
 
   // Ball and robot placement (referee_placement.cpp).
   void move_ball(Cycle& c, const Eigen::Vector3d& p);
-  void move_robot(Cycle& c, RobotView& r, const Eigen::Vector3d& torso);
+  // SoccerRuleAspect::MoveAgent: `safe` runs the safe-reposition search, which with
+  // `avoid_ball` also keeps the target away from the ball.
+  void move_robot(Cycle& c, RobotView& r, const Eigen::Vector3d& torso, bool safe = true, bool avoid_ball = true);
   void clear_players_circle(Cycle& c, const Eigen::Vector3d& centre, double radius, double min_dist, Side side);
   void clear_players_box(Cycle& c, const Eigen::AlignedBox2d& box, double min_dist, Side side);
   void clear_players_before_kick_off(Cycle& c, Side kicking);
@@ -135,13 +157,31 @@ class Referee {
   void update_pass_mode(Cycle& c, Side side);
   void update_pass_mode_scoring(const Cycle& c);
 
-  // Fallen robots and illegal defence (referee_fouls.cpp).
+  // The safe-reposition search (referee_reposition.cpp).
+  Eigen::Vector3d safe_reposition(const Cycle& c, const Eigen::Vector3d& target, Side side, int unum, bool avoid_ball);
+  bool adjust_for_penalty_area(const Eigen::Vector2d& agent, Side side, int unum, Eigen::Vector2d& pos) const;
+  void sample_positions(const Eigen::Vector2d& agent, Side side, int unum, const Eigen::Vector2d& current,
+                        std::vector<Eigen::Vector2d>& candidates) const;
+
+  // Robot contacts, touching groups and charging (referee_contacts.cpp).
+  void record_contacts(const RefereeView& view);
+  void analyse_charging_fouls(Cycle& c);
+  void analyse_touch_groups(Cycle& c, Side side, bool only_newly_joined = true);
+  void penalize_touching_foul(Cycle& c, Side side, int unum, const Eigen::Vector3d& group_centre);
+  void reset_touch_groups(const Cycle& c);
+  TouchState& touch(Side side, int unum) { return touch_[team(side)][static_cast<std::size_t>(unum)]; }
+  std::size_t group_size(int group) const { return group < 0 ? 0 : touch_groups_[static_cast<std::size_t>(group)].size(); }
+
+  // Fallen robots, illegal defence, crowding (referee_fouls.cpp).
   void automatic_referee(Cycle& c);
   void reset_fouls();
   void reset_player_fouls(PlayerFouls& f) const;
   void analyse_fouls(Cycle& c, Side side);
   void clear_players_automatic(Cycle& c, Side side);
   PlayerFouls& fouls(Side side, int unum) { return fouls_[team(side)][static_cast<std::size_t>(unum)]; }
+  PlayerMotion& motion(Side side, int unum) { return motion_[team(side)][static_cast<std::size_t>(unum)]; }
+  void record_velocities(const Cycle& c);
+  void rank_ball_distances(Side side);
   bool enforceable(Side side, int unum) const;
   const Eigen::AlignedBox2d& own_penalty_area(Side side) const { return side == Side::kLeft ? left_area_ : right_area_; }
 
@@ -179,7 +219,17 @@ class Referee {
   std::optional<Agent> last_free_kick_taker_;
   std::array<PassState, 2> pass_;
   std::array<std::array<PlayerFouls, 12>, 2> fouls_{};
+  std::array<std::array<PlayerMotion, 12>, 2> motion_{};
   std::array<int, 2> inside_own_area_{0, 0};
+  std::array<int, 2> repos_inside_own_area_{0, 0};  // moved into the own area this cycle
+  // Distances to the ball and their ranks among the team's players without a foul
+  // (CalculateDistanceArrays; 1000 and rank 1 for absent players).
+  std::array<std::array<double, 12>, 2> ball_dist_{};
+  std::array<std::array<int, 12>, 2> ball_rank_{};
+  std::array<double, 2> closest_ball_dist_{1000.0, 1000.0};
+  std::array<std::array<TouchState, 12>, 2> touch_{};
+  std::vector<std::vector<Agent>> touch_groups_;
+  std::array<std::vector<OppCollision>, 12> opp_collisions_;  // kept on the left player
 };
 
 }  // namespace ssl::standin

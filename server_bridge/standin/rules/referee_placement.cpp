@@ -31,19 +31,6 @@ void Referee::move_ball(Cycle& c, const Eigen::Vector3d& p) {
   c.actions.move_ball_m = p;
 }
 
-void Referee::move_robot(Cycle& c, RobotView& r, const Eigen::Vector3d& torso) {
-  const Eigen::Vector3d shift = torso - r.torso_m;
-  r.torso_m = torso;
-  if (!r.bounds_m.isEmpty()) r.bounds_m.translate(shift.head<2>());
-  auto& moves = c.actions.move_robots;
-  const auto it = std::find_if(moves.begin(), moves.end(), [&](const RobotMove& m) { return m.side == r.side && m.unum == r.unum; });
-  if (it != moves.end()) {
-    it->torso_m = torso;
-  } else {
-    moves.push_back({r.side, r.unum, torso});
-  }
-}
-
 // Players of `side` whose footprint reaches into the circle go to `min_dist` from its centre
 // towards their own goal, or sideways when that would leave the field.
 void Referee::clear_players_circle(Cycle& c, const Eigen::Vector3d& centre, double radius, double min_dist,
@@ -96,7 +83,8 @@ void Referee::clear_players_before_kick_off(Cycle& c, Side kicking) {
   }
 }
 
-// Players of `side` nearer than `radius` (in the plane) are pushed out radially to radius + pad.
+// Players of `side` nearer than `radius` (in the plane) are pushed out radially to radius + pad
+// (RepelPlayers: its callers never ask the search to avoid the ball).
 void Referee::repel_players(Cycle& c, const Eigen::Vector3d& centre, double radius, Side side, double pad) {
   for (RobotView* r : team_of(c.robots, side, rng_)) {
     const Eigen::Vector2d away = r->torso_m.head<2>() - centre.head<2>();
@@ -106,7 +94,7 @@ void Referee::repel_players(Cycle& c, const Eigen::Vector3d& centre, double radi
                                                    : Eigen::Vector2d(side == Side::kLeft ? -1.0 : 1.0, 0.0);
     Eigen::Vector3d p = r->torso_m;
     p.head<2>() = centre.head<2>() + dir * (radius + pad);
-    move_robot(c, *r, p);
+    move_robot(c, *r, p, true, false);  // the safe search, but the ball is not avoided
   }
 }
 

@@ -35,6 +35,27 @@ struct RuleParams {
   int max_players_inside_own_area = 3;
   double foul_hold_time = 0.5;  // FoulHoldTime: a fouling robot is held in the air this long
 
+  // Crowding (MinOppDistance, Min2PlDistance, Min3PlDistance): off since 2017, all 0.
+  double min_opp_distance = 0;
+  double min_2pl_distance = 0;
+  double min_3pl_distance = 0;
+  // Touching groups: more robots than this touching each other is a foul (MaxTouchGroupSize).
+  int max_touch_group_size = 2;
+  // Charging (UseCharging, Charging*; angles in degrees, ImmunityTime an integer number of
+  // seconds as the server reads it into an int).
+  bool use_charging = true;
+  double charging_min_speed = 0.4;
+  double charging_min_ball_speed_angle_deg = 30;
+  double charging_min_delta_dist = 0.05;
+  double charging_min_delta_angle_deg = 15;
+  int charging_immunity_time = 1;
+  double charging_collision_min_time = 0.2;
+  double charging_max_ball_rules_dist = 1;
+  double charging_min_coll_ball_dist = 0.1;
+  double charging_min_collision_speed = 0.2;
+  // The safe-reposition search's bound (MaxNumSafeRepositionAttempts); 0 turns it off.
+  int max_safe_reposition_attempts = 100;
+
   // Pass mode (SoccerRuleAspect defaults; NEWS 0.7.2).
   double pass_mode_max_ball_speed = 0.05;
   double pass_mode_max_ball_dist = 0.5;

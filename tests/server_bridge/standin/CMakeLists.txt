@@ -14,6 +14,7 @@ ssl_add_test(standin_sense_tests
 ssl_add_test(standin_rules_tests
   SOURCES
     referee_test.cpp
+    referee_fouls_test.cpp
     beam_rule_test.cpp
     team_roster_test.cpp
   LIBS ssl_server_bridge_standin)
