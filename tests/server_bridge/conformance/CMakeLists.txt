@@ -7,7 +7,7 @@ ssl_add_test(standin_server_tests
   LIBS ssl_server_bridge_standin)
 
 ssl_add_test(standin_rules_via_trainer_tests
-  SOURCES rules_via_trainer_test.cpp
+  SOURCES rules_via_trainer_test.cpp fouls_via_trainer_test.cpp
   LIBS ssl_server_bridge_standin)
 
 ssl_add_fuzzer(standin_agent_input_fuzz
