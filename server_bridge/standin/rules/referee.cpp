@@ -289,9 +289,9 @@ void Referee::update_play_on(Cycle& c) {
   check_ball_left_field(c);
 }
 
-// A goal: the ball touched a goal's GoalBox (if the physics reports it) or is fully past the
+// A goal: the ball touched a goal's GoalBox (the physics reports it), or else is fully past the
 // goal line (|x| >= 15 + r) having crossed it between the posts below the bar, judged from its
-// path back along its velocity (CheckGoal). `goal` is the side whose goal it is.
+// path along its velocity (CheckGoal's analytic fallback). `goal` is the side whose goal it is.
 bool Referee::check_goal(Cycle& c) {
   Side goal = c.ball_in_goal_box;
   if (goal == Side::kUnknown) {
@@ -301,10 +301,13 @@ bool Referee::check_goal(Cycle& c) {
     // Only a ball that was still in front of the line a moment ago (one second back along its
     // velocity) counts, so a ball rolling in from behind the goal does not.
     if (std::abs(c.ball.x() - c.ball_velocity.x()) > line_x) return false;
-    Eigen::Vector3d cross = c.ball;
-    if (std::abs(c.ball_velocity.x()) > 1e-9) {
-      cross = c.ball - c.ball_velocity * (beyond / std::abs(c.ball_velocity.x()));
-    }
+    // The server divides by the signed x of the unit velocity, so into the right goal the point
+    // is found back along the path, on the line, but into the left goal as far again ahead of
+    // the ball; a ball at rest (a zero velocity normalised) never counts.
+    const double speed = c.ball_velocity.norm();
+    if (!(speed > 0) || c.ball_velocity.x() == 0) return false;
+    const Eigen::Vector3d direction = c.ball_velocity / speed;
+    const Eigen::Vector3d cross = c.ball - direction * (beyond / direction.x());
     if (!(std::abs(cross.y()) < params_.goal_width / 2 && cross.z() < params_.goal_height)) return false;
     goal = c.ball.x() < 0 ? Side::kLeft : Side::kRight;
   }

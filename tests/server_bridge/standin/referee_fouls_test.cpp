@@ -268,6 +268,35 @@ TEST(RefereeFouls, NearTheBallThePlayerNearerToItHeadingForItIsNotCharging) {
   EXPECT_EQ(count(behind.fouls, FoulType::kCharging), 1);
 }
 
+// ---- crowding ---------------------------------------------------------------------------
+
+TEST(RefereeFouls, CrowdingIsOffByDefault) {
+  Match m;
+  m.view.robots = {robot(Side::kLeft, 1, -14, 0), robot(Side::kLeft, 2, 0.3, 0), robot(Side::kLeft, 3, -0.35, 0),
+                   robot(Side::kRight, 1, 14, 0), robot(Side::kRight, 2, 0.6, 0.3)};
+  m.play_on();
+  m.step(20);
+  EXPECT_TRUE(m.fouls.empty());
+}
+
+TEST(RefereeFouls, WithTheOldDistancesTheSecondNearestToTheBallIsCrowding) {
+  RuleParams p;  // the values naosoccersim.rb had before 2017
+  p.min_opp_distance = 0.8;
+  p.min_2pl_distance = 0.4;
+  p.min_3pl_distance = 1.0;
+  Match m;
+  m.referee = Referee(p, 1);
+  m.view.robots = {robot(Side::kLeft, 1, -14, 0), robot(Side::kLeft, 2, 0.3, 0), robot(Side::kLeft, 3, -0.35, 0),
+                   robot(Side::kRight, 1, 14, 0), robot(Side::kRight, 2, 0.6, 0.3)};
+  m.play_on();
+  m.step();
+  ASSERT_FALSE(m.fouls.empty());
+  EXPECT_EQ(m.fouls[0].type, FoulType::kCrowding);
+  EXPECT_EQ(m.fouls[0].side, Side::kLeft);
+  EXPECT_EQ(m.fouls[0].unum, 3) << "second nearest, 0.35 m from the ball, an opponent 0.67 m from it";
+  EXPECT_NEAR(m.get(Side::kLeft, 3).torso_m.z(), 1.02, 1e-9) << "held like a fallen robot";
+}
+
 // ---- the safe-reposition search ---------------------------------------------------------
 
 TEST(RefereeFouls, ARepositionedRobotIsNotPutOntoAnother) {

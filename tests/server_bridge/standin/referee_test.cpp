@@ -81,6 +81,32 @@ TEST(Referee, BallNotFullyOverTheLineOrBesideThePostsIsNoGoal) {
   EXPECT_EQ(m.referee.play_mode(), PlayMode::kCornerKickLeft) << "right touched it last over its own line";
 }
 
+TEST(Referee, TheFallbackGoalTestLooksBackAlongThePathOnlyIntoTheRightGoal) {
+  // Into the right goal, rising: crossed the line at z 0.69, under the bar.
+  Match right;
+  right.play_on();
+  right.touch(Side::kLeft, 2);
+  right.ball(15.1, 0, 0.75, {1, 0, 1});
+  right.step();
+  EXPECT_EQ(right.referee.play_mode(), PlayMode::kGoalLeft);
+  // The mirror image into the left goal: the server takes the point as far ahead of the ball,
+  // at z 0.81, over the bar.
+  Match left;
+  left.play_on();
+  left.touch(Side::kRight, 1);
+  left.ball(-15.1, 0, 0.75, {-1, 0, 1});
+  left.step();
+  EXPECT_NE(left.referee.play_mode(), PlayMode::kGoalRight);
+  EXPECT_EQ(left.referee.score_right(), 0);
+  // A ball at rest past the line, found there without the GoalBox, is no goal either.
+  Match still;
+  still.play_on();
+  still.touch(Side::kLeft, 2);
+  still.ball(15.1, 0, 0.042);
+  still.step();
+  EXPECT_EQ(still.referee.score_left(), 0);
+}
+
 TEST(Referee, GoalBoxReportFromThePhysicsCountsToo) {
   Match m;
   m.play_on();
