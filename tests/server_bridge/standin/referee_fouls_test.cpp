@@ -329,9 +329,9 @@ TEST(RefereeFouls, ARepositionedRobotIsNotPutIntoItsFullPenaltyArea) {
       << m.get(Side::kLeft, 4).torso_m.transpose();
 }
 
-TEST(RefereeFouls, WithoutAFreeSpotTheOriginalTargetIsUsed) {
+TEST(RefereeFouls, WithTheSearchOffTheTargetIsUsedAsItIs) {
   RuleParams p;
-  p.max_safe_reposition_attempts = 0;  // the search off: straight onto L3
+  p.max_safe_reposition_attempts = 0;  // MaxNumSafeRepositionAttempts 0: straight onto L3
   Match m;
   m.referee = Referee(p, 1);
   m.view.robots = {robot(Side::kLeft, 1, -14, 0), robot(Side::kLeft, 2, -2.5, 1, 0.1), robot(Side::kLeft, 3, -3, -10.5),
