@@ -1,6 +1,8 @@
 #include "server_bridge/standin/game/simulation.hpp"
 
 #include <algorithm>
+#include <array>
+#include <charconv>
 #include <cmath>
 #include <numbers>
 
@@ -327,6 +329,21 @@ void Simulation::record_fouls(const std::vector<CommittedFoul>& fouls) {
   }
 }
 
+// (pass_mode_score_wait_left s) and _right while a team may not score after its pass mode; the
+// server prints the float with a stream's default six significant digits.
+void Simulation::append_pass_mode_score_wait(std::string& items) const {
+  for (const Side side : {Side::kLeft, Side::kRight}) {
+    const auto wait = referee_.pass_mode_score_wait_s(side);
+    if (!wait) continue;
+    std::array<char, 32> text{};
+    const auto r = std::to_chars(text.data(), text.data() + text.size(), static_cast<double>(static_cast<float>(*wait)),
+                                 std::chars_format::general, 6);
+    items += side == Side::kLeft ? "(pass_mode_score_wait_left " : "(pass_mode_score_wait_right ";
+    items.append(text.data(), r.ptr);
+    items += ')';
+  }
+}
+
 // (foul index type team unum) for each foul no monitor message has carried yet.
 void Simulation::append_new_fouls(std::string& items) {
   for (; fouls_reported_ < fouls_.size(); ++fouls_reported_) {
@@ -542,6 +559,7 @@ std::string Simulation::monitor_header() {
   out += "(half " + std::to_string(referee_.half()) + ")(score_left " + std::to_string(referee_.score_left()) +
          ")(score_right " + std::to_string(referee_.score_right()) + ")(play_mode " +
          std::to_string(static_cast<int>(referee_.play_mode())) + ")";
+  append_pass_mode_score_wait(out);
   append_new_fouls(out);
   out += ')';
   const SceneSnapshot scene = snapshot();
@@ -555,12 +573,14 @@ std::string Simulation::monitor_update(bool full) {
   const PlayMode mode = referee_.play_mode();
   const std::string& left = roster_.team_name(Side::kLeft);
   const std::string& right = roster_.team_name(Side::kRight);
-  if (reported_.play_mode != mode) out += "(play_mode " + std::to_string(static_cast<int>(mode)) + ")";
-  if (reported_.score_left != referee_.score_left()) out += "(score_left " + std::to_string(referee_.score_left()) + ")";
-  if (reported_.score_right != referee_.score_right()) out += "(score_right " + std::to_string(referee_.score_right()) + ")";
-  if (reported_.half != referee_.half()) out += "(half " + std::to_string(referee_.half()) + ")";
+  // GameStateItem's order: team names once known, then half, scores and play mode when changed.
   if (reported_.team_left != left && !left.empty()) out += "(team_left " + left + ")";
   if (reported_.team_right != right && !right.empty()) out += "(team_right " + right + ")";
+  if (reported_.half != referee_.half()) out += "(half " + std::to_string(referee_.half()) + ")";
+  if (reported_.score_left != referee_.score_left()) out += "(score_left " + std::to_string(referee_.score_left()) + ")";
+  if (reported_.score_right != referee_.score_right()) out += "(score_right " + std::to_string(referee_.score_right()) + ")";
+  if (reported_.play_mode != mode) out += "(play_mode " + std::to_string(static_cast<int>(mode)) + ")";
+  append_pass_mode_score_wait(out);
   append_new_fouls(out);
   out += ')';
   reported_ = {mode, referee_.score_left(), referee_.score_right(), referee_.half(), left, right};

@@ -89,6 +89,7 @@ class Simulation {
   std::vector<CommittedFoul> check_self_collisions();
   void record_fouls(const std::vector<CommittedFoul>& fouls);
   void append_new_fouls(std::string& items);
+  void append_pass_mode_score_wait(std::string& items) const;
   RefereeView referee_view() const;
   VisionWorld vision_world() const;
   Client* find_robot(server_bridge::Side side, int unum);

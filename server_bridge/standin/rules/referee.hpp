@@ -52,6 +52,9 @@ class Referee {
   int score_right() const { return score_[1]; }
   bool paused() const { return paused_; }
   double mode_time_s() const;  // time since the last play-mode change (GetModeTime)
+  // In PlayOn, while `side` may not score yet after its last pass mode: the seconds left of
+  // PassModeScoreWaitTime (the monitor's pass_mode_score_wait_left/right).
+  std::optional<double> pass_mode_score_wait_s(Side side) const;
   const RuleParams& params() const { return params_; }
 
  private:

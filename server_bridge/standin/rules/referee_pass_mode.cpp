@@ -49,6 +49,14 @@ void Referee::update_pass_mode(Cycle& c, Side side) {
   }
 }
 
+std::optional<double> Referee::pass_mode_score_wait_s(Side side) const {
+  if (play_mode_ != PlayMode::kPlayOn || side == Side::kUnknown) return std::nullopt;
+  const PassState& p = pass_[team(side)];
+  const double since = time_s_ - p.last_time_in_pass_mode;
+  if (!(since < params_.pass_mode_score_wait_time) || p.cleared_to_score) return std::nullopt;
+  return params_.pass_mode_score_wait_time - since;
+}
+
 // After a pass mode the team may score once the ball has left the 1 m circle and two different
 // teammates have touched it, or after PassModeScoreWaitTime (UpdatePassModeScoringCheckValues).
 void Referee::update_pass_mode_scoring(const Cycle& c) {

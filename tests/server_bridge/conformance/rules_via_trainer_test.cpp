@@ -160,6 +160,23 @@ TEST_F(TrainerScene, ReposMovesTheRobotOffTheFieldAwayFromTheBall) {
   EXPECT_NEAR(std::abs(torso.y()), 10.5, 0.05);  // just outside the sideline
 }
 
+TEST_F(TrainerScene, AfterPassModeTheMonitorCountsDownTheWaitBeforeTheTeamMayScore) {
+  run(trainer::play_mode(PlayMode::kPlayOn) + trainer::agent_move(1, Side::kLeft, {-3, 0, 0.4}, 0), 5);
+  run(trainer::ball_state({-2.75, 0, 0.042}, {0, 0, 0}), 20);  // still, 0.25 m in front of the torso
+  EXPECT_FALSE(monitor_->state().parameter("pass_mode_score_wait_left"));
+  EXPECT_TRUE(agent_->send("(pass)"));
+  EXPECT_EQ(run("", 5).play_mode, PlayMode::kPassLeft);
+  // PassModeDuration 4 s without a touch, then PlayOn: the team may not score for
+  // PassModeScoreWaitTime 10 s after its last cycle in pass mode.
+  EXPECT_EQ(run("", 200).play_mode, PlayMode::kPlayOn);
+  run("", 50);
+  const auto wait = monitor_->state().parameter("pass_mode_score_wait_left");
+  ASSERT_TRUE(wait);
+  EXPECT_GT(*wait, 8.5);
+  EXPECT_LT(*wait, 9.5);
+  EXPECT_FALSE(monitor_->state().parameter("pass_mode_score_wait_right"));
+}
+
 TEST_F(TrainerScene, SelectedRobotCanBeKilled) {
   run(server_bridge::trainer::select(1, Side::kLeft) + server_bridge::trainer::kill_selected(), 0);
   bool closed = false;
