@@ -107,6 +107,9 @@ void MonitorState::apply_game_items(const SexpView& items) {
       const auto kind = type ? foul_type_from_index(*type) : std::nullopt;
       const Side side = team ? side_from_team_index(*team) : Side::kUnknown;
       if (item.size() == 5 && index && *index > 0 && kind && side != Side::kUnknown && unum && *unum >= 0) {
+        if (fouls_.size() >= 2 * kMaxKeptFouls) {
+          fouls_.erase(fouls_.begin(), fouls_.end() - static_cast<std::ptrdiff_t>(kMaxKeptFouls));
+        }
         fouls_.push_back({*index, *kind, side, *unum});
       } else {
         ++unknown_items_;

@@ -61,7 +61,9 @@ class MonitorState {
   const std::vector<std::string>& play_modes() const { return play_modes_; }
   const MonitorGameState& game() const { return game_; }
   const GroundTruth& truth() const { return truth_; }
-  // Every (foul ...) item received, in order (each foul is sent once, by the next message).
+  // The (foul ...) items received, in order (each foul is sent once, by the next message): the
+  // most recent kMaxKeptFouls or more, as a long-running client keeps only those.
+  static constexpr std::size_t kMaxKeptFouls = 4096;
   const std::vector<Foul>& fouls() const { return fouls_; }
   int unknown_items() const { return unknown_items_; }
 

@@ -108,6 +108,17 @@ TEST(MonitorState, FoulItemsAreCollectedInOrder) {
   EXPECT_EQ(foul_type_name(s.fouls()[1].type), "charging");
 }
 
+TEST(MonitorState, ALongRunKeepsTheRecentFouls) {
+  MonitorState s;
+  for (int i = 1; i <= 3 * static_cast<int>(MonitorState::kMaxKeptFouls); ++i) {
+    ASSERT_TRUE(s.apply("((time 1)(foul " + std::to_string(i) + " 7 2 4))"));
+  }
+  EXPECT_GE(s.fouls().size(), MonitorState::kMaxKeptFouls);
+  EXPECT_LE(s.fouls().size(), 2 * MonitorState::kMaxKeptFouls);
+  EXPECT_EQ(s.fouls().back().index, 3 * static_cast<int>(MonitorState::kMaxKeptFouls));
+  for (std::size_t i = 1; i < s.fouls().size(); ++i) ASSERT_EQ(s.fouls()[i].index, s.fouls()[i - 1].index + 1);
+}
+
 TEST(MonitorState, MalformedFoulItemsAreSkipped) {
   for (const char* item : {"(foul)", "(foul 1 4 1)", "(foul 1 4 1 2 7)", "(foul x 4 1 2)", "(foul 0 4 1 2)",
                            "(foul -3 4 1 2)", "(foul 1 9 1 2)", "(foul 1 -1 1 2)", "(foul 1 4 0 2)", "(foul 1 4 3 2)",

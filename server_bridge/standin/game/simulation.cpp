@@ -323,10 +323,12 @@ void Simulation::step() {
 
 void Simulation::record_fouls(const std::vector<CommittedFoul>& fouls) {
   for (const CommittedFoul& f : fouls) {
-    fouls_.push_back({static_cast<int>(fouls_.size() + 1), f.type, f.side, f.unum});
-    log()->debug("foul {}: {} by {} {}", fouls_.size(), server_bridge::foul_type_name(f.type),
+    fouls_.push_back({++fouls_recorded_, f.type, f.side, f.unum});
+    ++fouls_unreported_;
+    log()->debug("foul {}: {} by {} {}", fouls_recorded_, server_bridge::foul_type_name(f.type),
                  f.side == Side::kLeft ? "left" : "right", f.unum);
   }
+  while (fouls_.size() > kKeptFouls && fouls_.size() > fouls_unreported_) fouls_.pop_front();
 }
 
 // (pass_mode_score_wait_left s) and _right while a team may not score after its pass mode; the
@@ -346,11 +348,11 @@ void Simulation::append_pass_mode_score_wait(std::string& items) const {
 
 // (foul index type team unum) for each foul no monitor message has carried yet.
 void Simulation::append_new_fouls(std::string& items) {
-  for (; fouls_reported_ < fouls_.size(); ++fouls_reported_) {
-    const server_bridge::Foul& f = fouls_[fouls_reported_];
-    items += "(foul " + std::to_string(f.index) + ' ' + std::to_string(static_cast<int>(f.type)) + ' ' +
-             std::to_string(server_bridge::team_index(f.side)) + ' ' + std::to_string(f.unum) + ')';
+  for (auto f = fouls_.end() - static_cast<std::ptrdiff_t>(fouls_unreported_); f != fouls_.end(); ++f) {
+    items += "(foul " + std::to_string(f->index) + ' ' + std::to_string(static_cast<int>(f->type)) + ' ' +
+             std::to_string(server_bridge::team_index(f->side)) + ' ' + std::to_string(f->unum) + ')';
   }
+  fouls_unreported_ = 0;
 }
 
 // The rule aspect's self-collision pass runs after the play-mode update of the same cycle, so

@@ -4,6 +4,7 @@
 // nothing of sockets: the server feeds it messages and sends what it produces, so the whole
 // game can be stepped and tested in-process, and is deterministic for a seed.
 #include <cstdint>
+#include <deque>
 #include <memory>
 #include <optional>
 #include <random>
@@ -66,8 +67,11 @@ class Simulation {
   // when its structure changed since the last call (or `full`), else only the transforms that
   // moved.
   std::string monitor_update(bool full);
-  // Every foul recorded so far, numbered from 1 (SoccerRuleAspect::GetFouls).
-  const std::vector<server_bridge::Foul>& fouls() const { return fouls_; }
+  // The fouls recorded so far, numbered from 1 (SoccerRuleAspect::GetFouls): all that no monitor
+  // message has carried yet, and of the others the most recent kKeptFouls.
+  static constexpr std::size_t kKeptFouls = 4096;
+  const std::deque<server_bridge::Foul>& fouls() const { return fouls_; }
+  int fouls_recorded() const { return fouls_recorded_; }
 
   double time_s() const { return time_s_; }
   double game_time_s() const { return referee_.game_time_s(); }
@@ -111,8 +115,9 @@ class Simulation {
   bool quit_requested_ = false;
   bool scene_changed_ = true;
   std::unique_ptr<SceneCache> scene_cache_;
-  std::vector<server_bridge::Foul> fouls_;
-  std::size_t fouls_reported_ = 0;  // how many of fouls_ some monitor message has carried
+  std::deque<server_bridge::Foul> fouls_;
+  int fouls_recorded_ = 0;
+  std::size_t fouls_unreported_ = 0;  // the last entries of fouls_, not yet in a monitor message
   struct Reported {
     server_bridge::PlayMode play_mode = server_bridge::PlayMode::kUnknown;
     int score_left = -1;
