@@ -55,8 +55,9 @@ struct CommittedFoul {
 struct RefereeView {
   Eigen::Vector3d ball_m = Eigen::Vector3d(0, 0, 0.042);
   Eigen::Vector3d ball_velocity_m_s = Eigen::Vector3d::Zero();
-  // If the physics models the goals' GoalBox recorders, the goal whose box the ball touched
-  // in this step; kUnknown otherwise (the referee then uses its own goal-line test).
+  // The goal whose GoalBox recorder saw the ball in this step (the left one is asked first;
+  // protocol.md 13.2); kUnknown when neither did, and the referee then uses its own goal-line
+  // test.
   Side ball_in_goal_box = Side::kUnknown;
   std::vector<RobotView> robots;
   // Robot-robot contacts of this step, in collision order.
