@@ -261,6 +261,32 @@ TEST_F(SelfCollisionGame, LowerArmInTheTorsoFreezesThatArmForOneSecond) {
   EXPECT_EQ(frozen_joints(), kRightArm);
 }
 
+TEST_F(SelfCollisionGame, AFreezeIsAFoulThatTheNextMonitorMessageCarries) {
+  start(0, true);
+  sim_->monitor_update(true);
+  int k = 0;
+  for (; k < 200 && frozen_joints().empty(); ++k) drive(kArmInTorso);
+  ASSERT_EQ(frozen_joints(), kRightArm);
+  ASSERT_EQ(sim_->fouls().size(), 1u) << "one hit froze the arm";
+  EXPECT_EQ(sim_->fouls().front(), (server_bridge::Foul{1, server_bridge::FoulType::kSelfCollision, Side::kLeft, 1}));
+  // (foul index type team unum), once: the next message has it, the one after does not.
+  const std::string update = sim_->monitor_update(false);
+  EXPECT_NE(update.substr(0, update.find("(RDS")).find("(foul 1 7 1 1)"), std::string::npos) << update.substr(0, 200);
+  EXPECT_EQ(sim_->monitor_update(false).find("(foul"), std::string::npos);
+}
+
+TEST_F(SelfCollisionGame, ANewMonitorsHeaderTakesThePendingFouls) {
+  start(0, true);
+  sim_->monitor_update(true);
+  for (int k = 0; k < 200 && frozen_joints().empty(); ++k) drive(kArmInTorso);
+  ASSERT_EQ(sim_->fouls_recorded(), 1);
+  // The server's single foul item: the header built for a monitor that connects now gets the
+  // foul, and the message that then goes to every monitor does not.
+  const std::string header = sim_->monitor_header();
+  EXPECT_NE(header.find("(foul 1 7 1 1)"), std::string::npos);
+  EXPECT_EQ(sim_->monitor_update(false).find("(foul"), std::string::npos);
+}
+
 TEST_F(SelfCollisionGame, NotCheckedWhileThePlayModePausesTheGame) {
   start(0, false);  // BeforeKickOff
   for (int k = 0; k < 120; ++k) {
