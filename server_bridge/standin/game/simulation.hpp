@@ -4,6 +4,7 @@
 // nothing of sockets: the server feeds it messages and sends what it produces, so the whole
 // game can be stepped and tested in-process, and is deterministic for a seed.
 #include <cstdint>
+#include <deque>
 #include <memory>
 #include <optional>
 #include <random>
@@ -58,10 +59,19 @@ class Simulation {
   // A trainer (kill ...) took this client's robot off the field; the server closes it.
   bool killed(int client) const;
 
-  std::string monitor_header() const;
-  // The periodic monitor message: changed game items, and the scene graph, whole when its
-  // structure changed since the last call (or `full`), else only the transforms that moved.
+  // A new monitor's first message. Like every monitor message it carries the fouls recorded
+  // since the last one sent to any monitor (the server's single SoccerRuleItem), so it
+  // takes them from the others.
+  std::string monitor_header();
+  // The periodic monitor message: changed game items, new fouls, and the scene graph, whole
+  // when its structure changed since the last call (or `full`), else only the transforms that
+  // moved.
   std::string monitor_update(bool full);
+  // The fouls recorded so far, numbered from 1 (SoccerRuleAspect::GetFouls): all that no monitor
+  // message has carried yet, and of the others the most recent kKeptFouls.
+  static constexpr std::size_t kKeptFouls = 4096;
+  const std::deque<server_bridge::Foul>& fouls() const { return fouls_; }
+  int fouls_recorded() const { return fouls_recorded_; }
 
   double time_s() const { return time_s_; }
   double game_time_s() const { return referee_.game_time_s(); }
@@ -80,7 +90,10 @@ class Simulation {
   void sense(Client& c, const VisionWorld& seen, std::vector<server_bridge::HeardMessage> heard);
   void route_says(std::vector<std::vector<server_bridge::HeardMessage>>& heard);
   void apply(const RefereeActions& actions);
-  void check_self_collisions();
+  std::vector<CommittedFoul> check_self_collisions();
+  void record_fouls(const std::vector<CommittedFoul>& fouls);
+  void append_new_fouls(std::string& items);
+  void append_pass_mode_score_wait(std::string& items) const;
   RefereeView referee_view() const;
   VisionWorld vision_world() const;
   Client* find_robot(server_bridge::Side side, int unum);
@@ -102,6 +115,9 @@ class Simulation {
   bool quit_requested_ = false;
   bool scene_changed_ = true;
   std::unique_ptr<SceneCache> scene_cache_;
+  std::deque<server_bridge::Foul> fouls_;
+  int fouls_recorded_ = 0;
+  std::size_t fouls_unreported_ = 0;  // the last entries of fouls_, not yet in a monitor message
   struct Reported {
     server_bridge::PlayMode play_mode = server_bridge::PlayMode::kUnknown;
     int score_left = -1;

@@ -16,6 +16,7 @@ Referee::Referee(RuleParams params, std::uint64_t seed, RefereeMode mode)
   const double aw = (params_.penalty_width + params_.goal_width) / 2;
   left_area_ = Eigen::AlignedBox2d(Eigen::Vector2d(-hl, -aw), Eigen::Vector2d(-hl + params_.penalty_length, aw));
   right_area_ = Eigen::AlignedBox2d(Eigen::Vector2d(hl - params_.penalty_length, -aw), Eigen::Vector2d(hl, aw));
+  reset_fouls();
 }
 
 double Referee::mode_time_s() const {
@@ -49,7 +50,7 @@ void Referee::kick_off(Side side) {
 }
 
 Referee::Cycle Referee::begin(const RefereeView& view) const {
-  Cycle c{view.ball_m, view.ball_velocity_m_s, view.robots, view.agent_count, view.ball_in_goal_box, {}};
+  Cycle c{view.ball_m, view.ball_velocity_m_s, view.robots, view.agent_count, view.ball_in_goal_box, {}, &view};
   return c;
 }
 
@@ -68,6 +69,8 @@ void Referee::record_ball(const RefereeView& view) {
 }
 
 RefereeActions Referee::step(const RefereeView& view) {
+  // The robots' collision handlers ran during the physics step.
+  record_contacts(view);
   Cycle c = begin(view);
   // The (pass) effector acts before the physics step, on the referee state of the last cycle.
   if (mode_ == RefereeMode::kOn) {
@@ -147,6 +150,7 @@ void Referee::update(Cycle& c) {
     case PlayMode::kOffsideRight:
     case PlayMode::kUnknown: break;
   }
+  record_velocities(c);
   automatic_referee(c);
 }
 
@@ -285,9 +289,9 @@ void Referee::update_play_on(Cycle& c) {
   check_ball_left_field(c);
 }
 
-// A goal: the ball touched a goal's GoalBox (if the physics reports it) or is fully past the
+// A goal: the ball touched a goal's GoalBox (the physics reports it), or else is fully past the
 // goal line (|x| >= 15 + r) having crossed it between the posts below the bar, judged from its
-// path back along its velocity (CheckGoal). `goal` is the side whose goal it is.
+// path along its velocity (CheckGoal's analytic fallback). `goal` is the side whose goal it is.
 bool Referee::check_goal(Cycle& c) {
   Side goal = c.ball_in_goal_box;
   if (goal == Side::kUnknown) {
@@ -297,10 +301,13 @@ bool Referee::check_goal(Cycle& c) {
     // Only a ball that was still in front of the line a moment ago (one second back along its
     // velocity) counts, so a ball rolling in from behind the goal does not.
     if (std::abs(c.ball.x() - c.ball_velocity.x()) > line_x) return false;
-    Eigen::Vector3d cross = c.ball;
-    if (std::abs(c.ball_velocity.x()) > 1e-9) {
-      cross = c.ball - c.ball_velocity * (beyond / std::abs(c.ball_velocity.x()));
-    }
+    // The server divides by the signed x of the unit velocity, so into the right goal the point
+    // is found back along the path, on the line, but into the left goal as far again ahead of
+    // the ball; a ball at rest (a zero velocity normalised) never counts.
+    const double speed = c.ball_velocity.norm();
+    if (!(speed > 0) || c.ball_velocity.x() == 0) return false;
+    const Eigen::Vector3d direction = c.ball_velocity / speed;
+    const Eigen::Vector3d cross = c.ball - direction * (beyond / direction.x());
     if (!(std::abs(cross.y()) < params_.goal_width / 2 && cross.z() < params_.goal_height)) return false;
     goal = c.ball.x() < 0 ? Side::kLeft : Side::kRight;
   }
