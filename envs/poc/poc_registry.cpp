@@ -1,5 +1,8 @@
 #include "envs/poc/poc_registry.hpp"
 
+#include <string>
+
+#include "envs/api/env_error.hpp"
 #include "envs/poc/hidden_reward.hpp"
 #include "envs/poc/hidden_reward_cycle_sweep.hpp"
 #include "envs/poc/hidden_reward_heuristic.hpp"
@@ -43,11 +46,20 @@ void register_poc_envs(EnvRegistry& registry) {
        {"num_agents", ParamType::kInt, 4, 1, 16, "agents"},
        episode_cap(),
        {"memoryless_heuristic", ParamType::kBool, 0, 0, 0,
-        "the baseline is the memoryless cycle sweep instead of the sweep-and-gather with memory"}},
+        "the baseline is the memoryless cycle sweep instead of the sweep-and-gather with memory"},
+       {"memoryless_message_delay", ParamType::kInt, 0, 0, HiddenRewardCycleSweep::kMaxMessageDelay,
+        "steps after which the memoryless sweep's agents read a teammate's flag (1: as A3C3 messages arrive)"}},
       [](const ResolvedParams& p) { return std::make_unique<HiddenReward>(hidden_reward_config(p)); },
       [](const ResolvedParams& p) -> std::unique_ptr<JointPolicy> {
         const HiddenRewardConfig c = hidden_reward_config(p);
-        if (p.get_bool("memoryless_heuristic")) return std::make_unique<HiddenRewardCycleSweep>(c.grid_size, c.num_agents);
+        const int delay = p.get_int("memoryless_message_delay");
+        if (p.get_bool("memoryless_heuristic")) {
+          return std::make_unique<HiddenRewardCycleSweep>(c.grid_size, c.num_agents, delay);
+        }
+        if (delay != 0) {
+          throw EnvError("poc/hidden_reward: memoryless_message_delay " + std::to_string(delay) +
+                         " applies to the memoryless sweep only (set memoryless_heuristic=1)");
+        }
         return std::make_unique<HiddenRewardHeuristic>(c.grid_size, c.num_agents);
       }});
   registry.add(EnvEntry{

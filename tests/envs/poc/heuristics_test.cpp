@@ -2,8 +2,12 @@
 // must be clearly better than chance: mean team return over 200 seeded episodes each.
 #include <gtest/gtest.h>
 
+#include <array>
+
+#include "envs/api/env_error.hpp"
 #include "envs/api/episode_rollout.hpp"
 #include "envs/api/random_policy.hpp"
+#include "envs/poc/hidden_reward.hpp"
 #include "envs/poc/hidden_reward_cycle_sweep.hpp"
 #include "envs/poc/navigation_heuristic.hpp"
 #include "envs/poc/poc_registry.hpp"
@@ -63,6 +67,48 @@ TEST(Heuristics, HiddenRewardMemorylessSweepTrailsTheOneWithMemory) {
   const double with_memory = mean_return(*env, *memory, kEpisodes, kFirstSeed);
   EXPECT_GT(memoryless, 80.0);
   EXPECT_LT(memoryless, with_memory);
+}
+
+// With a message delay of 1 a teammate's flag reaches the others one step late, as an A3C3
+// message does; the agent on the target knows its own flag at once.
+TEST(Heuristics, DelayedSweepReadsTeammatesFlagsOneStepLate) {
+  HiddenReward env;
+  HiddenRewardCycleSweep now(5, 4, 0);
+  HiddenRewardCycleSweep late(5, 4, 1);
+  now.reset(0);
+  late.reset(0);
+  env.reset(1);
+  // Agent 0 stands on the target; agent 1 is two cells to its +x side, where the sweep goes +x.
+  env.set_state({Cell{2, 2}, {Cell{2, 2}, Cell{4, 2}, Cell{0, 0}, Cell{1, 3}}, 1, 0});
+  std::array<int, 4> a_now{}, a_late{};
+  now.act(env.last(), a_now);
+  late.act(env.last(), a_late);
+  EXPECT_EQ(a_now[0], kStay);
+  EXPECT_EQ(a_late[0], kStay);
+  EXPECT_EQ(a_now[1], action_along_x(-1));              // walks back to the flag
+  EXPECT_EQ(a_late[1], cycle_sweep_move(Cell{4, 2}, 5));  // has not heard of it yet
+  env.step(a_late);
+  late.act(env.last(), a_late);
+  const Cell one = env.state().agents[1];
+  EXPECT_EQ(a_late[1], step_toward(one, Cell{2, 2}, 5));  // the flag of the last step arrived
+}
+
+TEST(Heuristics, HiddenRewardDelayedSweepScoresBelowTheUndelayedOne) {
+  const EnvRegistry registry = poc_registry();
+  auto env = registry.make("poc/hidden_reward");
+  EnvParams p;
+  p.set("memoryless_heuristic", true);
+  auto undelayed = registry.make_heuristic("poc/hidden_reward", p);
+  p.set("memoryless_message_delay", 1);
+  auto delayed = registry.make_heuristic("poc/hidden_reward", p);
+  const double with_delay = mean_return(*env, *delayed, kEpisodes, kFirstSeed);
+  EXPECT_GT(with_delay, 80.0);
+  EXPECT_LT(with_delay, mean_return(*env, *undelayed, kEpisodes, kFirstSeed));
+  // The delay is an option of the memoryless sweep alone.
+  EnvParams bad;
+  bad.set("memoryless_message_delay", 1);
+  EXPECT_THROW(registry.make_heuristic("poc/hidden_reward", bad), EnvError);
+  EXPECT_THROW(HiddenRewardCycleSweep(5, 4, -1), std::invalid_argument);
 }
 
 TEST(Heuristics, NavigationAssignmentCoversEveryLandmarkEveryTime) {
