@@ -25,6 +25,11 @@ struct A3c3Config {
   // vector. Off by default everywhere.
   bool critic_actions = false;
   bool critic_messages = false;
+  // Beyond the original: the critic also sees the agent's own local observation. Where rewards
+  // are per agent (Hidden Reward, a3c3.md §1.3 spread_rewards) but every agent gets the same
+  // central observation, the critic cannot tell whose return it is predicting without it, and
+  // its V is the team's mean, not the agent's.
+  bool critic_observation = false;
 
   // Training (a3c3.md §1.3, §4).
   double gamma = 0.9;

@@ -19,7 +19,8 @@ A3c3Model::A3c3Model(const A3c3EnvSizes& env, const A3c3Config& config)
       comm_size_(config.comm_size),
       critic_(config.critic),
       critic_actions_(config.critic_actions),
-      critic_messages_(config.critic_messages) {
+      critic_messages_(config.critic_messages),
+      critic_observation_(config.critic_observation) {
   if (env.observation <= 0 || env.actions <= 0 || env.senders < 0 || config.comm_size < 0) {
     throw std::invalid_argument("A3c3Model: observation " + std::to_string(env.observation) + ", actions " +
                                 std::to_string(env.actions) + ", senders " + std::to_string(env.senders) +
@@ -29,7 +30,7 @@ A3c3Model::A3c3Model(const A3c3EnvSizes& env, const A3c3Config& config)
     throw std::invalid_argument("A3c3Model: a centralized critic needs a central observation");
   }
   if (critic_has_extra_inputs() && critic_ != CriticKind::kCentral) {
-    throw std::invalid_argument("A3c3Model: only the centralized critic takes actions or messages as inputs");
+    throw std::invalid_argument("A3c3Model: only the centralized critic takes actions, messages or observations as inputs");
   }
   if (critic_actions_ && env.agents < 2) {
     throw std::invalid_argument("A3c3Model: the critic's action inputs need the team size (2 or more agents), got " +

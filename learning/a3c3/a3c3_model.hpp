@@ -38,11 +38,15 @@ class A3c3Model {
   int received_size() const { return env_.senders * comm_size_; }  // S·C
   int actor_input_size() const { return env_.observation + received_size(); }
   // The centralized critic's input column: [central observation | one-hot actions of the other
-  // N-1 agents in agent order | received messages], the last two only when configured.
+  // N-1 agents in agent order | received messages | own observation], the last three only when
+  // configured.
   int critic_action_inputs() const { return critic_actions_ ? (env_.agents - 1) * env_.actions : 0; }
   int critic_message_inputs() const { return critic_messages_ ? received_size() : 0; }
-  int critic_input_size() const { return env_.central_observation + critic_action_inputs() + critic_message_inputs(); }
-  bool critic_has_extra_inputs() const { return critic_actions_ || critic_messages_; }
+  int critic_observation_inputs() const { return critic_observation_ ? env_.observation : 0; }
+  int critic_input_size() const {
+    return env_.central_observation + critic_action_inputs() + critic_message_inputs() + critic_observation_inputs();
+  }
+  bool critic_has_extra_inputs() const { return critic_actions_ || critic_messages_ || critic_observation_; }
 
   const MlpShape& actor_trunk() const { return actor_trunk_; }
   const MlpShape& policy_head() const { return policy_head_; }
@@ -75,6 +79,7 @@ class A3c3Model {
   CriticKind critic_;
   bool critic_actions_;
   bool critic_messages_;
+  bool critic_observation_;
   MlpShape actor_trunk_;
   MlpShape policy_head_;
   MlpShape critic_trunk_;

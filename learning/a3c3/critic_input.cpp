@@ -2,8 +2,8 @@
 
 namespace ssl::learning {
 
-void fill_critic_inputs(const A3c3Model& model, const envs::AgentMatrix& central, const Mat<float>& action_columns,
-                        const envs::AgentMatrix& received, Mat<float>& out) {
+void fill_critic_inputs(const A3c3Model& model, const envs::AgentMatrix& central, const envs::AgentMatrix& observations,
+                        const Mat<float>& action_columns, const envs::AgentMatrix& received, Mat<float>& out) {
   const auto agents = central.rows();
   const int c = model.env().central_observation;
   const int a = model.env().actions;
@@ -19,7 +19,13 @@ void fill_critic_inputs(const A3c3Model& model, const envs::AgentMatrix& central
         row += a;
       }
     }
-    if (model.critic_message_inputs() > 0) column.segment(row, model.critic_message_inputs()) = received.row(i).transpose();
+    if (model.critic_message_inputs() > 0) {
+      column.segment(row, model.critic_message_inputs()) = received.row(i).transpose();
+      row += model.critic_message_inputs();
+    }
+    if (model.critic_observation_inputs() > 0) {
+      column.segment(row, model.critic_observation_inputs()) = observations.row(i).transpose();
+    }
   }
 }
 

@@ -55,7 +55,7 @@ void TeamActor::act(std::span<const float> params, const envs::TimeStep& ts, Rng
   if (!with_values) return;
   if (model_.critic_has_extra_inputs()) {
     one_hot_actions(actions_, model_.env().actions, one_hot_);
-    fill_critic_inputs(model_, ts.central_observations, one_hot_, received_, critic_in_);
+    fill_critic_inputs(model_, ts.central_observations, ts.observations, one_hot_, received_, critic_in_);
     net_.values(params, critic_in_, agents_);
   } else {
     net_.values(params, columns(ts.central_observations), agents_);
@@ -80,7 +80,7 @@ void TeamActor::values_of(std::span<const float> params, const envs::TimeStep& t
     throw std::logic_error("TeamActor::values_of: a critic that sees actions bootstraps through act()");
   }
   if (model_.critic_has_extra_inputs()) {
-    fill_critic_inputs(model_, ts.central_observations, one_hot_, received_, critic_in_);
+    fill_critic_inputs(model_, ts.central_observations, ts.observations, one_hot_, received_, critic_in_);
     net_.values(params, critic_in_, agents_);
     return;
   }

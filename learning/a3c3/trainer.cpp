@@ -109,11 +109,10 @@ TrainingReport train(const Experiment& e, const envs::EnvRegistry& registry, con
     // Equal parameter counts do not make equal networks (critic_inputs 1 and 2 can give the
     // same critic width): the critic's inputs must be the ones it was trained on.
     const A3c3Config was = parse_experiment(c.experiment_xml, options.resume_from->string()).a3c3;
-    if (was.critic_actions != e.a3c3.critic_actions || was.critic_messages != e.a3c3.critic_messages) {
+    if (critic_inputs_code(was) != critic_inputs_code(e.a3c3)) {
       throw CheckpointError(options.resume_from->string() + ": its critic was trained with critic_inputs " +
-                            std::to_string((was.critic_actions ? 1 : 0) + (was.critic_messages ? 2 : 0)) +
-                            ", this experiment asks for " +
-                            std::to_string((e.a3c3.critic_actions ? 1 : 0) + (e.a3c3.critic_messages ? 2 : 0)));
+                            std::to_string(critic_inputs_code(was)) + ", this experiment asks for " +
+                            std::to_string(critic_inputs_code(e.a3c3)));
     }
     if (c.worker_episodes.size() != state.worker_episodes.size()) {
       throw CheckpointError(options.resume_from->string() + ": written by a run with " +

@@ -140,6 +140,7 @@ Experiment build(const core::XmlElement& root, const std::string& source) {
   const int critic_inputs = alg.get<int>("critic_inputs");
   c.critic_actions = (critic_inputs & 1) != 0;
   c.critic_messages = (critic_inputs & 2) != 0;
+  c.critic_observation = (critic_inputs & 4) != 0;
   if (critic_inputs != 0 && c.critic == CriticKind::kLocal) {
     alg.fail("critic_inputs extend the centralized critic; a3c2's local critic has none");
   }
@@ -204,6 +205,10 @@ Experiment parse_experiment(std::string_view text, const std::string& source_nam
   return resolve(doc, source_name, overrides);
 }
 
+int critic_inputs_code(const A3c3Config& c) {
+  return (c.critic_actions ? 1 : 0) + (c.critic_messages ? 2 : 0) + (c.critic_observation ? 4 : 0);
+}
+
 std::string experiment_to_xml(const Experiment& e) {
   Values v;
   const A3c3Config& c = e.a3c3;
@@ -230,7 +235,7 @@ std::string experiment_to_xml(const Experiment& e) {
       {"algorithm.adam_beta1", num(c.adam.beta1)},
       {"algorithm.adam_beta2", num(c.adam.beta2)},
       {"algorithm.adam_epsilon", num(c.adam.epsilon)},
-      {"algorithm.critic_inputs", std::to_string((c.critic_actions ? 1 : 0) + (c.critic_messages ? 2 : 0))},
+      {"algorithm.critic_inputs", std::to_string(critic_inputs_code(c))},
       {"network.comm_hidden", std::to_string(c.comm_hidden)},
       {"network.hidden1", std::to_string(c.hidden1)},
       {"network.hidden2", std::to_string(c.hidden2)},

@@ -40,6 +40,10 @@ Experiment load_experiment(const std::filesystem::path& file, const std::vector<
 Experiment parse_experiment(std::string_view text, const std::string& source_name,
                             const std::vector<std::string>& overrides = {});
 
+// The value of algorithm.critic_inputs that gives `config`'s critic its inputs (the sum of the
+// flags 1 actions, 2 messages, 4 own observation).
+int critic_inputs_code(const A3c3Config& config);
+
 // The experiment as a complete XML document (every value spelled out) that parses back to it.
 std::string experiment_to_xml(const Experiment& experiment);
 

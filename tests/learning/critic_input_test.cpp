@@ -9,7 +9,7 @@
 namespace ssl::learning {
 namespace {
 
-A3c3Config config(bool actions, bool messages) {
+A3c3Config config(bool actions, bool messages, bool observation = false) {
   A3c3Config c;
   c.comm_size = 2;
   c.comm_hidden = 4;
@@ -17,6 +17,7 @@ A3c3Config config(bool actions, bool messages) {
   c.hidden2 = 4;
   c.critic_actions = actions;
   c.critic_messages = messages;
+  c.critic_observation = observation;
   return c;
 }
 
@@ -30,8 +31,9 @@ TEST(CriticInput, ColumnsAreCentralThenOtherAgentsActionsThenOwnMessages) {
   received << 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12;
   Mat<float> one_hot;
   one_hot_actions(std::vector<int>{2, 0, 1}, 3, one_hot);
+  const envs::AgentMatrix observations = envs::AgentMatrix::Constant(3, 1, -7);  // not read: option off
   Mat<float> out;
-  fill_critic_inputs(model, central, one_hot, received, out);
+  fill_critic_inputs(model, central, observations, one_hot, received, out);
   ASSERT_EQ(out.rows(), 12);
   ASSERT_EQ(out.cols(), 3);
   Eigen::VectorXf agent1(12);
@@ -41,6 +43,56 @@ TEST(CriticInput, ColumnsAreCentralThenOtherAgentsActionsThenOwnMessages) {
   Eigen::VectorXf agent0(12);
   agent0 << 10, 11, 1, 0, 0, 0, 1, 0, 1, 2, 3, 4;
   EXPECT_EQ(out.col(0), agent0);
+}
+
+// Every agent of Hidden Reward gets the same central observation; its own observation, last,
+// tells the critic whose return it predicts.
+TEST(CriticInput, OwnObservationComesLastAndDiffersPerAgent) {
+  // 3 agents, observation 2, central 2, actions 3, S = 2 senders of C = 2 values.
+  const A3c3Model model({2, 2, 3, 2, 3}, config(false, true, true));
+  ASSERT_EQ(model.critic_observation_inputs(), 2);
+  ASSERT_EQ(model.critic_input_size(), 2 + 2 * 2 + 2);
+  EXPECT_TRUE(model.critic_has_extra_inputs());
+  envs::AgentMatrix central(3, 2);
+  central << 10, 11, 10, 11, 10, 11;  // the same for everyone
+  envs::AgentMatrix observations(3, 2);
+  observations << 1, 2, 3, 4, 5, 6;
+  envs::AgentMatrix received(3, 4);
+  received << 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12;
+  Mat<float> out;
+  fill_critic_inputs(model, central, observations, Mat<float>(), received, out);
+  ASSERT_EQ(out.rows(), 8);
+  Eigen::VectorXf agent2(8);
+  agent2 << 10, 11, 9, 10, 11, 12, 5, 6;  // central | received | own observation
+  EXPECT_EQ(out.col(2), agent2);
+  EXPECT_NE(out.col(0), out.col(1));
+
+  // Without messages the observation follows the central part directly, and the acting code
+  // feeds each agent's own row.
+  const A3c3Model own_only({2, 2, 3, 2, 3}, config(false, false, true));
+  ASSERT_EQ(own_only.critic_input_size(), 4);
+  std::vector<float> params(own_only.parameter_count());
+  Rng init(3);
+  own_only.initialize<float>(init, params);
+  TeamActor actor(own_only, 3, {});
+  envs::TimeStep ts;
+  ts.observations = observations;
+  ts.central_observations = central;
+  actor.begin_episode();
+  Rng rng(4);
+  actor.act(params, ts, rng, false, true);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_TRUE(actor.critic_inputs().col(i).tail(2).isApprox(observations.row(i).transpose())) << i;
+  }
+  // A bootstrap (values_of) builds the same input.
+  const Eigen::VectorXf acting = actor.net().value_output().leftCols(3).transpose();
+  actor.values_of(params, ts);
+  EXPECT_TRUE(actor.net().value_output().leftCols(3).transpose().isApprox(acting));
+  EXPECT_NE(acting(0), acting(1));
+
+  auto local = config(false, false, true);
+  local.critic = CriticKind::kLocal;
+  EXPECT_THROW(A3c3Model({2, 2, 3, 2, 3}, local), std::invalid_argument);
 }
 
 TEST(CriticInput, OptionsOffLeaveTheCentralObservationAlone) {

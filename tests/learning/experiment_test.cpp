@@ -46,13 +46,16 @@ TEST(Experiment, OverridesAreAppliedAndValidated) {
 
 TEST(Experiment, CriticInputsSelectActionsAndMessages) {
   EXPECT_FALSE(parse_experiment(valid(), "valid.xml").a3c3.critic_actions);  // default 0 (a3c3.md §1.1)
-  for (int k = 0; k < 4; ++k) {
+  for (int k = 0; k < 8; ++k) {
     const auto e = parse_experiment(valid(), "valid.xml", {"algorithm.critic_inputs=" + std::to_string(k)});
     EXPECT_EQ(e.a3c3.critic_actions, (k & 1) != 0) << k;
     EXPECT_EQ(e.a3c3.critic_messages, (k & 2) != 0) << k;
+    EXPECT_EQ(e.a3c3.critic_observation, (k & 4) != 0) << k;
+    EXPECT_EQ(critic_inputs_code(e.a3c3), k);
     const auto again = parse_experiment(experiment_to_xml(e), "resolved.xml");
     EXPECT_EQ(again.a3c3.critic_actions, e.a3c3.critic_actions) << k;
     EXPECT_EQ(again.a3c3.critic_messages, e.a3c3.critic_messages) << k;
+    EXPECT_EQ(again.a3c3.critic_observation, e.a3c3.critic_observation) << k;
   }
 }
 
@@ -86,7 +89,9 @@ TEST(Experiment, InvalidFilesGiveClearErrors) {
       {"unknown_override", valid(), {"algorithm.gama=0.5"}, "unknown key 'algorithm.gama'"},
       {"override_range", valid(), {"workers.count=0"}, "count"},
       {"override_syntax", valid(), {"gamma"}, "expected key=value"},
-      {"critic_inputs_range", valid(), {"algorithm.critic_inputs=4"}, "critic_inputs"},
+      {"critic_inputs_range", valid(), {"algorithm.critic_inputs=8"}, "critic_inputs"},
+      {"critic_inputs_negative", valid(), {"algorithm.critic_inputs=-1"}, "critic_inputs"},
+      {"critic_observation_local", valid(), {"algorithm.critic_inputs=4", "algorithm.name=a3c2"}, "local critic has none"},
       {"critic_inputs_local", valid(), {"algorithm.critic_inputs=1", "algorithm.name=a3c2"}, "local critic has none"},
       {"critic_messages_without_comm", valid(), {"algorithm.critic_inputs=2", "algorithm.comm_size=0"},
        "comm_size is 0"},
