@@ -7,6 +7,11 @@
 namespace ssl::envs::poc {
 namespace {
 
+// Counters that say what a return is made of (the return alone mixes a late find with a slow
+// gathering): 1 on the step the target is first stood on, and the agents on it after each step.
+constexpr Eigen::Index kFound = 0;
+constexpr Eigen::Index kOnTarget = 1;
+
 EnvSpec make_spec(const HiddenRewardConfig& c) {
   EnvSpec spec;
   spec.name = "poc/hidden_reward";
@@ -18,6 +23,7 @@ EnvSpec make_spec(const HiddenRewardConfig& c) {
   spec.num_senders = c.num_agents - 1;           // all-to-all
   spec.reward_kind = RewardKind::kPerAgent;      // spread_rewards (a3c3.md 1.3)
   spec.max_episode_steps = c.max_episode_steps;
+  spec.metric_names = {"found", "on_target"};
   return spec;
 }
 
@@ -64,7 +70,11 @@ void HiddenReward::on_step(std::span<const int> actions, TimeStep& out) {
     out.rewards(static_cast<Eigen::Index>(i)) =
         state_.agents[i] == state_.target ? static_cast<float>(on_target) : 0.0F;
   }
-  if (on_target > 0 && state_.found_at < 0) state_.found_at = state_.timer;
+  if (on_target > 0 && state_.found_at < 0) {
+    state_.found_at = state_.timer;
+    out.metrics(kFound) = 1.0F;
+  }
+  out.metrics(kOnTarget) = static_cast<float>(on_target);
   out.terminated = is_last_step(state_);
   ++state_.timer;
   write_observations(out);

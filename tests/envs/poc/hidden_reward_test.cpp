@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <string>
+#include <vector>
 
 #include "envs/api/message_routing.hpp"
 
@@ -21,6 +23,7 @@ TEST(HiddenReward, SpecFollowsEnvsMd) {
   EXPECT_EQ(s.num_actions, 5);
   EXPECT_EQ(s.num_senders, 3);
   EXPECT_EQ(s.reward_kind, RewardKind::kPerAgent);
+  EXPECT_EQ(s.metric_names, (std::vector<std::string>{"found", "on_target"}));
 }
 
 TEST(HiddenReward, ResetObservesPositionsAndFlagsButNeverTheTarget) {
@@ -60,10 +63,14 @@ TEST(HiddenReward, HandWorkedFoundAtOnce) {
   EXPECT_FLOAT_EQ(ts.observations(1, 0), 1);
   EXPECT_FLOAT_EQ(ts.observations(0, 0), 0);
   EXPECT_FALSE(ts.done());
+  EXPECT_FLOAT_EQ(ts.metrics(0), 1);  // found at this step
+  EXPECT_FLOAT_EQ(ts.metrics(1), 2);  // two agents on the target
   for (int t = 2; t <= 8; ++t) {
     const TimeStep& mid = env.step(kAllStay);
     EXPECT_FALSE(mid.done()) << "step " << t;
     EXPECT_FLOAT_EQ(mid.team_reward, 4);
+    EXPECT_FLOAT_EQ(mid.metrics(0), 0) << "found once only";
+    EXPECT_FLOAT_EQ(mid.metrics(1), 2);
   }
   const TimeStep& last = env.step(kAllStay);
   EXPECT_TRUE(last.terminated);
@@ -78,6 +85,8 @@ TEST(HiddenReward, NeverFoundEndsAfterSixteenSteps) {
     const TimeStep& ts = env.step(kAllStay);
     ASSERT_FALSE(ts.done()) << "step " << t;
     EXPECT_FLOAT_EQ(ts.team_reward, 0);
+    EXPECT_FLOAT_EQ(ts.metrics(0), 0);
+    EXPECT_FLOAT_EQ(ts.metrics(1), 0);
   }
   const TimeStep& last = env.step(kAllStay);
   EXPECT_TRUE(last.terminated);
