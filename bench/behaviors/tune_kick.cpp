@@ -217,7 +217,7 @@ Outcome attempt(SoloRobot& robot, const behaviors::SkillParams& params, const Ki
   }
   o.fell = lowest < 0.6;
   o.distance_m = last.x() - placed.x();
-  o.side_m = (last.y() - placed.y()) * (left ? -1 : 1);  // outward of the kicking foot
+  o.side_m = (last.y() - placed.y()) * (left ? -1 : 1);  // toward the support foot's side
   // A fall costs more than any distance earns, and less the longer the robot stayed up, so
   // the search has a slope toward kicks it survives.
   const double reach = g_target_m > 0 ? -std::abs(o.distance_m - g_target_m) : o.distance_m;
@@ -231,6 +231,8 @@ std::string kick_xml(const KickParams& k, const std::string& original) {
   open = open.substr(0, open.find('>') + 1);
   bench::set_attribute(open, "kick", "ball_forward_m", k.ball_forward_m);
   bench::set_attribute(open, "kick", "ball_side_m", k.ball_side_m);
+  if (open.find(" angle_deg=\"") == std::string::npos) open.insert(open.size() - 1, " angle_deg=\"0\"");
+  bench::set_attribute(open, "kick", "angle_deg", k.angle_rad * kDeg);
   std::string x = "  " + open + "\n";
   char buf[200];
   for (const auto& f : k.foot_frames) {
@@ -354,14 +356,23 @@ int main(int argc, char** argv) {
                 best, cma.sigma());
     std::fflush(stdout);
   }
-  const KickParams k = decode(best_x, *base);
+  KickParams k = decode(best_x, *base);
   std::printf("best: score %.3f; repeats with placement errors:\n", best);
+  // The mean direction of the repeats becomes the kick's angle_deg, which KickTo aims off by.
+  double angle_sum = 0;
+  int angles = 0;
   for (std::size_t i = 0; i < offsets.size(); ++i) {
     const auto& off = offsets[i];
     const Outcome o = attempt(robot, params, k, off, i % 2 == 1);
     std::printf("  offset (%.3f, %.3f): ball %.2f m ahead, %.2f m to the side%s\n", off.x(), off.y(), o.distance_m,
                 o.side_m, o.fell ? ", fell" : "");
+    if (!o.fell && o.distance_m > 0.5) {
+      angle_sum += std::atan2(o.side_m, o.distance_m);
+      ++angles;
+    }
   }
+  if (angles > 0) k.angle_rad = angle_sum / angles;
+  std::printf("angle toward the support foot's side: %.1f deg\n", k.angle_rad * kDeg);
   std::printf("%s\n", kick_xml(k, bench::read_text(bench::skills_file(type))).c_str());
   if (!out.empty()) {
     write_kick(k, type, out);
