@@ -7,189 +7,21 @@
   <fast_walk step_period_s="0.1577" double_support="0.2258" lift_m="0.0609" sway_m="0.01774" max_forward_m="0.1014" step_change_m="0.02317" balance_gain="0.09257" foot_height_m="0.3745" foot_forward_m="-0.03157" foot_spread_m="-0.001761" torso_lean_deg="4.797" blend_per_step="0.3454"/>
   <head scan_amplitude_deg="100" scan_period_s="4" pitch_deg="-20"/>
   <approach position_tolerance_m="0.15" heading_tolerance_deg="12" slow_down_m="0.4" turn_gain="1.2" kick_tolerance_m="0.03"/>
-  <kick name="short" min_distance_m="0" max_distance_m="5" ball_forward_m="0.2" ball_side_m="0.06">
-    <frame duration_s="0.5">
-      <joint name="rlj3" deg="23"/>
-      <joint name="llj3" deg="23"/>
-      <joint name="rlj4" deg="-46"/>
-      <joint name="llj4" deg="-46"/>
-      <joint name="rlj5" deg="23"/>
-      <joint name="llj5" deg="23"/>
-      <joint name="rlj2" deg="0"/>
-      <joint name="llj2" deg="0"/>
-      <joint name="rlj6" deg="0"/>
-      <joint name="llj6" deg="0"/>
-      <joint name="rlj1" deg="0"/>
-      <joint name="llj1" deg="0"/>
-      <joint name="rlj2" deg="-10"/>
-      <joint name="llj2" deg="-10"/>
-      <joint name="rlj6" deg="10"/>
-      <joint name="llj6" deg="10"/>
-      <joint name="raj1" deg="-90"/>
-      <joint name="laj1" deg="-90"/>
-      <joint name="raj2" deg="-10"/>
-      <joint name="laj2" deg="10"/>
-      <joint name="raj3" deg="0"/>
-      <joint name="laj3" deg="0"/>
-      <joint name="raj4" deg="30"/>
-      <joint name="laj4" deg="-30"/>
-    </frame>
-    <frame duration_s="0.3">
-      <joint name="llj3" deg="23"/>
-      <joint name="llj4" deg="-46"/>
-      <joint name="llj5" deg="23"/>
-      <joint name="rlj3" deg="30"/>
-      <joint name="rlj4" deg="-90"/>
-      <joint name="rlj5" deg="60"/>
-    </frame>
-    <frame duration_s="0.3">
-      <joint name="llj3" deg="23"/>
-      <joint name="llj4" deg="-46"/>
-      <joint name="llj5" deg="23"/>
-      <joint name="rlj3" deg="0"/>
-      <joint name="rlj4" deg="-100"/>
-      <joint name="rlj5" deg="70"/>
-    </frame>
-    <frame duration_s="0.3">
-      <joint name="llj3" deg="23"/>
-      <joint name="llj4" deg="-46"/>
-      <joint name="llj5" deg="23"/>
-      <joint name="rlj3" deg="65"/>
-      <joint name="rlj4" deg="-15"/>
-      <joint name="rlj5" deg="0"/>
-    </frame>
-    <frame duration_s="0.3">
-      <joint name="llj3" deg="23"/>
-      <joint name="llj4" deg="-46"/>
-      <joint name="llj5" deg="23"/>
-      <joint name="rlj3" deg="30"/>
-      <joint name="rlj4" deg="-70"/>
-      <joint name="rlj5" deg="40"/>
-    </frame>
-    <frame duration_s="0.4">
-      <joint name="rlj3" deg="23"/>
-      <joint name="llj3" deg="23"/>
-      <joint name="rlj4" deg="-46"/>
-      <joint name="llj4" deg="-46"/>
-      <joint name="rlj5" deg="23"/>
-      <joint name="llj5" deg="23"/>
-      <joint name="rlj2" deg="0"/>
-      <joint name="llj2" deg="0"/>
-      <joint name="rlj6" deg="0"/>
-      <joint name="llj6" deg="0"/>
-      <joint name="rlj1" deg="0"/>
-      <joint name="llj1" deg="0"/>
-      <joint name="rlj2" deg="-10"/>
-      <joint name="llj2" deg="-10"/>
-      <joint name="rlj6" deg="10"/>
-      <joint name="llj6" deg="10"/>
-    </frame>
-    <frame duration_s="0.4">
-      <joint name="rlj3" deg="23"/>
-      <joint name="llj3" deg="23"/>
-      <joint name="rlj4" deg="-46"/>
-      <joint name="llj4" deg="-46"/>
-      <joint name="rlj5" deg="23"/>
-      <joint name="llj5" deg="23"/>
-      <joint name="rlj2" deg="0"/>
-      <joint name="llj2" deg="0"/>
-      <joint name="rlj6" deg="0"/>
-      <joint name="llj6" deg="0"/>
-      <joint name="rlj1" deg="0"/>
-      <joint name="llj1" deg="0"/>
-    </frame>
+  <kick name="short" min_distance_m="0" max_distance_m="5" ball_forward_m="0.1603" ball_side_m="0.05783" angle_deg="0.5397">
+    <foot duration_s="0.482" sway_m="0.0565" forward_m="-0.0037" side_m="0.0216" lift_m="0.0084" pitch_deg="-12.7" lean_deg="-7.8"/>
+    <foot duration_s="0.195" sway_m="0.0759" forward_m="-0.0507" side_m="-0.0021" lift_m="0.0196" pitch_deg="0.4" lean_deg="4.2"/>
+    <foot duration_s="0.172" sway_m="0.0566" forward_m="0.2112" side_m="-0.0420" lift_m="0.0385" pitch_deg="-12.7" lean_deg="-7.2"/>
+    <foot duration_s="0.495" sway_m="0.0516" forward_m="0.0068" side_m="0.0380" lift_m="0.0212" pitch_deg="-5.7" lean_deg="-9.7"/>
+    <foot duration_s="0.377" sway_m="0.0358" forward_m="0.0740" side_m="-0.0063" lift_m="0.0112" pitch_deg="24.0" lean_deg="-9.5"/>
+    <foot duration_s="0.222" sway_m="0.0000" forward_m="0.0000" side_m="0.0000" lift_m="0.0000" pitch_deg="0.0" lean_deg="0.0"/>
   </kick>
-  <kick name="long" min_distance_m="5" max_distance_m="40" ball_forward_m="0.2" ball_side_m="0.06">
-    <frame duration_s="0.5">
-      <joint name="rlj3" deg="23"/>
-      <joint name="llj3" deg="23"/>
-      <joint name="rlj4" deg="-46"/>
-      <joint name="llj4" deg="-46"/>
-      <joint name="rlj5" deg="23"/>
-      <joint name="llj5" deg="23"/>
-      <joint name="rlj2" deg="0"/>
-      <joint name="llj2" deg="0"/>
-      <joint name="rlj6" deg="0"/>
-      <joint name="llj6" deg="0"/>
-      <joint name="rlj1" deg="0"/>
-      <joint name="llj1" deg="0"/>
-      <joint name="rlj2" deg="-10"/>
-      <joint name="llj2" deg="-10"/>
-      <joint name="rlj6" deg="10"/>
-      <joint name="llj6" deg="10"/>
-      <joint name="raj1" deg="-90"/>
-      <joint name="laj1" deg="-90"/>
-      <joint name="raj2" deg="-10"/>
-      <joint name="laj2" deg="10"/>
-      <joint name="raj3" deg="0"/>
-      <joint name="laj3" deg="0"/>
-      <joint name="raj4" deg="30"/>
-      <joint name="laj4" deg="-30"/>
-    </frame>
-    <frame duration_s="0.3">
-      <joint name="llj3" deg="23"/>
-      <joint name="llj4" deg="-46"/>
-      <joint name="llj5" deg="23"/>
-      <joint name="rlj3" deg="30"/>
-      <joint name="rlj4" deg="-90"/>
-      <joint name="rlj5" deg="60"/>
-    </frame>
-    <frame duration_s="0.25">
-      <joint name="llj3" deg="23"/>
-      <joint name="llj4" deg="-46"/>
-      <joint name="llj5" deg="23"/>
-      <joint name="rlj3" deg="0"/>
-      <joint name="rlj4" deg="-100"/>
-      <joint name="rlj5" deg="70"/>
-    </frame>
-    <frame duration_s="0.15">
-      <joint name="llj3" deg="23"/>
-      <joint name="llj4" deg="-46"/>
-      <joint name="llj5" deg="23"/>
-      <joint name="rlj3" deg="65"/>
-      <joint name="rlj4" deg="-15"/>
-      <joint name="rlj5" deg="0"/>
-    </frame>
-    <frame duration_s="0.3">
-      <joint name="llj3" deg="23"/>
-      <joint name="llj4" deg="-46"/>
-      <joint name="llj5" deg="23"/>
-      <joint name="rlj3" deg="30"/>
-      <joint name="rlj4" deg="-70"/>
-      <joint name="rlj5" deg="40"/>
-    </frame>
-    <frame duration_s="0.4">
-      <joint name="rlj3" deg="23"/>
-      <joint name="llj3" deg="23"/>
-      <joint name="rlj4" deg="-46"/>
-      <joint name="llj4" deg="-46"/>
-      <joint name="rlj5" deg="23"/>
-      <joint name="llj5" deg="23"/>
-      <joint name="rlj2" deg="0"/>
-      <joint name="llj2" deg="0"/>
-      <joint name="rlj6" deg="0"/>
-      <joint name="llj6" deg="0"/>
-      <joint name="rlj1" deg="0"/>
-      <joint name="llj1" deg="0"/>
-      <joint name="rlj2" deg="-10"/>
-      <joint name="llj2" deg="-10"/>
-      <joint name="rlj6" deg="10"/>
-      <joint name="llj6" deg="10"/>
-    </frame>
-    <frame duration_s="0.4">
-      <joint name="rlj3" deg="23"/>
-      <joint name="llj3" deg="23"/>
-      <joint name="rlj4" deg="-46"/>
-      <joint name="llj4" deg="-46"/>
-      <joint name="rlj5" deg="23"/>
-      <joint name="llj5" deg="23"/>
-      <joint name="rlj2" deg="0"/>
-      <joint name="llj2" deg="0"/>
-      <joint name="rlj6" deg="0"/>
-      <joint name="llj6" deg="0"/>
-      <joint name="rlj1" deg="0"/>
-      <joint name="llj1" deg="0"/>
-    </frame>
+  <kick name="long" min_distance_m="5" max_distance_m="40" ball_forward_m="0.1838" ball_side_m="0.06165" angle_deg="6">
+    <foot duration_s="0.556" sway_m="0.0461" forward_m="0.0102" side_m="0.0075" lift_m="0.0018" pitch_deg="-10.3" lean_deg="-4.7"/>
+    <foot duration_s="0.346" sway_m="0.0900" forward_m="-0.0497" side_m="-0.0101" lift_m="0.0108" pitch_deg="-0.4" lean_deg="9.2"/>
+    <foot duration_s="0.134" sway_m="0.0467" forward_m="0.2500" side_m="0.0021" lift_m="0.0277" pitch_deg="-15.4" lean_deg="-0.0"/>
+    <foot duration_s="0.462" sway_m="0.0451" forward_m="-0.0237" side_m="0.0123" lift_m="0.0127" pitch_deg="-7.6" lean_deg="3.8"/>
+    <foot duration_s="0.274" sway_m="0.0711" forward_m="0.0933" side_m="0.0118" lift_m="0.0167" pitch_deg="-2.5" lean_deg="3.2"/>
+    <foot duration_s="0.418" sway_m="0.0000" forward_m="0.0000" side_m="0.0000" lift_m="0.0000" pitch_deg="0.0" lean_deg="0.0"/>
   </kick>
   <motion name="get_up_front">
     <frame duration_s="0.243">

@@ -7,189 +7,21 @@
   <fast_walk step_period_s="0.1345" double_support="0.2899" lift_m="0.06576" sway_m="0.009415" max_forward_m="0.07482" step_change_m="0.01264" balance_gain="0.2077" foot_height_m="0.3324" foot_forward_m="-0.04" foot_spread_m="0.001756" torso_lean_deg="0.1466" blend_per_step="0.2589"/>
   <head scan_amplitude_deg="100" scan_period_s="4" pitch_deg="-20"/>
   <approach position_tolerance_m="0.15" heading_tolerance_deg="12" slow_down_m="0.4" turn_gain="1.2" kick_tolerance_m="0.03"/>
-  <kick name="short" min_distance_m="0" max_distance_m="5" ball_forward_m="0.14" ball_side_m="0.05">
-    <frame duration_s="0.5">
-      <joint name="rlj3" deg="23"/>
-      <joint name="llj3" deg="23"/>
-      <joint name="rlj4" deg="-46"/>
-      <joint name="llj4" deg="-46"/>
-      <joint name="rlj5" deg="23"/>
-      <joint name="llj5" deg="23"/>
-      <joint name="rlj2" deg="0"/>
-      <joint name="llj2" deg="0"/>
-      <joint name="rlj6" deg="0"/>
-      <joint name="llj6" deg="0"/>
-      <joint name="rlj1" deg="0"/>
-      <joint name="llj1" deg="0"/>
-      <joint name="rlj2" deg="-10"/>
-      <joint name="llj2" deg="-10"/>
-      <joint name="rlj6" deg="10"/>
-      <joint name="llj6" deg="10"/>
-      <joint name="raj1" deg="-90"/>
-      <joint name="laj1" deg="-90"/>
-      <joint name="raj2" deg="-10"/>
-      <joint name="laj2" deg="10"/>
-      <joint name="raj3" deg="0"/>
-      <joint name="laj3" deg="0"/>
-      <joint name="raj4" deg="30"/>
-      <joint name="laj4" deg="-30"/>
-    </frame>
-    <frame duration_s="0.3">
-      <joint name="llj3" deg="23"/>
-      <joint name="llj4" deg="-46"/>
-      <joint name="llj5" deg="23"/>
-      <joint name="rlj3" deg="30"/>
-      <joint name="rlj4" deg="-90"/>
-      <joint name="rlj5" deg="60"/>
-    </frame>
-    <frame duration_s="0.3">
-      <joint name="llj3" deg="23"/>
-      <joint name="llj4" deg="-46"/>
-      <joint name="llj5" deg="23"/>
-      <joint name="rlj3" deg="0"/>
-      <joint name="rlj4" deg="-100"/>
-      <joint name="rlj5" deg="70"/>
-    </frame>
-    <frame duration_s="0.3">
-      <joint name="llj3" deg="23"/>
-      <joint name="llj4" deg="-46"/>
-      <joint name="llj5" deg="23"/>
-      <joint name="rlj3" deg="60"/>
-      <joint name="rlj4" deg="-15"/>
-      <joint name="rlj5" deg="0"/>
-    </frame>
-    <frame duration_s="0.3">
-      <joint name="llj3" deg="23"/>
-      <joint name="llj4" deg="-46"/>
-      <joint name="llj5" deg="23"/>
-      <joint name="rlj3" deg="30"/>
-      <joint name="rlj4" deg="-70"/>
-      <joint name="rlj5" deg="40"/>
-    </frame>
-    <frame duration_s="0.4">
-      <joint name="rlj3" deg="23"/>
-      <joint name="llj3" deg="23"/>
-      <joint name="rlj4" deg="-46"/>
-      <joint name="llj4" deg="-46"/>
-      <joint name="rlj5" deg="23"/>
-      <joint name="llj5" deg="23"/>
-      <joint name="rlj2" deg="0"/>
-      <joint name="llj2" deg="0"/>
-      <joint name="rlj6" deg="0"/>
-      <joint name="llj6" deg="0"/>
-      <joint name="rlj1" deg="0"/>
-      <joint name="llj1" deg="0"/>
-      <joint name="rlj2" deg="-10"/>
-      <joint name="llj2" deg="-10"/>
-      <joint name="rlj6" deg="10"/>
-      <joint name="llj6" deg="10"/>
-    </frame>
-    <frame duration_s="0.4">
-      <joint name="rlj3" deg="23"/>
-      <joint name="llj3" deg="23"/>
-      <joint name="rlj4" deg="-46"/>
-      <joint name="llj4" deg="-46"/>
-      <joint name="rlj5" deg="23"/>
-      <joint name="llj5" deg="23"/>
-      <joint name="rlj2" deg="0"/>
-      <joint name="llj2" deg="0"/>
-      <joint name="rlj6" deg="0"/>
-      <joint name="llj6" deg="0"/>
-      <joint name="rlj1" deg="0"/>
-      <joint name="llj1" deg="0"/>
-    </frame>
+  <kick name="short" min_distance_m="0" max_distance_m="5" ball_forward_m="0.1735" ball_side_m="0.05983" angle_deg="0.827">
+    <foot duration_s="0.318" sway_m="0.0545" forward_m="0.0208" side_m="0.0194" lift_m="0.0160" pitch_deg="-22.6" lean_deg="-12.4"/>
+    <foot duration_s="0.133" sway_m="0.0597" forward_m="-0.0657" side_m="-0.0020" lift_m="0.0222" pitch_deg="-3.3" lean_deg="-3.1"/>
+    <foot duration_s="0.170" sway_m="0.0542" forward_m="0.1536" side_m="-0.0101" lift_m="0.0421" pitch_deg="-15.2" lean_deg="-6.8"/>
+    <foot duration_s="0.400" sway_m="0.0407" forward_m="0.0573" side_m="0.0385" lift_m="0.0222" pitch_deg="-4.7" lean_deg="-19.0"/>
+    <foot duration_s="0.393" sway_m="0.0510" forward_m="0.0014" side_m="-0.0461" lift_m="0.0161" pitch_deg="18.6" lean_deg="-6.7"/>
+    <foot duration_s="0.146" sway_m="0.0000" forward_m="0.0000" side_m="0.0000" lift_m="0.0000" pitch_deg="0.0" lean_deg="0.0"/>
   </kick>
-  <kick name="long" min_distance_m="5" max_distance_m="40" ball_forward_m="0.14" ball_side_m="0.05">
-    <frame duration_s="0.5">
-      <joint name="rlj3" deg="23"/>
-      <joint name="llj3" deg="23"/>
-      <joint name="rlj4" deg="-46"/>
-      <joint name="llj4" deg="-46"/>
-      <joint name="rlj5" deg="23"/>
-      <joint name="llj5" deg="23"/>
-      <joint name="rlj2" deg="0"/>
-      <joint name="llj2" deg="0"/>
-      <joint name="rlj6" deg="0"/>
-      <joint name="llj6" deg="0"/>
-      <joint name="rlj1" deg="0"/>
-      <joint name="llj1" deg="0"/>
-      <joint name="rlj2" deg="-10"/>
-      <joint name="llj2" deg="-10"/>
-      <joint name="rlj6" deg="10"/>
-      <joint name="llj6" deg="10"/>
-      <joint name="raj1" deg="-90"/>
-      <joint name="laj1" deg="-90"/>
-      <joint name="raj2" deg="-10"/>
-      <joint name="laj2" deg="10"/>
-      <joint name="raj3" deg="0"/>
-      <joint name="laj3" deg="0"/>
-      <joint name="raj4" deg="30"/>
-      <joint name="laj4" deg="-30"/>
-    </frame>
-    <frame duration_s="0.3">
-      <joint name="llj3" deg="23"/>
-      <joint name="llj4" deg="-46"/>
-      <joint name="llj5" deg="23"/>
-      <joint name="rlj3" deg="30"/>
-      <joint name="rlj4" deg="-90"/>
-      <joint name="rlj5" deg="60"/>
-    </frame>
-    <frame duration_s="0.25">
-      <joint name="llj3" deg="23"/>
-      <joint name="llj4" deg="-46"/>
-      <joint name="llj5" deg="23"/>
-      <joint name="rlj3" deg="0"/>
-      <joint name="rlj4" deg="-100"/>
-      <joint name="rlj5" deg="70"/>
-    </frame>
-    <frame duration_s="0.15">
-      <joint name="llj3" deg="23"/>
-      <joint name="llj4" deg="-46"/>
-      <joint name="llj5" deg="23"/>
-      <joint name="rlj3" deg="60"/>
-      <joint name="rlj4" deg="-15"/>
-      <joint name="rlj5" deg="0"/>
-    </frame>
-    <frame duration_s="0.3">
-      <joint name="llj3" deg="23"/>
-      <joint name="llj4" deg="-46"/>
-      <joint name="llj5" deg="23"/>
-      <joint name="rlj3" deg="30"/>
-      <joint name="rlj4" deg="-70"/>
-      <joint name="rlj5" deg="40"/>
-    </frame>
-    <frame duration_s="0.4">
-      <joint name="rlj3" deg="23"/>
-      <joint name="llj3" deg="23"/>
-      <joint name="rlj4" deg="-46"/>
-      <joint name="llj4" deg="-46"/>
-      <joint name="rlj5" deg="23"/>
-      <joint name="llj5" deg="23"/>
-      <joint name="rlj2" deg="0"/>
-      <joint name="llj2" deg="0"/>
-      <joint name="rlj6" deg="0"/>
-      <joint name="llj6" deg="0"/>
-      <joint name="rlj1" deg="0"/>
-      <joint name="llj1" deg="0"/>
-      <joint name="rlj2" deg="-10"/>
-      <joint name="llj2" deg="-10"/>
-      <joint name="rlj6" deg="10"/>
-      <joint name="llj6" deg="10"/>
-    </frame>
-    <frame duration_s="0.4">
-      <joint name="rlj3" deg="23"/>
-      <joint name="llj3" deg="23"/>
-      <joint name="rlj4" deg="-46"/>
-      <joint name="llj4" deg="-46"/>
-      <joint name="rlj5" deg="23"/>
-      <joint name="llj5" deg="23"/>
-      <joint name="rlj2" deg="0"/>
-      <joint name="llj2" deg="0"/>
-      <joint name="rlj6" deg="0"/>
-      <joint name="llj6" deg="0"/>
-      <joint name="rlj1" deg="0"/>
-      <joint name="llj1" deg="0"/>
-    </frame>
+  <kick name="long" min_distance_m="5" max_distance_m="40" ball_forward_m="0.173" ball_side_m="0.07067" angle_deg="12.5">
+    <foot duration_s="0.727" sway_m="0.0462" forward_m="-0.0076" side_m="0.0263" lift_m="0.0089" pitch_deg="-14.0" lean_deg="3.5"/>
+    <foot duration_s="0.359" sway_m="0.0900" forward_m="-0.0637" side_m="0.0328" lift_m="0.0304" pitch_deg="12.8" lean_deg="19.3"/>
+    <foot duration_s="0.113" sway_m="0.0453" forward_m="0.1777" side_m="0.0256" lift_m="0.0219" pitch_deg="-29.4" lean_deg="-3.7"/>
+    <foot duration_s="0.351" sway_m="0.0492" forward_m="-0.0031" side_m="0.0186" lift_m="0.0009" pitch_deg="-8.2" lean_deg="12.6"/>
+    <foot duration_s="0.318" sway_m="0.0871" forward_m="0.1069" side_m="-0.0027" lift_m="0.0208" pitch_deg="11.0" lean_deg="0.0"/>
+    <foot duration_s="0.364" sway_m="0.0000" forward_m="0.0000" side_m="0.0000" lift_m="0.0000" pitch_deg="0.0" lean_deg="0.0"/>
   </kick>
   <motion name="get_up_front">
     <frame duration_s="0.187">

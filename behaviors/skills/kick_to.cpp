@@ -69,7 +69,7 @@ Status KickTo::approach(const SkillContext& ctx, SkillOutput& out) {
     // place and judge the placement standing still. Aligning to a tighter tolerance than the
     // judgement's keeps a robot at the edge of it from stopping, being refused and stopping
     // again without ever stepping.
-    const bool near = err.norm() < 0.8 * p.approach.kick_tolerance_m && std::abs(heading_error) < 0.1;
+    const bool near = err.norm() < 0.8 * p.approach.kick_tolerance_m && std::abs(heading_error) < 0.25;
     aligned_cycles_ = near ? aligned_cycles_ + 1 : 0;
     if (aligned_cycles_ >= 3) {
       phase_ = Phase::kStop;
@@ -98,14 +98,14 @@ Status KickTo::step(const SkillContext& ctx, SkillOutput& out) {
     case Phase::kStop: {
       out.targets = engine_->step(WalkCommand{}, ctx.dt_s, ctx.world.self.tilt);
       if (!engine_->at_rest()) return Status::kRunning;
-      ++rest_cycles_;
+      // The kicks are tuned from a robot that has stood still for a while: the sway of the last
+      // steps dies out first, and the ball is judged after it, with the head still.
+      if (++rest_cycles_ <= kRestCycles) return Status::kRunning;
       if (ctx.world.ball.seen_this_cycle) {
         settled_sum_ += ctx.world.ball.relative;
         ++settled_cycles_;
       }
-      // The kicks are tuned from a robot that has stood still for 0.8 s: the sway of the last
-      // steps dies out first.
-      if (settled_cycles_ < 8 || rest_cycles_ < kRestCycles) return Status::kRunning;
+      if (settled_cycles_ < 8) return Status::kRunning;
       const auto& k = ctx.params.kicks[kick_];
       const Eigen::Vector2d want(k.ball_forward_m, left_foot_ ? k.ball_side_m : -k.ball_side_m);
       const bool placed = (settled_sum_ / settled_cycles_ - want).norm() < ctx.params.approach.kick_tolerance_m;

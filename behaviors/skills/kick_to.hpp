@@ -44,7 +44,7 @@ class KickTo final : public Behaviour {
   Eigen::Vector2d settled_sum_ = Eigen::Vector2d::Zero();
   int settled_cycles_ = 0;
   int rest_cycles_ = 0;                 // standing still, walk at rest
-  static constexpr int kRestCycles = 40;
+  static constexpr int kRestCycles = 20;
   double heading_ = 0;
 };
 

@@ -191,10 +191,11 @@ TEST_P(KickOnStandin, LongKickGoesFurtherThanTheShortOne) {
   EXPECT_LT(std::abs(dir), 0.3);
 }
 
-// Types 0 and 2 (the matches of ssl_gym play type 0). Type 1's short kick works from its spot
-// but the approach leaves it about 2 cm short sideways and its small side steps do not close
-// that, so it never kicks; bench_skills prints every type's figures.
-INSTANTIATE_TEST_SUITE_P(TunedTypes, KickOnStandin, ::testing::Values(0, 2));
+// Types 0, 2 and 4 (the matches of ssl_gym play type 0). Type 1's short kick works from its
+// spot but the approach leaves it about 2 cm short sideways and its small side steps do not
+// close that, so it never kicks; type 3's kicks, tuned from a standing start, do not yet come
+// off after its approach. bench_skills prints every type's figures.
+INSTANTIATE_TEST_SUITE_P(TunedTypes, KickOnStandin, ::testing::Values(0, 2, 4));
 
 }  // namespace
 }  // namespace ssl::behaviors

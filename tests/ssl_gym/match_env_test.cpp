@@ -59,16 +59,12 @@ TEST(PassingMatch, AnEpisodeWithScriptedActionsRunsWithObservationsOfTheRightSiz
 }
 
 // A pass made by actions: learner 0 stands behind the ball and kicks it toward learner 1,
-// who then walks up to the ball; the team is rewarded exactly once. The kick skills reach
-// about 1.3 m on the stand-in so far (tests/behaviors asserts more than 0.5 m), short of the
-// 2 m of envs.md 3.6, so this match judges passes over 1 m; the 2 m rules are the pass
-// judge's unit tests.
+// who then walks up to the ball; the team is rewarded exactly once, under the 2 m rules of
+// envs.md 3.6 (the short kick moves the ball about 3.5 m on the stand-in).
 TEST(PassingMatch, APassMadeByAKickToATeammateIsRewardedOnce) {
   SoccerTask task = passing_task();
   task.ball = {0.0, 0.0};
   task.learners = {{{-0.6, 0.1}, 0.0}, {{3.2, 0.0}, std::numbers::pi}, {{0.0, 6.0}, -std::numbers::pi / 2}};
-  task.pass_rules.travel_m = 1.0;
-  task.pass_rules.lose_distance_m = 1.5;
   MatchEnv env(quick(task, 40.0));
   const envs::TimeStep* ts = &env.reset(1);
   std::vector<int> actions{kStand, kStand, kStand};
