@@ -69,7 +69,7 @@ Status KickTo::approach(const SkillContext& ctx, SkillOutput& out) {
     // place and judge the placement standing still. Aligning to a tighter tolerance than the
     // judgement's keeps a robot at the edge of it from stopping, being refused and stopping
     // again without ever stepping.
-    const bool near = err.norm() < 0.8 * p.approach.kick_tolerance_m && std::abs(heading_error) < 0.25;
+    const bool near = err.norm() < 0.8 * p.approach.kick_tolerance_m && std::abs(heading_error) < 0.1;
     aligned_cycles_ = near ? aligned_cycles_ + 1 : 0;
     if (aligned_cycles_ >= 3) {
       phase_ = Phase::kStop;
@@ -88,10 +88,15 @@ void KickTo::hold_head(const SkillParams& params, JointTargets& targets) {
 }
 
 Status KickTo::step(const SkillContext& ctx, SkillOutput& out) {
+  const Status s = step_phase(ctx, out);
   if (phase_ != Phase::kApproach) {
     hold_head(ctx.params, out.targets);
     out.owns_head = true;
   }
+  return s;
+}
+
+Status KickTo::step_phase(const SkillContext& ctx, SkillOutput& out) {
   switch (phase_) {
     case Phase::kApproach:
       return approach(ctx, out);

@@ -28,6 +28,7 @@ class KickTo final : public Behaviour {
  private:
   enum class Phase { kApproach, kStop, kKick, kDone };
   Status approach(const SkillContext& ctx, SkillOutput& out);
+  Status step_phase(const SkillContext& ctx, SkillOutput& out);
 
   WalkEngine* engine_;
   bool dribble_;

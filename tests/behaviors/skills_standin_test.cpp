@@ -123,7 +123,7 @@ class GetUpOnStandin : public ::testing::TestWithParam<int> {};
 
 TEST_P(GetUpOnStandin, GetUpFromFront) { get_up_from(GetParam(), true); }
 
-INSTANTIATE_TEST_SUITE_P(TunedTypes, GetUpOnStandin, ::testing::Values(0, 2, 4));
+INSTANTIATE_TEST_SUITE_P(TunedTypes, GetUpOnStandin, ::testing::Values(0, 1, 2, 3, 4));
 
 }  // namespace
 }  // namespace ssl::behaviors
@@ -191,10 +191,9 @@ TEST_P(KickOnStandin, LongKickGoesFurtherThanTheShortOne) {
   EXPECT_LT(std::abs(dir), 0.3);
 }
 
-// Types 0, 2 and 4 (the matches of ssl_gym play type 0). Type 1's short kick works from its
-// spot but the approach leaves it about 2 cm short sideways and its small side steps do not
-// close that, so it never kicks; type 3's kicks, tuned from a standing start, do not yet come
-// off after its approach. bench_skills prints every type's figures.
+// Types 0, 2 and 4 (the matches of ssl_gym play type 0). Type 1's short kick comes off badly
+// after its approach (1.5 m, 44 degrees off in this test), and type 3's long kick reaches
+// 4.5 m, short of the 5 m asserted; bench_skills prints every type's figures.
 INSTANTIATE_TEST_SUITE_P(TunedTypes, KickOnStandin, ::testing::Values(0, 2, 4));
 
 }  // namespace
