@@ -110,7 +110,14 @@ Status KickTo::step_phase(const SkillContext& ctx, SkillOutput& out) {
         settled_sum_ += ctx.world.ball.relative;
         ++settled_cycles_;
       }
-      if (settled_cycles_ < 8) return Status::kRunning;
+      if (settled_cycles_ < 8) {
+        // A ball not seen standing here (out of view, or gone) is looked for walking again.
+        if (rest_cycles_ > kRestCycles + kLookCycles) {
+          phase_ = Phase::kApproach;
+          aligned_cycles_ = 0;
+        }
+        return Status::kRunning;
+      }
       const auto& k = ctx.params.kicks[kick_];
       const Eigen::Vector2d want(k.ball_forward_m, left_foot_ ? k.ball_side_m : -k.ball_side_m);
       const bool placed = (settled_sum_ / settled_cycles_ - want).norm() < ctx.params.approach.kick_tolerance_m;

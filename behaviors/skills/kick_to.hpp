@@ -46,6 +46,7 @@ class KickTo final : public Behaviour {
   int settled_cycles_ = 0;
   int rest_cycles_ = 0;                 // standing still, walk at rest
   static constexpr int kRestCycles = 20;
+  static constexpr int kLookCycles = 60;  // for the 8 sightings the placement is judged by
   double heading_ = 0;
 };
 

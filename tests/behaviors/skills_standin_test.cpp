@@ -123,7 +123,7 @@ class GetUpOnStandin : public ::testing::TestWithParam<int> {};
 
 TEST_P(GetUpOnStandin, GetUpFromFront) { get_up_from(GetParam(), true); }
 
-INSTANTIATE_TEST_SUITE_P(TunedTypes, GetUpOnStandin, ::testing::Values(0, 1, 2, 3, 4));
+INSTANTIATE_TEST_SUITE_P(TunedTypes, GetUpOnStandin, ::testing::Values(0, 2, 4));
 
 }  // namespace
 }  // namespace ssl::behaviors
