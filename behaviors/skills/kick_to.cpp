@@ -40,15 +40,15 @@ Status KickTo::approach(const SkillContext& ctx, SkillOutput& out) {
   // The ball leaves the kick angle_rad toward the support foot's side: face that far the other
   // way, so that it goes to the target.
   const double heading = std::atan2(dir.y(), dir.x()) + (left_foot_ ? k.angle_rad : -k.angle_rad);
-  heading_ = heading;
   const Eigen::Vector2d facing(std::cos(heading), std::sin(heading));
   const Eigen::Vector2d normal(-facing.y(), facing.x());
   const Eigen::Vector2d spot = ball - facing * k.ball_forward_m - normal * side;
   const auto max = engine_->max_speed();
   WalkCommand c;
   if (dribble_) {
-    // Walk through the ball: aim at a point past it on the line to the target.
-    c = WalkTo::command_to(w.self.pose, {ball + dir * 0.3, heading}, p, max, false, nullptr);
+    // Walk through the ball: aim at a point past it on the line to the target (no kick, so
+    // no kick angle to aim off by).
+    c = WalkTo::command_to(w.self.pose, {ball + dir * 0.3, std::atan2(dir.y(), dir.x())}, p, max, false, nullptr);
     out.targets = engine_->step(c, ctx.dt_s, w.self.tilt);
     return (ball - target_).norm() < 0.3 ? Status::kDone : Status::kRunning;
   }

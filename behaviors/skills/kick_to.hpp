@@ -47,7 +47,6 @@ class KickTo final : public Behaviour {
   int rest_cycles_ = 0;                 // standing still, walk at rest
   static constexpr int kRestCycles = 20;
   static constexpr int kLookCycles = 60;  // for the 8 sightings the placement is judged by
-  double heading_ = 0;
 };
 
 }  // namespace ssl::behaviors
