@@ -2,6 +2,7 @@
 <!-- Skill parameters of NAO hetero type 3, tuned on the stand-in's physics (bench/behaviors). -->
 <skills type="3">
   <control gain_per_s="20" max_speed_rad_s="6.0"/>
+  <walk_control gain_per_s="20" max_speed_rad_s="6.0" lead_s="0"/>
   <posture foot_height_m="0.4" foot_forward_m="0.0" foot_spread_m="0.01" torso_lean_deg="0" arm_pitch_deg="-90" arm_roll_deg="-10" elbow_deg="30"/>
   <walk step_period_s="0.28" double_support="0.3" lift_m="0.02" sway_m="0.02" max_forward_m="0.05" max_backward_m="0.02" max_side_m="0.02" max_turn_deg="12" step_change_m="0.015" balance_gain="0.0"/>
   <fast_walk step_period_s="0.1577" double_support="0.2258" lift_m="0.0609" sway_m="0.01774" max_forward_m="0.1014" step_change_m="0.02317" balance_gain="0.09257" foot_height_m="0.3745" foot_forward_m="-0.03157" foot_spread_m="-0.001761" torso_lean_deg="4.797" blend_per_step="0.3454"/>

@@ -2,6 +2,7 @@
 <!-- Skill parameters of NAO hetero type 4, tuned on the stand-in's physics (bench/behaviors). -->
 <skills type="4">
   <control gain_per_s="20" max_speed_rad_s="6.0"/>
+  <walk_control gain_per_s="20" max_speed_rad_s="6.0" lead_s="0"/>
   <posture foot_height_m="0.35" foot_forward_m="0.0" foot_spread_m="0.01" torso_lean_deg="0" arm_pitch_deg="-90" arm_roll_deg="-10" elbow_deg="30"/>
   <walk step_period_s="0.28" double_support="0.3" lift_m="0.02" sway_m="0.02" max_forward_m="0.05" max_backward_m="0.02" max_side_m="0.02" max_turn_deg="12" step_change_m="0.015" balance_gain="0.0"/>
   <fast_walk step_period_s="0.1345" double_support="0.2899" lift_m="0.06576" sway_m="0.009415" max_forward_m="0.07482" step_change_m="0.01264" balance_gain="0.2077" foot_height_m="0.3324" foot_forward_m="-0.04" foot_spread_m="0.001756" torso_lean_deg="0.1466" blend_per_step="0.2589"/>

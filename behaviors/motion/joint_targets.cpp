@@ -16,7 +16,8 @@ void JointTargets::overlay(const JointTargets& other) {
 }
 
 JointCommands p_control(const JointTargets& targets, const agent::JointAngles& current,
-                        const server_bridge::RobotModel& model, const ControlGains& gains) {
+                        const server_bridge::RobotModel& model, const ControlGains& gains,
+                        const JointCommands* previous) {
   JointCommands out;
   for (std::size_t i = 0; i < kJointCount; ++i) {
     const auto* joint = model.joint(static_cast<JointId>(i));
@@ -30,7 +31,9 @@ JointCommands p_control(const JointTargets& targets, const agent::JointAngles& c
     const double margin = std::min(kStopMarginRad, 0.25 * (joint->max_rad - joint->min_rad));
     const double target = std::clamp(*targets.angle_rad[i], joint->min_rad + margin, joint->max_rad - margin);
     const double limit = std::min(gains.max_speed_rad_s, joint->max_speed_rad_s);
-    out.velocity_rad_s[i] = std::clamp(gains.gain_per_s * (target - current[i]), -limit, limit);
+    double now = current[i];
+    if (previous && gains.lead_s > 0) now += previous->velocity_rad_s[i].value_or(0.0) * gains.lead_s;
+    out.velocity_rad_s[i] = std::clamp(gains.gain_per_s * (target - now), -limit, limit);
   }
   return out;
 }

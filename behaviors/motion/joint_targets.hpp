@@ -33,12 +33,20 @@ struct JointCommands {
 struct ControlGains {
   double gain_per_s = 20;        // k of v = k * error
   double max_speed_rad_s = 6.0;  // below every type's motor limit (protocol.md 6.4)
+  // The server applies a command a cycle after the percept it answers (fixtures README: a
+  // command sent after percept k shows first in percept k+2), so the joint still moves by the
+  // last command before this one acts. With lead_s > 0 the error is taken from the angle
+  // predicted that far ahead by the last command, which lets a higher gain track without
+  // overshooting; 0 is the plain P controller.
+  double lead_s = 0;
 };
 
 // Targets are clamped 1 degree inside the model's joint range first, so the controller never
 // drives a joint onto its stop (where the server ignores commands). Joints the type lacks are skipped.
+// `previous` is the last cycle's commands (used when gains.lead_s > 0).
 JointCommands p_control(const JointTargets& targets, const agent::JointAngles& current,
-                        const server_bridge::RobotModel& model, const ControlGains& gains);
+                        const server_bridge::RobotModel& model, const ControlGains& gains,
+                        const JointCommands* previous = nullptr);
 
 // Copies the commands into an Action's joint slots (velocity 0 for untargeted joints the type has).
 void write_commands(const JointCommands& commands, const server_bridge::RobotModel& model,

@@ -49,6 +49,13 @@ SkillParams read(const core::XmlDocument& doc) {
   const auto c = root.child("control");
   p.control.gain_per_s = c.get_in<double>("gain_per_s", 0.0, 200.0);
   p.control.max_speed_rad_s = c.get_in<double>("max_speed_rad_s", 0.0, 10.0);
+  if (c.has_attribute("lead_s")) p.control.lead_s = c.get_in<double>("lead_s", 0.0, 0.1);
+  p.walk_control = p.control;
+  for (const auto& wc : root.children("walk_control")) {
+    p.walk_control.gain_per_s = wc.get_in<double>("gain_per_s", 0.0, 200.0);
+    p.walk_control.max_speed_rad_s = wc.get_in<double>("max_speed_rad_s", 0.0, 10.0);
+    p.walk_control.lead_s = wc.get_in<double>("lead_s", 0.0, 0.1);
+  }
   const auto po = root.child("posture");
   p.posture.foot_height_m = po.get_in<double>("foot_height_m", 0.1, 0.6);
   p.posture.foot_forward_m = po.get<double>("foot_forward_m");

@@ -85,6 +85,9 @@ struct KickParams {
 struct SkillParams {
   int type = 0;
   ControlGains control;
+  // The walk engine's targets change every cycle, so the walk may track them with its own
+  // controller (<walk_control>); without one it uses `control`.
+  ControlGains walk_control;
   PostureParams posture;
   WalkParams walk;
   FastWalkParams fast_walk;

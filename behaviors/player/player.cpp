@@ -28,7 +28,8 @@ server_bridge::Action Player::think(const server_bridge::Percept& percept) {
   const SkillContext ctx{w, *params_, 0.02};
   SkillOutput out = registry_.step(decision_, ctx);
   server_bridge::Action action;
-  write_commands(p_control(out.targets, w.self.joints, *model_, params_->control), *model_, action);
+  sent_ = p_control(out.targets, w.self.joints, *model_, out.walking ? params_->walk_control : params_->control, &sent_);
+  write_commands(sent_, *model_, action);
   if (out.beam) {
     action.beam = out.beam;
     world_.notify_beam({{out.beam->x_m, out.beam->y_m}, out.beam->rotation_rad});

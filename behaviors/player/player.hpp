@@ -48,6 +48,7 @@ class Player {
   Decider decide_;
   agent::CommLayout comm_;
   agent::Decision decision_;
+  JointCommands sent_;  // the last cycle's, which the server applies before this cycle's (lead_s)
 };
 
 }  // namespace ssl::behaviors

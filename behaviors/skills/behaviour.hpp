@@ -27,6 +27,9 @@ struct SkillOutput {
   JointTargets targets;
   std::optional<server_bridge::BeamRequest> beam;
   bool owns_head = false;  // the head scan leaves the neck alone
+  // The targets are the walk engine's gait, tracked with the walk's own controller
+  // (SkillParams::walk_control): they move every cycle, unlike a keyframe's.
+  bool walking = false;
 };
 
 class Behaviour {

@@ -50,6 +50,7 @@ Status KickTo::approach(const SkillContext& ctx, SkillOutput& out) {
     // no kick angle to aim off by).
     c = WalkTo::command_to(w.self.pose, {ball + dir * 0.3, std::atan2(dir.y(), dir.x())}, p, max, false, nullptr);
     out.targets = engine_->step(c, ctx.dt_s, w.self.tilt);
+    out.walking = true;
     return (ball - target_).norm() < 0.3 ? Status::kDone : Status::kRunning;
   }
   if ((w.self.pose.position - spot).norm() > 0.35) {
@@ -79,6 +80,7 @@ Status KickTo::approach(const SkillContext& ctx, SkillOutput& out) {
     }
   }
   out.targets = engine_->step(c, ctx.dt_s, w.self.tilt);
+  out.walking = true;
   return Status::kRunning;
 }
 
@@ -102,6 +104,7 @@ Status KickTo::step_phase(const SkillContext& ctx, SkillOutput& out) {
       return approach(ctx, out);
     case Phase::kStop: {
       out.targets = engine_->step(WalkCommand{}, ctx.dt_s, ctx.world.self.tilt);
+      out.walking = true;
       if (!engine_->at_rest()) return Status::kRunning;
       // The kicks are tuned from a robot that has stood still for a while: the sway of the last
       // steps dies out first, and the ball is judged after it, with the head still.

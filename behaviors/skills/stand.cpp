@@ -12,6 +12,7 @@ void Stand::start(const SkillContext& ctx, const agent::Decision& d) {
 
 Status Stand::step(const SkillContext& ctx, SkillOutput& out) {
   out.targets = engine_->step(WalkCommand{}, ctx.dt_s, ctx.world.self.tilt);
+  out.walking = true;
   if (beam_ && beams_sent_ < 1 && agent::beam_allowed(ctx.world.game.play_mode)) {
     out.beam = server_bridge::BeamRequest{target_.position.x(), target_.position.y(), target_.heading_rad};
     ++beams_sent_;

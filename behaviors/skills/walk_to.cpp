@@ -42,6 +42,7 @@ Status WalkTo::step(const SkillContext& ctx, SkillOutput& out) {
   bool arrived = false;
   const WalkCommand c = command_to(ctx.world.self.pose, target_, ctx.params, engine_->max_speed(), turn_only_, &arrived);
   out.targets = engine_->step(arrived ? WalkCommand{} : c, ctx.dt_s, ctx.world.self.tilt);
+  out.walking = true;
   return arrived && engine_->at_rest() ? Status::kDone : Status::kRunning;
 }
 

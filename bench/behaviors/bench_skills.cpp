@@ -63,14 +63,16 @@ WalkRun walk(int type, const behaviors::WalkCommand& cmd, double seconds, Locali
   bool down = false;
   double heading = start.heading_rad, turned = 0;
   const int cycles = static_cast<int>(seconds / 0.02);
+  behaviors::JointCommands sent;
   for (int i = 0; i < cycles; ++i) {
-    // The action is made after the player has perceived the cycle, as the skills make it.
+    // The action is made after the player has perceived the cycle, as the skills make it, with
+    // the walk's controller, as the player uses it for the walk.
     robot.cycle_with([&] {
       const auto& w = robot.player().world();
       server_bridge::Action a;
-      behaviors::write_commands(
-          behaviors::p_control(engine.step(cmd, 0.02, w.self.tilt), w.self.joints, robot.player().model(), params.control),
-          robot.player().model(), a);
+      sent = behaviors::p_control(engine.step(cmd, 0.02, w.self.tilt), w.self.joints, robot.player().model(),
+                                  params.walk_control, &sent);
+      behaviors::write_commands(sent, robot.player().model(), a);
       return a;
     });
     if (i % 10 == 0) {

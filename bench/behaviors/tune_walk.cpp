@@ -48,18 +48,20 @@ struct Knob {
 #define SSL_KNOB(e, a, lo, hi, scale, expr) Knob{e, a, lo, hi, scale, [](SkillParams& p) -> double& { return expr; }}
 const std::vector<Knob>& knobs() {
   static const std::vector<Knob> k = {
-      SSL_KNOB("fast_walk", "step_period_s", 0.10, 0.30, 1, p.fast_walk.step_period_s),
+      SSL_KNOB("fast_walk", "step_period_s", 0.06, 0.30, 1, p.fast_walk.step_period_s),
       SSL_KNOB("fast_walk", "double_support", 0.0, 0.4, 1, p.fast_walk.double_support),
       SSL_KNOB("fast_walk", "lift_m", 0.005, 0.07, 1, p.fast_walk.lift_m),
       SSL_KNOB("fast_walk", "sway_m", 0.0, 0.05, 1, p.fast_walk.sway_m),
-      SSL_KNOB("fast_walk", "max_forward_m", 0.04, 0.20, 1, p.fast_walk.max_forward_m),
+      SSL_KNOB("fast_walk", "max_forward_m", 0.04, 0.25, 1, p.fast_walk.max_forward_m),
       SSL_KNOB("fast_walk", "step_change_m", 0.005, 0.06, 1, p.fast_walk.step_change_m),
       SSL_KNOB("fast_walk", "balance_gain", -1.0, 1.0, 1, p.fast_walk.balance_gain),
       SSL_KNOB("fast_walk", "foot_height_m", 0.26, 0.38, 1, p.fast_walk.foot_height_m),
-      SSL_KNOB("fast_walk", "foot_forward_m", -0.04, 0.04, 1, p.fast_walk.foot_forward_m),
+      SSL_KNOB("fast_walk", "foot_forward_m", -0.06, 0.04, 1, p.fast_walk.foot_forward_m),
       SSL_KNOB("fast_walk", "foot_spread_m", -0.01, 0.04, 1, p.fast_walk.foot_spread_m),
       SSL_KNOB("fast_walk", "torso_lean_deg", -6, 30, kDeg, p.fast_walk.torso_lean_rad),
       SSL_KNOB("fast_walk", "blend_per_step", 0.05, 0.5, 1, p.fast_walk.blend_per_step),
+      SSL_KNOB("walk_control", "gain_per_s", 10, 60, 1, p.walk_control.gain_per_s),
+      SSL_KNOB("walk_control", "lead_s", 0, 0.03, 1, p.walk_control.lead_s),
   };
   return k;
 }
@@ -100,13 +102,13 @@ Trial walk(SoloRobot& robot, const SkillParams& p, const behaviors::WalkCommand&
   behaviors::WalkEngine engine(fk, p);
   robot.place(-8, 0, 0);
   // The targets are made after the player has perceived the cycle, as the skills make them.
+  behaviors::JointCommands sent;
   auto act = [&](auto&& make_targets) {
     robot.cycle_with([&] {
       const behaviors::JointTargets t = make_targets();
       server_bridge::Action a;
-      behaviors::write_commands(
-          behaviors::p_control(t, robot.player().world().self.joints, robot.player().model(), p.control),
-          robot.player().model(), a);
+      sent = behaviors::p_control(t, robot.player().world().self.joints, robot.player().model(), p.walk_control, &sent);
+      behaviors::write_commands(sent, robot.player().model(), a);
       return a;
     });
   };

@@ -4,6 +4,7 @@ ssl_add_test(behaviors_tests
     walk_engine_test.cpp
     foot_kick_test.cpp
     formation_test.cpp
+    joint_control_test.cpp
     keyframes_test.cpp
     behaviour_registry_test.cpp
     decision_clock_test.cpp
