@@ -7,7 +7,7 @@
   <walk step_period_s="0.28" double_support="0.3" lift_m="0.02" sway_m="0.02" max_forward_m="0.05" max_backward_m="0.02" max_side_m="0.02" max_turn_deg="12" step_change_m="0.015" balance_gain="0.0"/>
   <fast_walk step_period_s="0.1494" double_support="0.3555" lift_m="0.04213" sway_m="0.001341" max_forward_m="0.1013" step_change_m="0.008703" balance_gain="-0.1596" foot_height_m="0.3643" foot_forward_m="-0.02751" foot_spread_m="0.004821" torso_lean_deg="18.22" blend_per_step="0.2705"/>
   <head scan_amplitude_deg="100" scan_period_s="4" pitch_deg="-20"/>
-  <approach position_tolerance_m="0.15" heading_tolerance_deg="12" slow_down_m="0.4" turn_gain="1.2" kick_tolerance_m="0.03"/>
+  <approach position_tolerance_m="0.15" heading_tolerance_deg="12" slow_down_m="0.4" slow_down_speed_m_s="0.4" turn_gain="1.2" kick_tolerance_m="0.03"/>
   <kick name="short" min_distance_m="0" max_distance_m="5" ball_forward_m="0.1602" ball_side_m="0.04604" angle_deg="-0.9">
     <foot duration_s="0.414" sway_m="0.0496" forward_m="0.0318" side_m="0.0147" lift_m="0.0095" pitch_deg="-17.3" lean_deg="-12.6"/>
     <foot duration_s="0.260" sway_m="0.0625" forward_m="-0.0194" side_m="0.0013" lift_m="0.0137" pitch_deg="-2.8" lean_deg="7.9"/>

@@ -7,7 +7,7 @@
   <walk step_period_s="0.28" double_support="0.3" lift_m="0.02" sway_m="0.02" max_forward_m="0.05" max_backward_m="0.02" max_side_m="0.02" max_turn_deg="12" step_change_m="0.015" balance_gain="0.0"/>
   <fast_walk step_period_s="0.1577" double_support="0.2258" lift_m="0.0609" sway_m="0.01774" max_forward_m="0.1014" step_change_m="0.02317" balance_gain="0.09257" foot_height_m="0.3745" foot_forward_m="-0.03157" foot_spread_m="-0.001761" torso_lean_deg="4.797" blend_per_step="0.3454"/>
   <head scan_amplitude_deg="100" scan_period_s="4" pitch_deg="-20"/>
-  <approach position_tolerance_m="0.15" heading_tolerance_deg="12" slow_down_m="0.4" turn_gain="1.2" kick_tolerance_m="0.03"/>
+  <approach position_tolerance_m="0.15" heading_tolerance_deg="12" slow_down_m="0.4" slow_down_speed_m_s="0.4" turn_gain="1.2" kick_tolerance_m="0.03"/>
   <kick name="short" min_distance_m="0" max_distance_m="5" ball_forward_m="0.1603" ball_side_m="0.05783" angle_deg="0.5397">
     <foot duration_s="0.482" sway_m="0.0565" forward_m="-0.0037" side_m="0.0216" lift_m="0.0084" pitch_deg="-12.7" lean_deg="-7.8"/>
     <foot duration_s="0.195" sway_m="0.0759" forward_m="-0.0507" side_m="-0.0021" lift_m="0.0196" pitch_deg="0.4" lean_deg="4.2"/>

@@ -99,6 +99,8 @@ SkillParams read(const core::XmlDocument& doc) {
   p.approach.position_tolerance_m = a.get<double>("position_tolerance_m");
   p.approach.heading_tolerance_rad = rad(a, "heading_tolerance_deg");
   p.approach.slow_down_m = a.get<double>("slow_down_m");
+  if (a.has_attribute("slow_down_speed_m_s"))
+    p.approach.slow_down_speed_m_s = a.get_in<double>("slow_down_speed_m_s", 0.01, 5.0);
   p.approach.turn_gain = a.get<double>("turn_gain");
   p.approach.kick_tolerance_m = a.get<double>("kick_tolerance_m");
   for (const auto& k : root.children("kick")) {

@@ -66,6 +66,9 @@ struct ApproachParams {
   double position_tolerance_m = 0.1;
   double heading_tolerance_rad = 0.17;
   double slow_down_m = 0.5;
+  // The walking speed at slow_down_m from the target, 0 for the walk's top speed. A fast gait
+  // needs room to stop, so its speed falls in proportion to the distance from farther out.
+  double slow_down_speed_m_s = 0;
   double turn_gain = 1.5;
   double kick_tolerance_m = 0.04;  // ball placement error a kick accepts
 };

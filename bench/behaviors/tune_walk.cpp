@@ -8,8 +8,8 @@
 // It starts from $SSL_SKILLS_DIR/skills_typeN.xml when that is set (see solo_robot.hpp), else
 // from the shipped file.
 //
-// Each candidate walks straight ahead twice, at half and a quarter of its top speed, a curve
-// and a stop from full speed, so that a gait that only survives one exact start or one speed
+// Each candidate walks straight ahead twice, at half and a quarter of its top speed, a curve,
+// half speed with a side step, and a stop from full speed, so that a gait that only survives one exact start or one speed
 // does not win.
 #include <Eigen/Dense>
 
@@ -156,7 +156,7 @@ Trial walk(SoloRobot& robot, const SkillParams& p, const behaviors::WalkCommand&
 
 // Higher is better: metres per second straight ahead over two runs (their start differs with
 // whatever the previous run left), less what the gait gets wrong at the speeds between the slow
-// and the fast gait, in a curve and when stopping from full speed; a fall costs more than any
+// and the fast gait, in a curve, stepping sideways and when stopping from full speed; a fall costs more than any
 // speed earns.
 double score(SoloRobot& robot, const SkillParams& p, double seconds, Trial* straight_out = nullptr) {
   const behaviors::WalkEngine probe(agent::ForwardKinematics(robot.player().model()), p);
@@ -174,8 +174,11 @@ double score(SoloRobot& robot, const SkillParams& p, double seconds, Trial* stra
     if (m.fell) return f - 0.8;
     f -= 0.5 * std::abs(m.forward_m / m.seconds - want);
   }
-  const Trial b = walk(robot, p, {max.forward_m_s, 0, 0.3 * max.turn_rad_s}, seconds / 2);
+  const Trial b = walk(robot, p, {max.forward_m_s, 0, 0.5 * max.turn_rad_s}, seconds);
   if (b.fell) return f - 0.7;
+  // Forward and sideways at once, as the approach to a kick asks.
+  const Trial d = walk(robot, p, {0.5 * max.forward_m_s, -max.left_m_s, 0}, 4);
+  if (d.fell) return f - 0.65;
   const Trial s = walk(robot, p, {max.forward_m_s, 0, 0}, 3, true, 2.0);
   if (s.fell) return f - 0.6;
   return f;
