@@ -2,12 +2,54 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 
 namespace ssl::server_bridge {
 namespace {
 
+constexpr std::uint64_t kPowersOfTen[] = {1, 10, 100, 1000, 10000};
+
+// std::to_chars's fixed notation, the exact binary value rounded with ties to even, worked out
+// in integers for the magnitudes messages carry: the general routine was a sixth of the
+// stand-in's cycle with 22 robots. Returns 0 where it does not apply.
+std::size_t append_fixed_fast(std::string& out, double value, int decimals) {
+  if (decimals < 0 || decimals > 4) return 0;
+  const double scale = static_cast<double>(kPowersOfTen[decimals]);
+  const double scaled = value * scale;
+  // n +- 1/2 stays exact below 2^50; far from underflow fma's single rounding keeps the sign of
+  // a difference and whether it is zero.
+  if (!(std::abs(scaled) < 0x1p50) || (value != 0 && std::abs(value) < 0x1p-900)) return 0;
+  double n = std::nearbyint(scaled);
+  const auto odd = [](double k) { return (static_cast<std::int64_t>(k) & 1) != 0; };
+  const double above = std::fma(value, scale, -(n + 0.5));  // the exact product against n + 1/2
+  if (above > 0 || (above == 0 && odd(n))) {
+    n += 1;
+  } else {
+    const double below = std::fma(value, scale, -(n - 0.5));
+    if (below < 0 || (below == 0 && odd(n))) n -= 1;
+  }
+  const auto digits = static_cast<std::uint64_t>(std::abs(n));
+  char buffer[32];
+  char* end = buffer + sizeof buffer;
+  char* p = end;
+  std::uint64_t rest = digits;
+  for (int i = 0; i < decimals; ++i) {
+    *--p = static_cast<char>('0' + rest % 10);
+    rest /= 10;
+  }
+  if (decimals > 0) *--p = '.';
+  do {
+    *--p = static_cast<char>('0' + rest % 10);
+    rest /= 10;
+  } while (rest != 0);
+  if (std::signbit(value)) *--p = '-';  // "-0.00" too, as to_chars writes it
+  out.append(p, end);
+  return static_cast<std::size_t>(end - p);
+}
+
 // Appends `value` in fixed notation; returns the number of characters written.
 std::size_t append_fixed(std::string& out, double value, int decimals) {
+  if (const std::size_t n = append_fixed_fast(out, value, decimals)) return n;
   char buffer[64];
   auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::fixed, decimals);
   if (ec != std::errc{}) {
