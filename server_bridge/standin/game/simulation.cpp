@@ -286,11 +286,10 @@ void Simulation::apply_trainer(std::string_view payload) {
   }
 }
 
-void Simulation::step() {
-  // The real server's cycle order (SimulationServer::Cycle): sense, then act, then step. The
-  // perceptors therefore describe the state after the previous step, and what an agent sends in
-  // reply to percept k shows in percept k+2, as the captured traces measure.
-  const PlayMode before = referee_.play_mode();
+// The real server's cycle order (SimulationServer::Cycle): sense, then act, then step. The
+// perceptors therefore describe the state after the previous step, and what an agent sends in
+// reply to percept k shows in percept k+2, as the captured traces measure.
+void Simulation::perceive() {
   std::vector<std::vector<server_bridge::HeardMessage>> heard;
   route_says(heard);
   const VisionWorld seen = vision_world();
@@ -298,6 +297,10 @@ void Simulation::step() {
     auto& c = clients_[i];
     if (c && c->robot >= 0) sense(*c, seen, std::move(heard[i]));
   }
+}
+
+void Simulation::advance() {
+  const PlayMode before = referee_.play_mode();
   for (const auto& t : pending_trainer_) apply_trainer(t);
   pending_trainer_.clear();
   for (auto& c : clients_) {

@@ -50,8 +50,16 @@ class Simulation {
   // Trainer commands from the monitor port, realized at the start of the next step.
   void receive_trainer(std::string_view payload);
 
-  // One cycle: realize what arrived, step the physics, run the referee, sample the perceptors.
-  void step();
+  // One cycle: sample the perceptors, realize what arrived, step the physics, run the referee.
+  void step() {
+    perceive();
+    advance();
+  }
+  // The cycle's two halves. What perceive() writes for each client is fixed before any of the
+  // cycle's commands acts, so a server may send it before advance() and let the agents think
+  // while the physics runs: the same bytes, earlier.
+  void perceive();
+  void advance();
 
   // What the client is told at the start of the next cycle; empty when nothing (no robot yet).
   const std::string& percept(int client) const;

@@ -189,13 +189,17 @@ struct StandinServer::Impl {
     return true;
   }
 
-  void cycle(const std::atomic<bool>& stop) {
-    // 1. Send what the last cycle sensed.
+  void send_percepts() {
     for (const auto& a : agents) {
       if (!a->closed && simulation.has_robot(a->client) && !simulation.percept(a->client).empty()) {
         a->send(simulation.percept(a->client));
       }
     }
+  }
+
+  void cycle(const std::atomic<bool>& stop) {
+    // 1. Send what the last cycle sensed. In sync mode it went out already, before the physics.
+    if (!options.sync) send_percepts();
     // 2. Read; in sync mode until every agent that speaks has sent (syn).
     io.poll();
     if (options.sync) {
@@ -213,8 +217,14 @@ struct StandinServer::Impl {
       for (const auto& a : agents) a->syn = std::max(0, a->syn - 1);
     }
     reap();
-    // 3-5. Sense, act, step.
-    simulation.step();
+    // 3-5. Sense, act, step. In sync mode the percepts, which this cycle's commands cannot
+    // change, go out before the physics, so that the agents think while it runs; their replies
+    // are read after the step, as they would be had the percepts gone out at the start of the
+    // next cycle. In real time they stay there: sent earlier, a reply could arrive during the
+    // wait for the clock and act a cycle sooner than it does.
+    simulation.perceive();
+    if (options.sync) send_percepts();
+    simulation.advance();
     ++cycles;
     // Monitors hear every second cycle (0.04 s, protocol.md 4).
     if (cycles % 2 == 0 && !monitors.empty()) {
