@@ -2,6 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <charconv>
+#include <cmath>
+#include <random>
+#include <string>
+
 #include "server_bridge/codec/sexp_writer.hpp"
 #include "golden.hpp"
 
@@ -101,6 +106,32 @@ TEST(SexpWriter, FormatsLikeTheProtocol) {
   EXPECT_EQ(out, "(ax 5.73 -0.00)");
   EXPECT_EQ(format_number(0.123456), "0.1235");
   EXPECT_EQ(format_number(-6.1395), "-6.1395");
+}
+
+// The writer's own fixed-point digits against to_chars: exact ties (odd multiples of 1/8 are
+// the only ones two decimals meet), their neighbours, and values of every magnitude.
+TEST(SexpWriter, FixedGivesTheDigitsOfToChars) {
+  const auto expect_same = [](double v) {
+    for (int decimals = 0; decimals <= 4; ++decimals) {
+      std::string ours;
+      SexpWriter(ours).fixed(v, decimals);
+      char buffer[400];
+      const auto r = std::to_chars(buffer, buffer + sizeof buffer, v, std::chars_format::fixed, decimals);
+      ASSERT_EQ(ours, std::string(buffer, r.ptr)) << std::hexfloat << v << " with " << decimals << " decimals";
+    }
+  };
+  for (long k = -20000; k <= 20000; ++k) {
+    const double tie = static_cast<double>(k) / 8.0;
+    expect_same(tie);
+    expect_same(std::nextafter(tie, 1e300));
+    expect_same(std::nextafter(tie, -1e300));
+    expect_same(static_cast<double>(k) * 0.005);
+    expect_same(static_cast<double>(k) * 0.00005);
+  }
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> unit(-1, 1);
+  for (int i = 0; i < 100000; ++i) expect_same(unit(rng) * std::pow(10.0, static_cast<int>(rng() % 30) - 14));
+  for (const double v : {0.0, -0.0, 1e-300, -1e-300, 5e-324, 0x1p50 / 100, 1e16, -1e20}) expect_same(v);
 }
 
 }  // namespace
