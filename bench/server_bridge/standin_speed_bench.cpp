@@ -8,7 +8,10 @@
 //    doing what an agent does each cycle (receive, decode, send joint commands + (syn)) over
 //    loopback, as the real server's figures were measured.
 // The real rcssserver3d 0.7.3 figures quoted for comparison were measured on this machine class
-// with the same driving (see the stand-in issue); they are anchors, not part of this run.
+// with the same driving; they are anchors, not part of this run.
+// Where the time goes: a moving robot's cycle is almost all ODE's dWorldStep, whose LCP solve
+// (LDLT factorization and the Dantzig pivots) is about 87% of it in a profile; standing robots
+// are put to sleep by auto-disable, and then message writing and vision are what is left.
 #include <algorithm>
 #include <atomic>
 #include <chrono>
