@@ -82,7 +82,7 @@ SkillParams read(const core::XmlDocument& doc) {
     q.double_support = f.get_in<double>("double_support", 0.0, 0.9);
     q.lift_m = f.get_in<double>("lift_m", 0.0, 0.1);
     q.sway_m = f.get_in<double>("sway_m", 0.0, 0.1);
-    q.max_forward_m = f.get_in<double>("max_forward_m", 0.0, 0.2);
+    q.max_forward_m = f.get_in<double>("max_forward_m", 0.0, 0.3);
     q.step_change_m = f.get_in<double>("step_change_m", 0.0, 0.2);
     q.balance_gain = f.get<double>("balance_gain");
     q.foot_height_m = f.get_in<double>("foot_height_m", 0.1, 0.6);

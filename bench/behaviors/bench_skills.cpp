@@ -180,11 +180,13 @@ int main(int argc, char** argv) {
     const WalkRun side = walk(type, {0, max.left_m_s, 0}, 10, &loc);
     const WalkRun turn = walk(type, {0, 0, max.turn_rad_s}, 10, &loc);
     // Falls per minute over a minute of mixed commands: forward, curve, sideways, back.
-    int falls = 0;
-    falls += walk(type, {max.forward_m_s, 0, 0.5 * max.turn_rad_s}, 20, &loc).falls;
-    falls += walk(type, {0.5 * max.forward_m_s, -max.left_m_s, 0}, 20, &loc).falls;
-    falls += walk(type, {-0.1, 0, -max.turn_rad_s}, 20, &loc).falls;
-    falls += fwd.falls + side.falls + turn.falls;
+    const int curve = walk(type, {max.forward_m_s, 0, 0.5 * max.turn_rad_s}, 20, &loc).falls;
+    const int oblique = walk(type, {0.5 * max.forward_m_s, -max.left_m_s, 0}, 20, &loc).falls;
+    const int back_turn = walk(type, {-0.1, 0, -max.turn_rad_s}, 20, &loc).falls;
+    const int falls = curve + oblique + back_turn + fwd.falls + side.falls + turn.falls;
+    if (falls > 0)
+      std::fprintf(stderr, "type %d falls by run: forward %d, sideways %d, turn %d, curve %d, oblique %d, back+turn %d\n",
+                   type, fwd.falls, side.falls, turn.falls, curve, oblique, back_turn);
     const double front = walk_only ? -1 : get_up_time(type, true);
     const double back = walk_only ? -1 : get_up_time(type, false);
     auto show = [](double s) {
