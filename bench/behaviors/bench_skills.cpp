@@ -91,6 +91,18 @@ WalkRun walk(int type, const behaviors::WalkCommand& cmd, double seconds, Locali
         robot.trainer(server_bridge::trainer::agent_move(1, server_bridge::Side::kLeft,
                                                          {t.torso_m.x(), t.torso_m.y(), 0.4}, t.heading_rad));
         engine.reset();
+        // It lands in whatever pose it fell in: a second of standing first, outside the walk's
+        // time, so that the next fall counted is the gait's and not the landing's.
+        for (int k = 0; k < 50; ++k) {
+          robot.cycle_with([&] {
+            const auto& now = robot.player().world();
+            server_bridge::Action a;
+            sent = behaviors::p_control(engine.stand_pose(now.self.tilt), now.self.joints, robot.player().model(),
+                                        params.control, &sent);
+            behaviors::write_commands(sent, robot.player().model(), a);
+            return a;
+          });
+        }
       }
       down = now_down;
     }

@@ -8,9 +8,9 @@
 // It starts from $SSL_SKILLS_DIR/skills_typeN.xml when that is set (see solo_robot.hpp), else
 // from the shipped file.
 //
-// Each candidate walks straight ahead twice, at half and a quarter of its top speed, a curve,
-// half speed with a side step, and a stop from full speed, so that a gait that only survives one exact start or one speed
-// does not win.
+// Each candidate walks straight ahead twice, at half and a quarter of its top speed, a curve
+// twice as long as the straight runs, half speed with a side step, and a stop from full speed,
+// so that a gait that only survives one exact start or one speed does not win.
 #include <Eigen/Dense>
 
 #include <algorithm>
@@ -174,7 +174,7 @@ double score(SoloRobot& robot, const SkillParams& p, double seconds, Trial* stra
     if (m.fell) return f - 0.8;
     f -= 0.5 * std::abs(m.forward_m / m.seconds - want);
   }
-  const Trial b = walk(robot, p, {max.forward_m_s, 0, 0.5 * max.turn_rad_s}, seconds);
+  const Trial b = walk(robot, p, {max.forward_m_s, 0, 0.5 * max.turn_rad_s}, 2 * seconds);
   if (b.fell) return f - 0.7;
   // Forward and sideways at once, as the approach to a kick asks.
   const Trial d = walk(robot, p, {0.5 * max.forward_m_s, -max.left_m_s, 0}, 4);
