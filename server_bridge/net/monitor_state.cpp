@@ -42,6 +42,12 @@ std::optional<double> MonitorState::parameter(std::string_view name) const {
 }
 
 core::Expected<MonitorUpdate, std::string> MonitorState::apply(std::string_view payload) {
+  auto kind = read(payload);
+  if (has_header_ && (!kind || *kind != MonitorUpdate::kHeader)) ++updates_;
+  return kind;
+}
+
+core::Expected<MonitorUpdate, std::string> MonitorState::read(std::string_view payload) {
   if (auto err = doc_.parse(payload)) {
     return core::Unexpected{"malformed monitor message at byte " + std::to_string(err->offset) + ": " + err->message};
   }

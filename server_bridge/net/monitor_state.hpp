@@ -21,6 +21,9 @@
 namespace ssl::server_bridge {
 
 struct MonitorGameState {
+  // The game time, as in the agents' GS (t ...): it stands still in BeforeKickOff and GameOver
+  // and jumps on a trainer (time ...), so it is no clock for "a new update" or rates; see
+  // MonitorState::updates().
   double time_s = 0;
   int half = 1;
   int score_left = 0;
@@ -51,7 +54,8 @@ enum class MonitorUpdate { kHeader, kFullScene, kPartialScene, kGameStateOnly };
 class MonitorState {
  public:
   // Applies one monitor message. An error (malformed text, a partial update that does not
-  // match the tree) leaves the previous state; the client should then ask for a full state.
+  // match the tree) leaves the previous state but for updates(); the client should then ask
+  // for a full state.
   core::Expected<MonitorUpdate, std::string> apply(std::string_view payload);
 
   bool has_header() const { return has_header_; }
@@ -60,6 +64,14 @@ class MonitorState {
   std::optional<double> parameter(std::string_view name) const;
   const std::vector<std::string>& play_modes() const { return play_modes_; }
   const MonitorGameState& game() const { return game_; }
+  // The messages received since the header. The server sends one every monitor step, 0.04 s of
+  // simulation time (protocol.md 10), whatever the play mode: a clock that always advances and
+  // that every server provides alike, where the game time may stand still. A message that did
+  // not apply counts too, as the server's step happened all the same. sim_time_estimate_s() is
+  // the simulation time since the header, in whole monitor steps.
+  static constexpr double kUpdatePeriod_s = 0.04;
+  long updates() const { return updates_; }
+  double sim_time_estimate_s() const { return static_cast<double>(updates_) * kUpdatePeriod_s; }
   const GroundTruth& truth() const { return truth_; }
   // The (foul ...) items received, in order (each foul is sent once, by the next message): the
   // most recent kMaxKeptFouls or more, as a long-running client keeps only those.
@@ -77,6 +89,7 @@ class MonitorState {
     std::string materials;  // resetMaterials arguments
   };
 
+  core::Expected<MonitorUpdate, std::string> read(std::string_view payload);
   void apply_game_items(const SexpView& items);
   std::optional<std::string> read_full(const SexpView& graph);
   std::optional<std::string> read_partial(const SexpView& graph);
@@ -86,6 +99,7 @@ class MonitorState {
   std::map<std::string, double, std::less<>> parameters_;
   std::vector<std::string> play_modes_;
   MonitorGameState game_;
+  long updates_ = 0;
   std::vector<Node> nodes_;  // depth-first order
   GroundTruth truth_;
   std::vector<Foul> fouls_;

@@ -79,6 +79,30 @@ TEST(MonitorState, PartialUpdatesMoveTheFallingRobot) {
   EXPECT_LT(find_robot(s.truth(), Side::kLeft, 1)->uprightness, 0.7);
 }
 
+// The captured BeforeKickOff update carries game time 0 although four agents had long been on
+// the field: the game time stands still, the count of updates does not.
+TEST(MonitorState, UpdatesAdvanceWhereTheGameTimeStandsStill) {
+  MonitorState s;
+  ASSERT_TRUE(s.apply(testing::golden("monitor_header_4_agents")));
+  EXPECT_EQ(s.updates(), 0) << "the header is no update";
+  for (int i = 0; i < 3; ++i) ASSERT_TRUE(s.apply(testing::golden("monitor_update_static_beforekickoff")));
+  EXPECT_EQ(s.game().time_s, 0.0);
+  EXPECT_EQ(s.updates(), 3);
+  EXPECT_NEAR(s.sim_time_estimate_s(), 3 * MonitorState::kUpdatePeriod_s, 1e-12);
+  // One that does not fit the tree marks a server step all the same.
+  EXPECT_FALSE(s.apply("((time 0))(RDS 0 1)((nd))"));
+  EXPECT_EQ(s.updates(), 4);
+}
+
+TEST(MonitorState, NothingIsCountedBeforeTheHeader) {
+  MonitorState s;
+  EXPECT_FALSE(s.apply(testing::golden("monitor_update_playon_0")));
+  EXPECT_EQ(s.updates(), 0);
+  ASSERT_TRUE(s.apply(testing::golden("monitor_header_4_agents")));
+  ASSERT_TRUE(s.apply(testing::golden("monitor_update_playon_0")));
+  EXPECT_EQ(s.updates(), 1);
+}
+
 TEST(MonitorState, MismatchedPartialUpdateIsAnErrorAndKeepsTheScene) {
   MonitorState s;
   ASSERT_TRUE(s.apply(testing::golden("monitor_header_no_agents")));
