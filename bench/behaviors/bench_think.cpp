@@ -137,8 +137,9 @@ int main(int argc, char** argv) {
         if (!monitor->send(server_bridge::trainer::kick_off(server_bridge::Side::kLeft))) break;
         kicked_off = true;
       }
+      // Game time is what was played; it stands still once the game is over.
       played_s = st.game().time_s;
-      if (kicked_off && played_s >= game_s) break;
+      if (kicked_off && (played_s >= game_s || st.game().play_mode == server_bridge::PlayMode::kGameOver)) break;
     }
     stop = true;
     for (auto& t : threads) t.join();

@@ -148,9 +148,12 @@ struct Harness {
   std::vector<ssl::gym::RobotKey> keys;
 
   ssl::gym::FieldTruth truth() const { return ssl::gym::field_truth(monitor.state().truth(), keys); }
-  double time_s() const { return monitor.state().game().time_s; }
+  // The monitor steps' clock, as MatchEnv judges by: the game time would stand still whenever
+  // the game is stopped, and a wait for it to pass would never end.
+  double time_s() const { return monitor.state().sim_time_estimate_s(); }
 
-  // One monitor update; a dead agent or server is an error (the measurement would be wrong).
+  // At least one monitor update; a dead agent or server is an error (the measurement would be
+  // wrong).
   void next() {
     if (auto u = monitor.update(); !u) throw std::runtime_error("monitor: " + u.error().message);
     if (const int a = agents.exited(); a >= 0)
@@ -158,7 +161,7 @@ struct Harness {
     if (const auto& st = pool.check(0); st.health != ssl::gym::ServerHealth::kHealthy)
       throw std::runtime_error("server: " + st.reason);
   }
-  void wait_game_s(double dt) {
+  void wait_s(double dt) {
     const double until = time_s() + dt;
     while (time_s() < until) next();
   }
@@ -175,7 +178,7 @@ void place(Harness& h, const ssl::gym::SoccerTask& task) {
     text += tc::ball_state({task.ball.x(), task.ball.y(), 0.042}, Eigen::Vector3d::Zero());
     text += tc::play_mode(ssl::server_bridge::PlayMode::kPlayOn);
     if (auto s = h.monitor.send(text); !s) throw std::runtime_error("trainer: " + s.error().message);
-    h.wait_game_s(kSettle_s);
+    h.wait_s(kSettle_s);
     const auto t = h.truth();
     bool placed = t.complete() && (*t.ball - task.ball).norm() < kPlacedBall_m;
     for (std::size_t r = 0; placed && r < task.learners.size(); ++r)
@@ -196,12 +199,9 @@ Episode play(Harness& h, const ssl::gym::SoccerTask& task, ssl::gym::TaskJudge& 
   judge.reset();
   Episode e;
   const double t0 = h.time_s();
-  double judged = -1;
   while (true) {
     h.next();
     const double t = h.time_s();
-    if (t == judged) continue;
-    judged = t;
     const ssl::gym::CycleOutcome o = judge.judge(t, h.truth());
     e.passes += o.passes;
     e.length_s = t - t0;

@@ -240,7 +240,7 @@ void MatchEnv::on_reset(envs::TimeStep& out) {
   }
   episode_cycles_ = 0;
   judge_.reset();
-  judged_time_s_ = -1;
+  judged_update_ = -1;
   std::fill(due_.begin(), due_.end(), std::uint8_t{1});
   std::fill(decided_at_.begin(), decided_at_.end(), 0);
   write(out);
@@ -292,11 +292,13 @@ void MatchEnv::on_step(std::span<const int> actions, envs::TimeStep& out) {
       out.metrics(kRestarts) = static_cast<float>(restarts() - restarts_before);
       return;
     }
-    // Monitor updates come every other step: judge each once, at its own time.
-    const double t = session_->monitor().game().time_s;
-    if (t != judged_time_s_) {
-      judged_time_s_ = t;
-      const CycleOutcome o = judge_.judge(t, truth_);
+    // Monitor updates come every other step: judge each once, at its own time. Counted, not
+    // told apart by their game time, which stands still when the game is stopped and would
+    // stop the judging and the judge's clock (the ball's speed).
+    const server_bridge::MonitorState& monitor = session_->monitor();
+    if (monitor.updates() != judged_update_) {
+      judged_update_ = monitor.updates();
+      const CycleOutcome o = judge_.judge(monitor.sim_time_estimate_s(), truth_);
       reward += o.reward;
       out.metrics(kPasses) += static_cast<float>(o.passes);
       if (o.end != TaskEnd::kNone) {

@@ -90,7 +90,7 @@ class MatchEnv final : public envs::MultiAgentEnv {
   std::vector<std::uint8_t> due_;
   std::vector<std::uint8_t> fresh_;  // the action of this learner is new, not yet handed to its player
   FieldTruth truth_;
-  double judged_time_s_ = -1;
+  long judged_update_ = -1;  // MonitorState::updates() at the last judgement
   std::uint64_t episode_cycles_ = 0;
   std::uint64_t total_cycles_ = 0;
   long discarded_ = 0;

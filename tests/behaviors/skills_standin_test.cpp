@@ -26,13 +26,13 @@ TEST(MonitorOnStandin, GroundTruthKeepsUpWithTheAgent) {
   SoloRobot robot(0, constant(Decision::stand()));
   robot.trainer(server_bridge::trainer::play_mode(server_bridge::PlayMode::kPlayOn));
   int updates = 0;
-  double last = -1;
+  long last = -1;
   for (int i = 0; i < 100; ++i) {
     robot.cycle();
     robot.truth();
-    const double t = robot.monitor().state().game().time_s;
-    if (t != last) ++updates;
-    last = t;
+    const long n = robot.monitor().state().updates();
+    if (n != last) ++updates;
+    last = n;
   }
   EXPECT_GE(updates, 40) << "monitor updates arrive in bursts";
   EXPECT_EQ(robot.monitor().resyncs(), 0);
