@@ -556,7 +556,9 @@ std::string Simulation::monitor_header() {
     out += ' ';
     out += server_bridge::kPlayModeNames[i];
   }
-  out += ")(time " + server_bridge::format_number(time_s_) + ")";
+  // The game time, not the simulation's: the real server's header and updates carry the clock
+  // of the agents' GS, which stands still in BeforeKickOff (docs/standin_monitor.md).
+  out += ")(time " + server_bridge::format_number(referee_.game_time_s()) + ")";
   const std::string& left = roster_.team_name(Side::kLeft);
   const std::string& right = roster_.team_name(Side::kRight);
   if (!left.empty()) out += "(team_left " + left + ")";
@@ -574,7 +576,7 @@ std::string Simulation::monitor_header() {
 }
 
 std::string Simulation::monitor_update(bool full) {
-  std::string out = "((time " + server_bridge::format_number(time_s_) + ")";
+  std::string out = "((time " + server_bridge::format_number(referee_.game_time_s()) + ")";
   const PlayMode mode = referee_.play_mode();
   const std::string& left = roster_.team_name(Side::kLeft);
   const std::string& right = roster_.team_name(Side::kRight);

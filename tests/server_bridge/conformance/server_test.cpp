@@ -202,6 +202,29 @@ TEST(StandinServer, MonitorGroundTruthFollowsTheRobot) {
   EXPECT_EQ(monitor->resyncs(), 0);
 }
 
+// The monitor's (time ...) is the game time (the real server's BeforeKickOff update says 0);
+// the client's count of updates runs all the same.
+TEST(StandinServer, MonitorTimeIsTheGameTime) {
+  RunningServer server;
+  Agent a(server.agent_port(), "TeamA");
+  auto monitor = open_monitor(server.monitor_port());
+  ASSERT_TRUE(monitor);
+  for (int i = 0; i < 20; ++i) a.cycle();
+  std::this_thread::sleep_for(50ms);
+  ASSERT_TRUE(monitor->poll());
+  EXPECT_EQ(monitor->state().game().time_s, 0.0);
+  const long before = monitor->state().updates();
+  EXPECT_GE(before, 9);
+  ASSERT_TRUE(monitor->send(server_bridge::trainer::play_mode(PlayMode::kPlayOn)));
+  std::this_thread::sleep_for(50ms);
+  for (int i = 0; i < 20; ++i) a.cycle();
+  std::this_thread::sleep_for(50ms);
+  ASSERT_TRUE(monitor->poll());
+  EXPECT_GE(monitor->state().updates(), before + 9);
+  EXPECT_GT(monitor->state().game().time_s, 0.3);
+  EXPECT_NEAR(monitor->state().game().time_s, a.percept.game_state->game_time_s, 0.05) << "the agents' clock";
+}
+
 TEST(StandinServer, BeamIsRefusedInPlayOn) {
   RunningServer server;
   Agent a(server.agent_port(), "TeamA");

@@ -22,3 +22,7 @@ ssl_add_test(standin_rules_tests
 ssl_add_test(standin_self_collision_tests
   SOURCES self_collision_test.cpp
   LIBS ssl_server_bridge_standin)
+
+ssl_add_test(standin_monitor_time_tests
+  SOURCES monitor_time_test.cpp
+  LIBS ssl_server_bridge_standin)
