@@ -15,21 +15,31 @@ namespace ssl::agent {
 
 struct LegOdometryParams {
   double min_support_force_n = 5.0;  // standing reads about 22 N per foot (fixtures README)
+  // Cycles with no foot on the ground over both samples (a landing, a flight phase of a fast
+  // gait) that carry the last cycle's motion on, before the odometry says nothing moved.
+  int carry_cycles = 2;
 };
 
 class LegOdometry {
  public:
   explicit LegOdometry(LegOdometryParams params = {}) : params_(params) {}
 
-  // Torso translation since the previous call, robot frame (x forward, y left). Zero while no
-  // foot carries weight and on the first cycle after the support foot changed.
+  // Torso translation since the previous call, robot frame (x forward, y left): the
+  // load-weighted mean over the feet that carried weight in this cycle and the last one, so a
+  // change of support foot loses nothing while both feet are down; with no such foot, the last
+  // motion for up to carry_cycles, then zero.
   Eigen::Vector2d update(const ForwardKinematics& fk, const BodyPoses& poses, const Eigen::Matrix3d& level,
                          const std::array<std::optional<server_bridge::ForceResistance>, server_bridge::kFootCount>& frp);
 
  private:
+  struct FootTrack {
+    bool loaded = false;  // carried weight at the last update
+    Eigen::Vector2d position = Eigen::Vector2d::Zero();
+  };
   LegOdometryParams params_;
-  int support_body_ = -1;
-  Eigen::Vector2d last_foot_ = Eigen::Vector2d::Zero();
+  std::array<FootTrack, 2> feet_{};  // left, right
+  Eigen::Vector2d last_moved_ = Eigen::Vector2d::Zero();
+  int carried_ = 0;
 };
 
 }  // namespace ssl::agent

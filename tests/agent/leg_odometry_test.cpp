@@ -44,10 +44,37 @@ TEST(LegOdometry, SupportLegSwingMovesTheTorsoTheOtherWay) {
   // The swing leg (no force) moving does nothing.
   q[index_of(JointId::kLHipPitch)] = 30 * kDeg;
   EXPECT_NEAR(odo.update(fk, fk.compute(q), Eigen::Matrix3d::Identity(), contact(0, 40)).norm(), 0, 1e-12);
-  // A change of support foot starts a new reference rather than jumping.
+  // The left foot landing does not count before it has stood still for a cycle: no jump.
   EXPECT_EQ(odo.update(fk, fk.compute(q), Eigen::Matrix3d::Identity(), contact(40, 10)), Eigen::Vector2d::Zero());
-  // In the air (no FRP at all) nothing is known.
+  // In the air (no FRP at all) nothing is known: the last motion (none here) is carried.
   EXPECT_EQ(odo.update(fk, fk.compute(JointAngles{}), Eigen::Matrix3d::Identity(), contact(0, 0)), Eigen::Vector2d::Zero());
+}
+
+// With both feet down, the torso's motion is the load-weighted mean of what each foot says, so
+// a change of support loses no cycle of motion.
+TEST(LegOdometry, BothFeetDownWeighTheirLoads) {
+  const ForwardKinematics fk(server_bridge::nao_model(0));
+  LegOdometry odo;
+  JointAngles q{};
+  odo.update(fk, fk.compute(q), Eigen::Matrix3d::Identity(), contact(10, 30));
+  q[index_of(JointId::kRHipPitch)] = -10 * kDeg;  // only the right foot moves in the torso frame
+  const Eigen::Vector2d d = odo.update(fk, fk.compute(q), Eigen::Matrix3d::Identity(), contact(10, 30));
+  const double foot_dy = 0.035 * (std::cos(10 * kDeg) - 1) - 0.26 * std::sin(10 * kDeg);
+  EXPECT_NEAR(d.x(), -foot_dy * 30 / 40, 1e-9);
+}
+
+// A flight phase or a landing carries the last motion on for carry_cycles, then says nothing.
+TEST(LegOdometry, NoFootDownCarriesTheLastMotionBriefly) {
+  const ForwardKinematics fk(server_bridge::nao_model(0));
+  LegOdometry odo({5.0, 2});
+  JointAngles q{};
+  odo.update(fk, fk.compute(q), Eigen::Matrix3d::Identity(), contact(0, 40));
+  q[index_of(JointId::kRHipPitch)] = -10 * kDeg;
+  const Eigen::Vector2d d = odo.update(fk, fk.compute(q), Eigen::Matrix3d::Identity(), contact(0, 40));
+  ASSERT_GT(d.x(), 0.01);
+  EXPECT_EQ(odo.update(fk, fk.compute(q), Eigen::Matrix3d::Identity(), contact(0, 0)), d);
+  EXPECT_EQ(odo.update(fk, fk.compute(q), Eigen::Matrix3d::Identity(), contact(0, 0)), d);
+  EXPECT_EQ(odo.update(fk, fk.compute(q), Eigen::Matrix3d::Identity(), contact(0, 0)), Eigen::Vector2d::Zero());
 }
 
 }  // namespace
