@@ -1,5 +1,7 @@
 #include "behaviors/player/player.hpp"
 
+#include <utility>
+
 #include "agent/world/say_message.hpp"
 
 namespace ssl::behaviors {
@@ -23,12 +25,16 @@ Player::Player(int type, std::string team, const SkillParams& params, Decider de
       comm_(comm) {}
 
 server_bridge::Action Player::think(const server_bridge::Percept& percept) {
+  // Zero until this cycle's commands are made: a cycle that throws sends safe_action() (all
+  // zero), and the next cycle's lead must start from what was really sent.
+  const JointCommands previous = std::exchange(sent_, JointCommands{});
   const agent::WorldState& w = world_.update(percept);
   if (registry_.decision_point() && decide_) decision_ = decide_(w);
   const SkillContext ctx{w, *params_, 0.02};
   SkillOutput out = registry_.step(decision_, ctx);
   server_bridge::Action action;
-  sent_ = p_control(out.targets, w.self.joints, *model_, out.walking ? params_->walk_control : params_->control, &sent_);
+  sent_ = p_control(out.targets, w.self.joints, *model_, out.walking ? params_->walk_control : params_->control,
+                    &previous);
   write_commands(sent_, *model_, action);
   if (out.beam) {
     action.beam = out.beam;
