@@ -9,6 +9,7 @@
 #include "behaviors/motion/skill_params.hpp"
 #include "behaviors/motion/walk_engine.hpp"
 #include "server_bridge/robot/robot_model.hpp"
+#include "skills_xml.hpp"
 
 namespace ssl::behaviors {
 namespace {
@@ -105,23 +106,13 @@ TEST(FootKick, WalkEngineFootPosePlacesTheKickingFoot) {
   }
 }
 
-const char* kSkillsHead = R"(<skills type="0"><control gain_per_s="20" max_speed_rad_s="6"/>
-<posture foot_height_m="0.35" foot_forward_m="0" foot_spread_m="0" torso_lean_deg="0" arm_pitch_deg="-90" arm_roll_deg="0" elbow_deg="0"/>
-<walk step_period_s="0.3" double_support="0.2" lift_m="0.02" sway_m="0.02" max_forward_m="0.04" max_backward_m="0.02" max_side_m="0.02" max_turn_deg="10" step_change_m="0.01" balance_gain="0"/>
-<head scan_amplitude_deg="90" scan_period_s="4" pitch_deg="-20"/>
-<approach position_tolerance_m="0.1" heading_tolerance_deg="10" slow_down_m="0.4" turn_gain="1" kick_tolerance_m="0.05"/>
-)";
-const char* kSkillsTail = R"(
-<motion name="get_up_front"><frame duration_s="0.2"><joint name="rlj3" deg="1"/></frame></motion>
-<motion name="get_up_back"><frame duration_s="0.2"><joint name="rlj3" deg="1"/></frame></motion>
-</skills>)";
+using testing::skills_xml;
 
 TEST(FootKick, SkillsFilesCarryFootFramesAndRefuseBadOnes) {
-  const std::string good = std::string(kSkillsHead) +
-                           R"(<kick name="k" min_distance_m="0" max_distance_m="5" ball_forward_m="0.2" ball_side_m="0.07">
+  const std::string good = skills_xml(R"(<kick name="k" min_distance_m="0" max_distance_m="5" ball_forward_m="0.2" ball_side_m="0.07">
 <foot duration_s="0.5" sway_m="0.06" forward_m="0" side_m="0" lift_m="0" pitch_deg="0" lean_deg="0"/>
 <foot duration_s="0.1" sway_m="0.06" forward_m="0.15" side_m="0.01" lift_m="0.04" pitch_deg="10" lean_deg="-5"/>
-</kick>)" + kSkillsTail;
+</kick>)");
   const SkillParams p = parse_skill_params(good, "good.xml");
   ASSERT_EQ(p.kicks.size(), 1u);
   ASSERT_EQ(p.kicks[0].foot_frames.size(), 2u);
@@ -130,10 +121,9 @@ TEST(FootKick, SkillsFilesCarryFootFramesAndRefuseBadOnes) {
   EXPECT_NEAR(p.kicks[0].foot_frames[1].pitch_rad, 10 * std::numbers::pi / 180, 1e-12);
   EXPECT_NEAR(p.kicks[0].foot_frames[1].lean_rad, -5 * std::numbers::pi / 180, 1e-12);
 
-  const std::string too_far = std::string(kSkillsHead) +
-                              R"(<kick name="k" min_distance_m="0" max_distance_m="5" ball_forward_m="0.2" ball_side_m="0.07">
+  const std::string too_far = skills_xml(R"(<kick name="k" min_distance_m="0" max_distance_m="5" ball_forward_m="0.2" ball_side_m="0.07">
 <foot duration_s="0.5" sway_m="0.5" forward_m="0" side_m="0" lift_m="0" pitch_deg="0" lean_deg="0"/>
-</kick>)" + kSkillsTail;
+</kick>)");
   try {
     parse_skill_params(too_far, "far.xml");
     FAIL() << "a sway of 0.5 m must be refused";
@@ -142,11 +132,10 @@ TEST(FootKick, SkillsFilesCarryFootFramesAndRefuseBadOnes) {
     EXPECT_NE(std::string(e.what()).find("sway_m"), std::string::npos) << e.what();
   }
   // One kind of frame per kick.
-  const std::string mixed = std::string(kSkillsHead) +
-                            R"(<kick name="k" min_distance_m="0" max_distance_m="5" ball_forward_m="0.2" ball_side_m="0.07">
+  const std::string mixed = skills_xml(R"(<kick name="k" min_distance_m="0" max_distance_m="5" ball_forward_m="0.2" ball_side_m="0.07">
 <frame duration_s="0.2"><joint name="rlj3" deg="1"/></frame>
 <foot duration_s="0.5" sway_m="0.05" forward_m="0" side_m="0" lift_m="0" pitch_deg="0" lean_deg="0"/>
-</kick>)" + kSkillsTail;
+</kick>)");
   EXPECT_THROW(parse_skill_params(mixed, "mixed.xml"), std::exception);
 }
 
