@@ -49,7 +49,6 @@ SkillParams read(const core::XmlDocument& doc) {
   const auto c = root.child("control");
   p.control.gain_per_s = c.get_in<double>("gain_per_s", 0.0, 200.0);
   p.control.max_speed_rad_s = c.get_in<double>("max_speed_rad_s", 0.0, 10.0);
-  if (c.has_attribute("lead_s")) p.control.lead_s = c.get_in<double>("lead_s", 0.0, 0.1);
   p.walk_control = p.control;
   for (const auto& wc : root.children("walk_control")) {
     p.walk_control.gain_per_s = wc.get_in<double>("gain_per_s", 0.0, 200.0);

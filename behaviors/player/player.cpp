@@ -33,8 +33,8 @@ server_bridge::Action Player::think(const server_bridge::Percept& percept) {
   const SkillContext ctx{w, *params_, 0.02};
   SkillOutput out = registry_.step(decision_, ctx);
   server_bridge::Action action;
-  sent_ = p_control(out.targets, w.self.joints, *model_, out.walking ? params_->walk_control : params_->control,
-                    &previous);
+  sent_ = p_control(out.targets, w.self.joints, *model_,
+                    out.walking ? params_->walk_control : params_->control, &previous);
   write_commands(sent_, *model_, action);
   if (out.beam) {
     action.beam = out.beam;

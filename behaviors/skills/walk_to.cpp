@@ -33,9 +33,10 @@ WalkCommand WalkTo::command_to(const agent::Pose2& self, const agent::Pose2& tar
   const Eigen::Vector2d dir = rel / std::max(dist, 1e-6);
   // Turning a lot: mostly turn first, it is cheaper than walking a curve with the wrong heading.
   const double straight = std::abs(turn_error) > 0.6 ? 0.2 : 1.0;
-  const double ahead = a.slow_down_speed_m_s > 0
-                           ? std::min(max.forward_m_s, a.slow_down_speed_m_s * dist / std::max(a.slow_down_m, 1e-3))
-                           : scale * max.forward_m_s;
+  const double ahead =
+      a.slow_down_speed_m_s > 0
+          ? std::min(max.forward_m_s, a.slow_down_speed_m_s * dist / std::max(a.slow_down_m, 1e-3))
+          : scale * max.forward_m_s;
   c.forward_m_s = dir.x() * straight * (dir.x() >= 0 ? ahead : scale * max.forward_m_s * 0.5);
   c.left_m_s = dir.y() * scale * straight * max.left_m_s;
   return c;

@@ -97,8 +97,8 @@ WalkRun walk(int type, const behaviors::WalkCommand& cmd, double seconds, Locali
           robot.cycle_with([&] {
             const auto& now = robot.player().world();
             server_bridge::Action a;
-            sent = behaviors::p_control(engine.stand_pose(now.self.tilt), now.self.joints, robot.player().model(),
-                                        params.control, &sent);
+            sent = behaviors::p_control(engine.stand_pose(now.self.tilt), now.self.joints,
+                                        robot.player().model(), params.control, &sent);
             behaviors::write_commands(sent, robot.player().model(), a);
             return a;
           });
@@ -197,8 +197,10 @@ int main(int argc, char** argv) {
     const int back_turn = walk(type, {-0.1, 0, -max.turn_rad_s}, 20, &loc).falls;
     const int falls = curve + oblique + back_turn + fwd.falls + side.falls + turn.falls;
     if (falls > 0)
-      std::fprintf(stderr, "type %d falls by run: forward %d, sideways %d, turn %d, curve %d, oblique %d, back+turn %d\n",
-                   type, fwd.falls, side.falls, turn.falls, curve, oblique, back_turn);
+      std::fprintf(
+          stderr,
+          "type %d falls by run: forward %d, sideways %d, turn %d, curve %d, oblique %d, back+turn %d\n",
+          type, fwd.falls, side.falls, turn.falls, curve, oblique, back_turn);
     const double front = walk_only ? -1 : get_up_time(type, true);
     const double back = walk_only ? -1 : get_up_time(type, false);
     auto show = [](double s) {

@@ -139,7 +139,8 @@ int main(int argc, char** argv) {
       }
       // Game time is what was played; it stands still once the game is over.
       played_s = st.game().time_s;
-      if (kicked_off && (played_s >= game_s || st.game().play_mode == server_bridge::PlayMode::kGameOver)) break;
+      if (kicked_off && (played_s >= game_s || st.game().play_mode == server_bridge::PlayMode::kGameOver))
+        break;
     }
     stop = true;
     for (auto& t : threads) t.join();

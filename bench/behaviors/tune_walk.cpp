@@ -107,7 +107,8 @@ Trial walk(SoloRobot& robot, const SkillParams& p, const behaviors::WalkCommand&
     robot.cycle_with([&] {
       const behaviors::JointTargets t = make_targets();
       server_bridge::Action a;
-      sent = behaviors::p_control(t, robot.player().world().self.joints, robot.player().model(), p.walk_control, &sent);
+      sent = behaviors::p_control(t, robot.player().world().self.joints, robot.player().model(),
+                                  p.walk_control, &sent);
       behaviors::write_commands(sent, robot.player().model(), a);
       return a;
     });
@@ -156,8 +157,8 @@ Trial walk(SoloRobot& robot, const SkillParams& p, const behaviors::WalkCommand&
 
 // Higher is better: metres per second straight ahead over two runs (their start differs with
 // whatever the previous run left), less what the gait gets wrong at the speeds between the slow
-// and the fast gait, in a curve, stepping sideways and when stopping from full speed; a fall costs more than any
-// speed earns.
+// and the fast gait, in a curve, stepping sideways and when stopping from full speed; a fall costs more than
+// any speed earns.
 double score(SoloRobot& robot, const SkillParams& p, double seconds, Trial* straight_out = nullptr) {
   const behaviors::WalkEngine probe(agent::ForwardKinematics(robot.player().model()), p);
   const auto max = probe.max_speed();

@@ -74,7 +74,8 @@ TEST(LegOdometry, NoFootDownCarriesTheLastMotionBriefly) {
   ASSERT_GT(d.x(), 0.01);
   EXPECT_EQ(odo.update(fk, fk.compute(q), Eigen::Matrix3d::Identity(), contact(0, 0)), d);
   EXPECT_EQ(odo.update(fk, fk.compute(q), Eigen::Matrix3d::Identity(), contact(0, 0)), d);
-  EXPECT_EQ(odo.update(fk, fk.compute(q), Eigen::Matrix3d::Identity(), contact(0, 0)), Eigen::Vector2d::Zero());
+  EXPECT_EQ(odo.update(fk, fk.compute(q), Eigen::Matrix3d::Identity(), contact(0, 0)),
+            Eigen::Vector2d::Zero());
 }
 
 }  // namespace

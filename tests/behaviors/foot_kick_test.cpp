@@ -109,7 +109,8 @@ TEST(FootKick, WalkEngineFootPosePlacesTheKickingFoot) {
 using testing::skills_xml;
 
 TEST(FootKick, SkillsFilesCarryFootFramesAndRefuseBadOnes) {
-  const std::string good = skills_xml(R"(<kick name="k" min_distance_m="0" max_distance_m="5" ball_forward_m="0.2" ball_side_m="0.07">
+  const std::string good = skills_xml(
+      R"(<kick name="k" min_distance_m="0" max_distance_m="5" ball_forward_m="0.2" ball_side_m="0.07">
 <foot duration_s="0.5" sway_m="0.06" forward_m="0" side_m="0" lift_m="0" pitch_deg="0" lean_deg="0"/>
 <foot duration_s="0.1" sway_m="0.06" forward_m="0.15" side_m="0.01" lift_m="0.04" pitch_deg="10" lean_deg="-5"/>
 </kick>)");
@@ -121,7 +122,8 @@ TEST(FootKick, SkillsFilesCarryFootFramesAndRefuseBadOnes) {
   EXPECT_NEAR(p.kicks[0].foot_frames[1].pitch_rad, 10 * std::numbers::pi / 180, 1e-12);
   EXPECT_NEAR(p.kicks[0].foot_frames[1].lean_rad, -5 * std::numbers::pi / 180, 1e-12);
 
-  const std::string too_far = skills_xml(R"(<kick name="k" min_distance_m="0" max_distance_m="5" ball_forward_m="0.2" ball_side_m="0.07">
+  const std::string too_far = skills_xml(
+      R"(<kick name="k" min_distance_m="0" max_distance_m="5" ball_forward_m="0.2" ball_side_m="0.07">
 <foot duration_s="0.5" sway_m="0.5" forward_m="0" side_m="0" lift_m="0" pitch_deg="0" lean_deg="0"/>
 </kick>)");
   try {
@@ -132,7 +134,8 @@ TEST(FootKick, SkillsFilesCarryFootFramesAndRefuseBadOnes) {
     EXPECT_NE(std::string(e.what()).find("sway_m"), std::string::npos) << e.what();
   }
   // One kind of frame per kick.
-  const std::string mixed = skills_xml(R"(<kick name="k" min_distance_m="0" max_distance_m="5" ball_forward_m="0.2" ball_side_m="0.07">
+  const std::string mixed = skills_xml(
+      R"(<kick name="k" min_distance_m="0" max_distance_m="5" ball_forward_m="0.2" ball_side_m="0.07">
 <frame duration_s="0.2"><joint name="rlj3" deg="1"/></frame>
 <foot duration_s="0.5" sway_m="0.05" forward_m="0" side_m="0" lift_m="0" pitch_deg="0" lean_deg="0"/>
 </kick>)");

@@ -10,8 +10,8 @@
 namespace ssl::behaviors {
 namespace {
 
-using server_bridge::JointId;
 using server_bridge::index_of;
+using server_bridge::JointId;
 
 // The right knee at -0.4 rad with a target of -0.5 rad, and the last command sent to it.
 struct KneeCase {
@@ -55,15 +55,17 @@ TEST(JointControl, WalkControlDefaultsToTheSharedControl) {
   EXPECT_EQ(shared.walk_control.gain_per_s, 20);
   EXPECT_EQ(shared.walk_control.lead_s, 0);
   const auto own = parse_skill_params(
-      testing::skills_xml(kick, R"(<walk_control gain_per_s="31" max_speed_rad_s="5.5" lead_s="0.015"/>)"), "own.xml");
+      testing::skills_xml(kick, R"(<walk_control gain_per_s="31" max_speed_rad_s="5.5" lead_s="0.015"/>)"),
+      "own.xml");
   EXPECT_EQ(own.control.gain_per_s, 20);
   EXPECT_EQ(own.walk_control.gain_per_s, 31);
   EXPECT_EQ(own.walk_control.max_speed_rad_s, 5.5);
   EXPECT_EQ(own.walk_control.lead_s, 0.015);
-  EXPECT_THROW(parse_skill_params(
-                   testing::skills_xml(kick, R"(<walk_control gain_per_s="31" max_speed_rad_s="5.5" lead_s="0.5"/>)"),
-                   "far.xml"),
-               std::exception);
+  EXPECT_THROW(
+      parse_skill_params(
+          testing::skills_xml(kick, R"(<walk_control gain_per_s="31" max_speed_rad_s="5.5" lead_s="0.5"/>)"),
+          "far.xml"),
+      std::exception);
 }
 
 }  // namespace

@@ -181,10 +181,11 @@ TEST_P(KickOnStandin, ShortKickMovesTheBallTowardTheTarget) {
   int good = 0;
   for (const double y : kStartsY) {
     const KickResult k = kick_toward(GetParam(), 3.0, y);
-    const bool ok = !k.fell && k.distance_m > 2.5 && std::abs(k.direction_rad) < 0.3;  // a pass: > 2 m (envs.md 3.6)
+    const bool ok =
+        !k.fell && k.distance_m > 2.5 && std::abs(k.direction_rad) < 0.3;  // a pass: > 2 m (envs.md 3.6)
     good += ok ? 1 : 0;
-    std::printf("short kick type %d from y %.2f: %.2f m, direction error %.1f deg%s%s\n", GetParam(), y, k.distance_m,
-                k.direction_rad * 180 / M_PI, k.fell ? ", fell" : "", ok ? "" : "  <- missed");
+    std::printf("short kick type %d from y %.2f: %.2f m, direction error %.1f deg%s%s\n", GetParam(), y,
+                k.distance_m, k.direction_rad * 180 / M_PI, k.fell ? ", fell" : "", ok ? "" : "  <- missed");
   }
   EXPECT_GE(good, 2);
 }
@@ -194,10 +195,12 @@ TEST_P(LongKickOnStandin, LongKickGoesFurtherThanTheShortOne) {
   for (const double y : kStartsY) {
     const KickResult s = kick_toward(GetParam(), 3.0, y);
     const KickResult l = kick_toward(GetParam(), 12.0, y);
-    const bool ok = !l.fell && l.distance_m > 5.0 && l.distance_m > s.distance_m + 1.5 && std::abs(l.direction_rad) < 0.3;
+    const bool ok =
+        !l.fell && l.distance_m > 5.0 && l.distance_m > s.distance_m + 1.5 && std::abs(l.direction_rad) < 0.3;
     good += ok ? 1 : 0;
-    std::printf("long kick type %d from y %.2f: %.2f m (short %.2f m), direction error %.1f deg%s%s\n", GetParam(), y,
-                l.distance_m, s.distance_m, l.direction_rad * 180 / M_PI, l.fell ? ", fell" : "", ok ? "" : "  <- missed");
+    std::printf("long kick type %d from y %.2f: %.2f m (short %.2f m), direction error %.1f deg%s%s\n",
+                GetParam(), y, l.distance_m, s.distance_m, l.direction_rad * 180 / M_PI,
+                l.fell ? ", fell" : "", ok ? "" : "  <- missed");
   }
   EXPECT_GE(good, 2);
 }

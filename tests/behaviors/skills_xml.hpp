@@ -7,7 +7,8 @@
 namespace ssl::behaviors::testing {
 
 inline std::string skills_xml(std::string_view kick, std::string_view after_control = "") {
-  return std::string(R"(<skills type="0"><control gain_per_s="20" max_speed_rad_s="6"/>)") + std::string(after_control) +
+  return std::string(R"(<skills type="0"><control gain_per_s="20" max_speed_rad_s="6"/>)") +
+         std::string(after_control) +
          R"(
 <posture foot_height_m="0.35" foot_forward_m="0" foot_spread_m="0" torso_lean_deg="0" arm_pitch_deg="-90" arm_roll_deg="0" elbow_deg="0"/>
 <walk step_period_s="0.3" double_support="0.2" lift_m="0.02" sway_m="0.02" max_forward_m="0.04" max_backward_m="0.02" max_side_m="0.02" max_turn_deg="10" step_change_m="0.01" balance_gain="0"/>

@@ -117,7 +117,8 @@ TEST(SexpWriter, FixedGivesTheDigitsOfToChars) {
       SexpWriter(ours).fixed(v, decimals);
       char buffer[400];
       const auto r = std::to_chars(buffer, buffer + sizeof buffer, v, std::chars_format::fixed, decimals);
-      ASSERT_EQ(ours, std::string(buffer, r.ptr)) << std::hexfloat << v << " with " << decimals << " decimals";
+      ASSERT_EQ(ours, std::string(buffer, r.ptr))
+          << std::hexfloat << v << " with " << decimals << " decimals";
     }
   };
   for (long k = -20000; k <= 20000; ++k) {
