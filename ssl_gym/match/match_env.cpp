@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "agent/decision/observation.hpp"
+#include "behaviors/skills/behaviour_registry.hpp"
 #include "behaviors/team/decision_clock.hpp"
 #include "core/logging/logging.hpp"
 #include "server_bridge/net/trainer_command.hpp"
@@ -254,8 +255,12 @@ bool MatchEnv::due(int i) const {
   // carry the clock, at the longest decision, so that the step cap does not end its episodes
   // before a policy's would.
   if (heuristic_) return clock.expired(elapsed);
-  // The rule ssl-agent --policy plays by, so that a policy is asked where it was trained.
-  return clock.due(elapsed, session_->player(i).registry().status());
+  // The rule ssl-agent --policy plays by, so that a policy is asked where it was trained: only
+  // where its behaviour can be left (behaviors::Player::think asks its decider nowhere else),
+  // and there when the clock says. Asked in the middle of a kick or a get-up, a policy would
+  // choose from what it sees before the motion's end, for a decision that starts after it.
+  const behaviors::BehaviourRegistry& registry = session_->player(i).registry();
+  return registry.decision_point() && clock.due(elapsed, registry.status());
 }
 
 void MatchEnv::on_step(std::span<const int> actions, envs::TimeStep& out) {

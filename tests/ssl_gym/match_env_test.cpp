@@ -92,6 +92,40 @@ TEST(PassingMatch, APassMadeByAKickToATeammateIsRewardedOnce) {
   EXPECT_FLOAT_EQ(total, 1.0F);
 }
 
+// A policy is asked only where its player's behaviour can be left, as ssl-agent asks it: with
+// a clock far shorter than a kick's motion, the kicker is still not asked until the motion ends.
+TEST(PassingMatch, APlayerIsNotAskedInTheMiddleOfAKick) {
+  SoccerTask task = passing_task();
+  task.ball = {0.0, 0.0};
+  task.learners = {{{-0.6, 0.1}, 0.0}, {{3.2, 0.0}, std::numbers::pi}, {{0.0, 6.0}, -std::numbers::pi / 2}};
+  MatchConfig config = quick(task, 40.0);
+  config.min_decision_cycles = 5;
+  config.max_decision_cycles = 5;
+  MatchEnv env(config);
+  const envs::TimeStep* ts = &env.reset(1);
+  std::vector<int> actions{kStand, kStand, kStand};
+  int longest_unasked = 0, unasked = 0;
+  bool kicked = false;
+  while (!ts->done() && !kicked) {
+    actions[0] = env.sim_time_s() >= 2.0 ? kKickToFirstTeammate : kStand;
+    const std::uint64_t before = env.cycles();
+    ts = &env.step(actions);
+    for (int i = 0; i < 3; ++i) {
+      if (ts->active[static_cast<std::size_t>(i)]) {
+        EXPECT_TRUE(env.session()->player(i).registry().decision_point())
+            << "learner " << i << " asked mid-motion";
+      }
+    }
+    unasked = ts->active[0] ? 0 : unasked + static_cast<int>(env.cycles() - before);
+    longest_unasked = std::max(longest_unasked, unasked);
+    kicked = env.truth().ball && env.truth().ball->norm() > 0.5;
+  }
+  std::printf("kicker unasked for up to %d cycles (clock 5..5); kicked at %.1f s\n", longest_unasked,
+              env.sim_time_s());
+  EXPECT_TRUE(kicked);
+  EXPECT_GT(longest_unasked, config.max_decision_cycles) << "the kick's motion outlasts the clock";
+}
+
 // Each learner's own estimate of itself against the ground truth of the last cycle.
 double worst_localization_m(MatchEnv& env) {
   double worst = 0;
