@@ -85,7 +85,7 @@ bool HeuristicStrategy::is_best_placed(const agent::WorldState& w) const {
 
 Eigen::Vector2d HeuristicStrategy::kick_target(const agent::WorldState& w) const {
   const Eigen::Vector2d ball = w.ball.position;
-  if (formation_->pass_only) return nearest_free_teammate(w).value_or(kOpponentGoal);
+  if (formation_->pass_only) return pass_target(w);
   if ((kOpponentGoal - ball).norm() < formation_->shoot_distance_m) return kOpponentGoal;
   // A pass to the teammate furthest up the field that is ahead of the ball and free of
   // nearby opponents; else up the field toward the goal.
@@ -100,6 +100,21 @@ Eigen::Vector2d HeuristicStrategy::kick_target(const agent::WorldState& w) const
     best = t.position + Eigen::Vector2d(1.0, 0.0);  // lead the receiver
   }
   return best;
+}
+
+Eigen::Vector2d HeuristicStrategy::pass_target(const agent::WorldState& w) const {
+  if (auto t = nearest_free_teammate(w)) return *t;
+  // No teammate seen or heard (just after a beam, or the head turned away): a drill's teammates
+  // hold their spots, so the nearest spot is where one will be. A shot would end the drill.
+  std::optional<Eigen::Vector2d> best;
+  double best_d = 0;
+  for (int unum = 1; unum <= agent::kTeamSize; ++unum) {
+    if (unum == w.game.unum || !formation_->slot(unum).defined) continue;
+    const Eigen::Vector2d spot = formation_->position(unum, w.ball.position);
+    const double d = (spot - w.ball.position).norm();
+    if (!best || d < best_d) best = spot, best_d = d;
+  }
+  return best.value_or(kOpponentGoal);
 }
 
 std::optional<Eigen::Vector2d> HeuristicStrategy::nearest_free_teammate(const agent::WorldState& w) const {

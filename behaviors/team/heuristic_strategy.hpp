@@ -29,7 +29,7 @@ class HeuristicStrategy {
   // Whether this player is the one that goes to the ball (ties by lower unum).
   bool is_best_placed(const agent::WorldState& w) const;
   // Where the ball goes: goal, pass or clearance; in a pass_only formation, the nearest free
-  // teammate.
+  // teammate, or with none known the nearest teammate's formation spot.
   Eigen::Vector2d kick_target(const agent::WorldState& w) const;
   // Whether an opponent is at the ball first (standing, within kOpponentAtBall_m of it and
   // clearly nearer than this player): then the player waits goal-side of the ball rather than
@@ -40,6 +40,7 @@ class HeuristicStrategy {
   agent::Decision hold_formation(const agent::WorldState& w, bool keep_away) const;
   agent::Decision goalie(const agent::WorldState& w) const;
   agent::Decision block(const agent::WorldState& w) const;
+  Eigen::Vector2d pass_target(const agent::WorldState& w) const;
   std::optional<Eigen::Vector2d> nearest_free_teammate(const agent::WorldState& w) const;
   const Formation* formation_;
 };

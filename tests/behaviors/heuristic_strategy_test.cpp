@@ -101,6 +101,14 @@ TEST_F(HeuristicStrategyTest, APassOnlyFormationPassesToTheNearestFreeTeammateIn
   w.opponents[0].position = {-8.5, 8};
   w.opponents[0].last_update_s = 10;
   EXPECT_TRUE(strategy.kick_target(w).isApprox(Eigen::Vector2d(9, 9)));
+  // With no teammate known, toward the nearest teammate's spot of a three-player drill; no shot.
+  Formation three = drill;
+  for (std::size_t i = 3; i < three.slots.size(); ++i) three.slots[i].defined = false;
+  three.ball_attraction_x = three.ball_attraction_y = 0;
+  auto alone = world(1, {-0.8, -9}, {-0.5, -8.7});
+  for (auto& t : alone.teammates) t = {};
+  const Eigen::Vector2d spot = HeuristicStrategy{three}.kick_target(alone);
+  EXPECT_TRUE(spot.isApprox(Eigen::Vector2d(-9, 9))) << spot.transpose();
   // The formation of a match still shoots from in front of the goal.
   auto near_goal = world(2, {10, 0}, {11, 0});
   EXPECT_TRUE(strategy_.kick_target(near_goal).isApprox(Eigen::Vector2d(15, 0)));
