@@ -5,7 +5,9 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <string>
 
+#include "behaviors/skills/kick_to.hpp"
 #include "fall_helpers.hpp"
 #include "solo_robot.hpp"
 
@@ -125,6 +127,8 @@ namespace {
 struct KickResult {
   double distance_m = 0, direction_rad = 0;
   bool fell = false;
+  double time_s = 0;  // from the decision to the kick's end
+  KickTo::PhaseCycles phases;
 };
 
 KickResult kick_toward(int type, double target_distance_m, double start_y_m) {
@@ -139,6 +143,7 @@ KickResult kick_toward(int type, double target_distance_m, double start_y_m) {
   KickResult r;
   for (int i = 0; i < 750; ++i) {
     robot.cycle();
+    r.time_s = 0.02 * (i + 1);
     if (std::getenv("SSL_DEBUG_FALL") && i % 10 == 0) {
       const auto& w = robot.player().world();
       std::printf("  %.2f s: %s fall %d ball rel %.2f %.2f self %.2f %.2f %.2f\n", 0.02 * i,
@@ -150,6 +155,8 @@ KickResult kick_toward(int type, double target_distance_m, double start_y_m) {
     if (robot.player().registry().current() == BehaviourId::kKickTo && robot.player().registry().status() == Status::kDone)
       break;
   }
+  if (const auto* k = dynamic_cast<const KickTo*>(robot.player().registry().find(BehaviourId::kKickTo)))
+    r.phases = k->phase_cycles();
   robot.player().set_decider(constant(Decision::stand()));
   robot.run(150);  // the ball rolls out
   const auto b = robot.ball_truth();
@@ -157,6 +164,14 @@ KickResult kick_toward(int type, double target_distance_m, double start_y_m) {
   r.distance_m = d.norm();
   r.direction_rad = std::atan2(d.y(), d.x());
   return r;
+}
+
+// Where the kick's time went, in seconds: walking to the spot, aligning on the ball, stopped, kicking.
+std::string phases(const KickResult& k) {
+  char text[96];
+  std::snprintf(text, sizeof text, "walk %.2f, align %.2f, stop %.2f, kick %.2f", 0.02 * k.phases.walk,
+                0.02 * k.phases.align, 0.02 * k.phases.stop, 0.02 * k.phases.kick);
+  return text;
 }
 
 // Each kick is tried from three starts: how an approach ends differs from one start to the next
@@ -173,8 +188,9 @@ TEST_P(KickOnStandin, ShortKickMovesTheBallTowardTheTarget) {
     const bool ok =
         !k.fell && k.distance_m > 2.5 && std::abs(k.direction_rad) < 0.3;  // a pass: > 2 m (envs.md 3.6)
     good += ok ? 1 : 0;
-    std::printf("short kick type %d from y %.2f: %.2f m, direction error %.1f deg%s%s\n", GetParam(), y,
-                k.distance_m, k.direction_rad * 180 / M_PI, k.fell ? ", fell" : "", ok ? "" : "  <- missed");
+    std::printf("short kick type %d from y %.2f: %.2f m, direction error %.1f deg, in %.2f s (%s)%s%s\n",
+                GetParam(), y, k.distance_m, k.direction_rad * 180 / M_PI, k.time_s, phases(k).c_str(),
+                k.fell ? ", fell" : "", ok ? "" : "  <- missed");
   }
   EXPECT_GE(good, 2);
 }
@@ -187,9 +203,11 @@ TEST_P(LongKickOnStandin, LongKickGoesFurtherThanTheShortOne) {
     const bool ok =
         !l.fell && l.distance_m > 5.0 && l.distance_m > s.distance_m + 1.5 && std::abs(l.direction_rad) < 0.3;
     good += ok ? 1 : 0;
-    std::printf("long kick type %d from y %.2f: %.2f m (short %.2f m), direction error %.1f deg%s%s\n",
-                GetParam(), y, l.distance_m, s.distance_m, l.direction_rad * 180 / M_PI,
-                l.fell ? ", fell" : "", ok ? "" : "  <- missed");
+    std::printf(
+        "long kick type %d from y %.2f: %.2f m (short %.2f m), direction error %.1f deg, in %.2f s "
+        "(%s)%s%s\n",
+        GetParam(), y, l.distance_m, s.distance_m, l.direction_rad * 180 / M_PI, l.time_s, phases(l).c_str(),
+        l.fell ? ", fell" : "", ok ? "" : "  <- missed");
   }
   EXPECT_GE(good, 2);
 }
