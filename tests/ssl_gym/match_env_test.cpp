@@ -3,11 +3,13 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <cstdio>
 #include <numbers>
 #include <vector>
 
 #include "agent/decision/observation.hpp"
+#include "behaviors/skills/kick_to.hpp"
 #include "tests/ssl_gym/match_helpers.hpp"
 
 namespace ssl::gym {
@@ -103,9 +105,12 @@ TEST(PassingMatch, APlayerIsNotAskedInTheMiddleOfAKick) {
   config.max_decision_cycles = 5;
   MatchEnv env(config);
   const envs::TimeStep* ts = &env.reset(1);
+  const auto* kick = dynamic_cast<const behaviors::KickTo*>(
+      env.session()->player(0).registry().find(agent::BehaviourId::kKickTo));
+  ASSERT_NE(kick, nullptr);
   std::vector<int> actions{kStand, kStand, kStand};
   int longest_unasked = 0, unasked = 0;
-  bool kicked = false;
+  bool kicked = false;  // the motion started and is over: the kicker is asked again
   while (!ts->done() && !kicked) {
     actions[0] = env.sim_time_s() >= 2.0 ? kKickToFirstTeammate : kStand;
     const std::uint64_t before = env.cycles();
@@ -118,10 +123,10 @@ TEST(PassingMatch, APlayerIsNotAskedInTheMiddleOfAKick) {
     }
     unasked = ts->active[0] ? 0 : unasked + static_cast<int>(env.cycles() - before);
     longest_unasked = std::max(longest_unasked, unasked);
-    kicked = env.truth().ball && env.truth().ball->norm() > 0.5;
+    kicked = kick->kicks_started() > 0 && ts->active[0];
   }
-  std::printf("kicker unasked for up to %d cycles (clock 5..5); kicked at %.1f s\n", longest_unasked,
-              env.sim_time_s());
+  std::printf("kicker unasked for up to %d cycles (clock 5..5); asked again after its kick at %.1f s\n",
+              longest_unasked, env.sim_time_s());
   EXPECT_TRUE(kicked);
   EXPECT_GT(longest_unasked, config.max_decision_cycles) << "the kick's motion outlasts the clock";
 }
