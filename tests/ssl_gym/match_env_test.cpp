@@ -60,14 +60,20 @@ TEST(PassingMatch, AnEpisodeWithScriptedActionsRunsWithObservationsOfTheRightSiz
   EXPECT_EQ(env.restarts(), 0);
 }
 
+// Passing with learner 0 0.6 m behind the ball at the centre spot, learner 1 3.2 m beyond it
+// facing back, learner 2 off to the side: a kick and its pass within seconds.
+SoccerTask kick_layout() {
+  SoccerTask task = passing_task();
+  task.ball = {0.0, 0.0};
+  task.learners = {{{-0.6, 0.1}, 0.0}, {{3.2, 0.0}, std::numbers::pi}, {{0.0, 6.0}, -std::numbers::pi / 2}};
+  return task;
+}
+
 // A pass made by actions: learner 0 stands behind the ball and kicks it toward learner 1,
 // who then walks up to the ball; the team is rewarded exactly once, under the 2 m rules of
 // envs.md 3.6 (the short kick moves the ball about 3.5 m on the stand-in).
 TEST(PassingMatch, APassMadeByAKickToATeammateIsRewardedOnce) {
-  SoccerTask task = passing_task();
-  task.ball = {0.0, 0.0};
-  task.learners = {{{-0.6, 0.1}, 0.0}, {{3.2, 0.0}, std::numbers::pi}, {{0.0, 6.0}, -std::numbers::pi / 2}};
-  MatchEnv env(quick(task, 40.0));
+  MatchEnv env(quick(kick_layout(), 40.0));
   const envs::TimeStep* ts = &env.reset(1);
   std::vector<int> actions{kStand, kStand, kStand};
   float total = 0;
@@ -97,10 +103,7 @@ TEST(PassingMatch, APassMadeByAKickToATeammateIsRewardedOnce) {
 // A policy is asked only where its player's behaviour can be left, as ssl-agent asks it: with
 // a clock far shorter than a kick's motion, the kicker is still not asked until the motion ends.
 TEST(PassingMatch, APlayerIsNotAskedInTheMiddleOfAKick) {
-  SoccerTask task = passing_task();
-  task.ball = {0.0, 0.0};
-  task.learners = {{{-0.6, 0.1}, 0.0}, {{3.2, 0.0}, std::numbers::pi}, {{0.0, 6.0}, -std::numbers::pi / 2}};
-  MatchConfig config = quick(task, 40.0);
+  MatchConfig config = quick(kick_layout(), 40.0);
   config.min_decision_cycles = 5;
   config.max_decision_cycles = 5;
   MatchEnv env(config);
