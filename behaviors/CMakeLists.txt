@@ -10,6 +10,7 @@ ssl_add_layer(behaviors
     skills/detour.cpp
     skills/stand.cpp
     skills/get_up.cpp
+    skills/ball_approach.cpp
     skills/kick_to.cpp
     skills/head_scan.cpp
     skills/behaviour_registry.cpp

@@ -72,6 +72,9 @@ SkillParams read(const core::XmlDocument& doc) {
   p.walk.max_backward_m = w.get_in<double>("max_backward_m", 0.0, 0.2);
   p.walk.max_side_m = w.get_in<double>("max_side_m", 0.0, 0.2);
   p.walk.max_turn_rad = rad(w, "max_turn_deg");
+  p.walk.turn_in_place_rad = w.has_attribute("turn_in_place_deg")
+                                 ? w.get_in<double>("turn_in_place_deg", 0.0, 60.0) * std::numbers::pi / 180.0
+                                 : p.walk.max_turn_rad;
   p.walk.step_change_m = w.get_in<double>("step_change_m", 0.0, 0.2);
   p.walk.balance_gain = w.get<double>("balance_gain");
   for (const auto& f : root.children("fast_walk")) {

@@ -31,7 +31,10 @@ struct WalkParams {
   double max_forward_m = 0.04;   // per step
   double max_backward_m = 0.02;
   double max_side_m = 0.02;
-  double max_turn_rad = 0.2;
+  double max_turn_rad = 0.2;  // per step while walking forward at the slow gait's top step
+  // Per step when turning on the spot: a robot that is not stepping forward is steady enough to
+  // turn much further per step, and a kick's approach turns on the spot a lot.
+  double turn_in_place_rad = 0.2;
   double step_change_m = 0.01;   // largest change of step length between steps
   double balance_gain = 0;       // hip pitch correction per radian of torso pitch
 };

@@ -50,7 +50,8 @@ bool WalkEngine::at_rest() const {
 
 WalkCommand WalkEngine::precise_speed() const {
   const auto& w = params_->walk;
-  return {w.max_forward_m / w.step_period_s, w.max_side_m / w.step_period_s, w.max_turn_rad / w.step_period_s};
+  return {w.max_forward_m / w.step_period_s, w.max_side_m / w.step_period_s,
+          w.turn_in_place_rad / w.step_period_s};
 }
 
 WalkCommand WalkEngine::max_speed() const {
@@ -91,11 +92,20 @@ void WalkEngine::begin_step(const WalkCommand& c) {
   const Gait g = gait(blend_);
   const double t = g.step_period_s;
   FootOffset want{std::clamp(c.forward_m_s * t, -w.max_backward_m, g.max_forward_m),
-                  std::clamp(c.left_m_s * t, -w.max_side_m, w.max_side_m),
-                  std::clamp(c.turn_rad_s * t, -w.max_turn_rad, w.max_turn_rad)};
+                  std::clamp(c.left_m_s * t, -w.max_side_m, w.max_side_m), 0.0};
   step_.forward_m = toward(step_.forward_m, want.forward_m, g.step_change_m);
   step_.left_m = toward(step_.left_m, want.left_m, w.step_change_m);
-  step_.yaw_rad = toward(step_.yaw_rad, want.yaw_rad, w.max_turn_rad * 0.5);
+  // The turn per step shrinks from the on-the-spot one to the walking one as the step asked for
+  // grows toward the slow gait's longest, and is the walking one while the gait is still
+  // faster than the slow one: a wide turn in a fast gait's step falls.
+  const double stepping =
+      blend_ > 0.01 ? 1.0 : std::min(1.0, std::abs(want.forward_m) / std::max(w.max_forward_m, 1e-6));
+  // Walking, the turn rate is the slow gait's top one whatever the gait (a faster gait's
+  // shorter steps turn less each).
+  const double walking_turn = w.max_turn_rad * t / w.step_period_s;
+  const double max_turn = w.turn_in_place_rad + stepping * (walking_turn - w.turn_in_place_rad);
+  want.yaw_rad = std::clamp(c.turn_rad_s * t, -max_turn, max_turn);
+  step_.yaw_rad = std::clamp(toward(step_.yaw_rad, want.yaw_rad, max_turn * 0.5), -max_turn, max_turn);
   // Side steps and turns open the legs first: the foot on the side of the motion swings, so
   // the feet never cross.
   const bool moving_left = step_.left_m > 1e-4 || (std::abs(step_.left_m) <= 1e-4 && step_.yaw_rad > 1e-4);

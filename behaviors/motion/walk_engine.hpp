@@ -50,8 +50,12 @@ class WalkEngine {
 
   // Both feet back in place (after a stop command has been walked out).
   bool at_rest() const;
-  // Largest velocities the parameters allow (forward: the fast gait's, when there is one).
+  // Largest velocities the parameters allow (forward: the fast gait's, when there is one; turn:
+  // on the spot).
   WalkCommand max_speed() const;
+  // The turn rate a walk stepping forward may ask for: a curve in the fast gait at the
+  // on-the-spot rate falls.
+  double walking_turn_rad_s() const { return params_->walk.max_turn_rad / params_->walk.step_period_s; }
   // Largest velocities of the slow gait alone: what fine positioning (a kick's last
   // centimetres) should ask for, so that the walk stays in its precise gait.
   WalkCommand precise_speed() const;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "behaviors/skills/ball_approach.hpp"
 #include "behaviors/skills/walk_to.hpp"
 
 namespace ssl::behaviors {
@@ -20,6 +21,9 @@ void KickTo::start(const SkillContext& ctx, const agent::Decision& d) {
   target_ = d.target.position;
   phase_ = Phase::kApproach;
   aligned_cycles_ = 0;
+  aligning_ = false;
+  steer_ = {};
+  corner_.reset();
 }
 
 Status KickTo::approach(const SkillContext& ctx, SkillOutput& out) {
@@ -43,6 +47,7 @@ Status KickTo::approach(const SkillContext& ctx, SkillOutput& out) {
   const Eigen::Vector2d facing(std::cos(heading), std::sin(heading));
   const Eigen::Vector2d normal(-facing.y(), facing.x());
   const Eigen::Vector2d spot = ball - facing * k.ball_forward_m - normal * side;
+  const double heading_error = agent::wrap_angle(heading - w.self.pose.heading_rad);
   const auto max = engine_->max_speed();
   WalkCommand c;
   if (dribble_) {
@@ -53,21 +58,47 @@ Status KickTo::approach(const SkillContext& ctx, SkillOutput& out) {
     out.walking = true;
     return (ball - target_).norm() < 0.3 ? Status::kDone : Status::kRunning;
   }
-  if ((w.self.pose.position - spot).norm() > 0.35) {
-    c = WalkTo::command_to(w.self.pose, WalkTo::waypoint(w, {spot, heading}), p, max, false, nullptr);
+  // Lined up behind the ball (with some slack once there, so that the sway does not send the
+  // robot back out): the last stretch on the ball as seen; else walk to a point behind the
+  // spot, round the ball if it is in the way, and turn to the kick's heading there.
+  aligning_ = lined_up(w.self.pose.position, facing, spot, heading_error, aligning_ ? 1.5 : 1.0);
+  if (!aligning_) {
+    const Eigen::Vector2d staging = spot - facing * kStagingM;
+    const Eigen::Vector2d self = w.self.pose.position;
+    // Near the point behind the spot: turn to the kick's heading there. Else toward it, round
+    // the ball if it is in the way, and round other robots.
+    Eigen::Vector2d via = staging;
+    if ((staging - self).norm() >= 0.25 && round_the_ball(self, ball, staging) != staging) {
+      // Round the ball by corners, each held until reached: a point that moves as the robot
+      // walks keeps asking for a new turn, and every turn on the spot costs its stop first.
+      if (!corner_ || (ball + *corner_ - self).norm() < 0.15)
+        corner_ = round_the_ball(self, ball, staging) - ball;
+      via = ball + *corner_;
+    } else {
+      corner_.reset();
+    }
+    if (via == staging) via = WalkTo::waypoint(w, {staging, heading}).position;
+    const SteerLimits limits{max, engine_->precise_speed(), engine_->walking_turn_rad_s(),
+                             near_ball_speed((ball - self).norm(), max)};
+    c = steer_to(w.self.pose, via, via == staging ? std::optional<double>(heading) : std::nullopt, p.approach,
+                 limits, engine_->at_rest(), steer_);
     aligned_cycles_ = 0;
     ++phase_cycles_.walk;
+    if (steer_.turning) ++phase_cycles_.turn;
   } else {
     ++phase_cycles_.align;
     // Close: align on the ball as seen, which is more precise than the self-localized pose.
     const Eigen::Vector2d want(k.ball_forward_m, side);
     const Eigen::Vector2d err = w.ball.relative - want;
-    const double heading_error = agent::wrap_angle(heading - w.self.pose.heading_rad);
-    // In the slow gait: it places the feet precisely.
     const auto precise = engine_->precise_speed();
-    c.forward_m_s = std::clamp(2.0 * err.x(), -precise.forward_m_s * 0.5, precise.forward_m_s * 0.6);
+    // Straight on and well off: a few steps of the faster gait; the last centimetres in the
+    // slow one, which places the feet precisely.
+    const bool straight = std::abs(err.y()) < 0.04 && std::abs(heading_error) < 0.15;
+    const double ahead = straight && err.x() > 0.1 ? kLastStretchSpeed : precise.forward_m_s * 0.6;
+    c.forward_m_s = std::clamp(1.5 * err.x(), -precise.forward_m_s * 0.5, ahead);
     c.left_m_s = std::clamp(2.0 * err.y(), -precise.left_m_s, precise.left_m_s);
-    c.turn_rad_s = std::clamp(1.0 * heading_error, -precise.turn_rad_s * 0.5, precise.turn_rad_s * 0.5);
+    c.turn_rad_s =
+        std::clamp(1.0 * heading_error, -engine_->walking_turn_rad_s(), engine_->walking_turn_rad_s());
     // The sway moves the ball sideways in view by a few centimetres: stop when roughly in
     // place and judge the placement standing still. Aligning to a tighter tolerance than the
     // judgement's keeps a robot at the edge of it from stopping, being refused and stopping
@@ -116,7 +147,7 @@ Status KickTo::step_phase(const SkillContext& ctx, SkillOutput& out) {
         settled_sum_ += ctx.world.ball.relative;
         ++settled_cycles_;
       }
-      if (settled_cycles_ < 8) {
+      if (settled_cycles_ < 5) {
         // A ball not seen standing here (out of view, or gone) is looked for walking again.
         if (rest_cycles_ > kRestCycles + kLookCycles) {
           phase_ = Phase::kApproach;

@@ -5,10 +5,12 @@
 // foot-space frames (foot_kick.hpp) or its joint keyframes. The
 // approach is abortable; the motion is not. kDribbleTo walks through the ball instead.
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "behaviors/motion/keyframes.hpp"
 #include "behaviors/motion/walk_engine.hpp"
+#include "behaviors/skills/ball_approach.hpp"
 #include "behaviors/skills/behaviour.hpp"
 
 namespace ssl::behaviors {
@@ -24,9 +26,10 @@ class KickTo final : public Behaviour {
   int kicks_started() const { return kicks_started_; }
   // Stops whose placement was judged off, sending the approach round again.
   int placements_refused() const { return placements_refused_; }
-  // Cycles spent walking to the spot, aligning close to the ball, stopped and kicking.
+  // Cycles spent walking to the spot (`turn` of them turning on the spot), aligning close to
+  // the ball, stopped and kicking.
   struct PhaseCycles {
-    std::uint64_t walk = 0, align = 0, stop = 0, kick = 0;
+    std::uint64_t walk = 0, turn = 0, align = 0, stop = 0, kick = 0;
   };
   const PhaseCycles& phase_cycles() const { return phase_cycles_; }
   // The head while the kick stops and kicks: straight ahead at the scan's pitch. A scanning
@@ -51,11 +54,16 @@ class KickTo final : public Behaviour {
   int placements_refused_ = 0;
   PhaseCycles phase_cycles_;
   int aligned_cycles_ = 0;
+  bool aligning_ = false;  // on the last stretch, lined up behind the ball
+  SteerState steer_;
+  std::optional<Eigen::Vector2d> corner_;            // the corner round the ball walked to, from the ball
+  static constexpr double kStagingM = 0.25;          // behind the spot: where the walk there ends
+  static constexpr double kLastStretchSpeed = 0.25;  // m/s, lined up and more than 10 cm off
   // While stopped: the ball as seen, averaged, judged without the walk's sway in it.
   Eigen::Vector2d settled_sum_ = Eigen::Vector2d::Zero();
   int settled_cycles_ = 0;
   int rest_cycles_ = 0;                 // standing still, walk at rest
-  static constexpr int kRestCycles = 20;
+  static constexpr int kRestCycles = 10;
   static constexpr int kLookCycles = 60;  // for the 8 sightings the placement is judged by
 };
 

@@ -33,8 +33,9 @@ WalkCommand WalkTo::command_to(const agent::Pose2& self, const agent::Pose2& tar
   }
   const double scale = std::min(1.0, dist / std::max(a.slow_down_m, 1e-3));
   const Eigen::Vector2d dir = rel / std::max(dist, 1e-6);
-  // Turning a lot: mostly turn first, it is cheaper than walking a curve with the wrong heading.
-  const double straight = std::abs(turn_error) > 0.6 ? 0.2 : 1.0;
+  // Turning a lot: turn on the spot first (it turns several times faster than a walk may curve),
+  // it is cheaper than walking a curve with the wrong heading.
+  const double straight = std::abs(turn_error) > 0.6 ? 0.0 : 1.0;
   const double ahead =
       a.slow_down_speed_m_s > 0
           ? std::min(max.forward_m_s, a.slow_down_speed_m_s * dist / std::max(a.slow_down_m, 1e-3))
@@ -44,7 +45,8 @@ WalkCommand WalkTo::command_to(const agent::Pose2& self, const agent::Pose2& tar
   // Less turn the faster forward: the fast gaits fall in a curve at full speed and the top
   // turn rate (type 0 even at half of it, bench_skills), and a game's walks curve all the time.
   if (max.forward_m_s > 0 && c.forward_m_s > 0) {
-    const double turn_max = max.turn_rad_s * (1.0 - 0.6 * std::min(1.0, c.forward_m_s / max.forward_m_s));
+    const double walking_turn = p.walk.max_turn_rad / p.walk.step_period_s;
+    const double turn_max = walking_turn * (1.0 - 0.6 * std::min(1.0, c.forward_m_s / max.forward_m_s));
     c.turn_rad_s = std::clamp(c.turn_rad_s, -turn_max, turn_max);
   }
   return c;

@@ -2,6 +2,11 @@ add_executable(bench_skills bench_skills.cpp)
 target_include_directories(bench_skills PRIVATE ${PROJECT_SOURCE_DIR}/tests/behaviors)
 target_link_libraries(bench_skills PRIVATE ssl_behaviors ssl_server_bridge_standin ssl_compile_options)
 
+# Time to kick from random starts around the ball, and where it goes (approach, alignment, stop).
+add_executable(bench_kick_approach bench_kick_approach.cpp)
+target_include_directories(bench_kick_approach PRIVATE ${PROJECT_SOURCE_DIR}/tests/behaviors)
+target_link_libraries(bench_kick_approach PRIVATE ssl_behaviors ssl_server_bridge_standin ssl_compile_options)
+
 # Think time over a recorded 3 v 3 match, replayed per agent.
 add_executable(bench_think bench_think.cpp)
 target_include_directories(bench_think PRIVATE ${PROJECT_SOURCE_DIR}/tests/behaviors)

@@ -184,15 +184,15 @@ int main(int argc, char** argv) {
   std::printf("%-5s %10s %10s %10s %12s %10s %10s %8s %8s %8s %8s\n", "type", "fwd m/s", "side m/s", "turn deg/s",
               "falls/min", "getup F s", "getup B s", "loc p50", "loc p90", "hdg p50", "hdg p90");
   for (int type = 0; type < 5; ++type) {
-    const auto max = behaviors::WalkEngine(agent::ForwardKinematics(server_bridge::nao_model(type)),
-                                           SoloRobot::params_for(type))
-                         .max_speed();
+    const behaviors::WalkEngine engine(agent::ForwardKinematics(server_bridge::nao_model(type)),
+                                       SoloRobot::params_for(type));
+    const auto max = engine.max_speed();
     LocalizationErrors loc;
     const WalkRun fwd = walk(type, {max.forward_m_s, 0, 0}, 10, &loc);
     const WalkRun side = walk(type, {0, max.left_m_s, 0}, 10, &loc);
     const WalkRun turn = walk(type, {0, 0, max.turn_rad_s}, 10, &loc);
     // Falls per minute over a minute of mixed commands: forward, curve, sideways, back.
-    const int curve = walk(type, {max.forward_m_s, 0, 0.5 * max.turn_rad_s}, 20, &loc).falls;
+    const int curve = walk(type, {max.forward_m_s, 0, 0.5 * engine.walking_turn_rad_s()}, 20, &loc).falls;
     const int oblique = walk(type, {0.5 * max.forward_m_s, -max.left_m_s, 0}, 20, &loc).falls;
     const int back_turn = walk(type, {-0.1, 0, -max.turn_rad_s}, 20, &loc).falls;
     const int falls = curve + oblique + back_turn + fwd.falls + side.falls + turn.falls;

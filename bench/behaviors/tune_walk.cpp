@@ -126,7 +126,7 @@ Trial walk(SoloRobot& robot, const SkillParams& p, const behaviors::WalkCommand&
   const int cycles = moving + static_cast<int>(stop_s / 0.02);
   server_bridge::RobotTruth last = start;
   behaviors::WalkCommand command = cmd;
-  const double max_turn = engine.max_speed().turn_rad_s;
+  const double max_turn = engine.walking_turn_rad_s();
   for (int i = 0; i < cycles; ++i) {
     if (i == moving) command = behaviors::WalkCommand{};
     act([&] { return engine.step(command, 0.02, robot.player().world().self.tilt); });
@@ -162,6 +162,7 @@ Trial walk(SoloRobot& robot, const SkillParams& p, const behaviors::WalkCommand&
 double score(SoloRobot& robot, const SkillParams& p, double seconds, Trial* straight_out = nullptr) {
   const behaviors::WalkEngine probe(agent::ForwardKinematics(robot.player().model()), p);
   const auto max = probe.max_speed();
+  const double walking_turn = probe.walking_turn_rad_s();
   double f = 0;
   for (int run = 0; run < 2; ++run) {
     const Trial a = walk(robot, p, {max.forward_m_s, 0, 0}, seconds, true);
@@ -175,7 +176,7 @@ double score(SoloRobot& robot, const SkillParams& p, double seconds, Trial* stra
     if (m.fell) return f - 0.8;
     f -= 0.5 * std::abs(m.forward_m / m.seconds - want);
   }
-  const Trial b = walk(robot, p, {max.forward_m_s, 0, 0.5 * max.turn_rad_s}, 2 * seconds);
+  const Trial b = walk(robot, p, {max.forward_m_s, 0, 0.5 * walking_turn}, 2 * seconds);
   if (b.fell) return f - 0.7;
   // Forward and sideways at once, as the approach to a kick asks.
   const Trial d = walk(robot, p, {0.5 * max.forward_m_s, -max.left_m_s, 0}, 4);
@@ -229,13 +230,20 @@ int main(int argc, char** argv) {
 
   if (report) {
     // How the start parameters walk at a range of commands (the tuning scores only the fastest).
-    const auto max = behaviors::WalkEngine(agent::ForwardKinematics(robot.player().model()), base).max_speed();
+    const behaviors::WalkEngine engine(agent::ForwardKinematics(robot.player().model()), base);
+    const auto max = engine.max_speed();
+    const double walking_turn = engine.walking_turn_rad_s();
     const std::vector<std::pair<const char*, behaviors::WalkCommand>> cases = {
-        {"forward max", {max.forward_m_s, 0, 0}},        {"forward 50%", {0.5 * max.forward_m_s, 0, 0}},
-        {"forward 20%", {0.2 * max.forward_m_s, 0, 0}},  {"forward 0.1 m/s", {0.1, 0, 0}},
-        {"backward max", {-1, 0, 0}},                    {"left max", {0, max.left_m_s, 0}},
-        {"right max", {0, -max.left_m_s, 0}},            {"turn left max", {0, 0, max.turn_rad_s}},
-        {"turn right max", {0, 0, -max.turn_rad_s}},     {"curve", {max.forward_m_s, 0, 0.5 * max.turn_rad_s}},
+        {"forward max", {max.forward_m_s, 0, 0}},
+        {"forward 50%", {0.5 * max.forward_m_s, 0, 0}},
+        {"forward 20%", {0.2 * max.forward_m_s, 0, 0}},
+        {"forward 0.1 m/s", {0.1, 0, 0}},
+        {"backward max", {-1, 0, 0}},
+        {"left max", {0, max.left_m_s, 0}},
+        {"right max", {0, -max.left_m_s, 0}},
+        {"turn left max", {0, 0, max.turn_rad_s}},
+        {"turn right max", {0, 0, -max.turn_rad_s}},
+        {"curve", {max.forward_m_s, 0, 0.5 * walking_turn}},
     };
     for (const auto& [name, cmd] : cases) {
       const Trial t = walk(robot, base, cmd, 5);

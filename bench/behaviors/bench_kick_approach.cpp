@@ -1,0 +1,165 @@
+// How long a kick takes from where a game leaves a player: N trials on the in-process stand-in,
+// each from a random start around the ball (0.6-2.5 m away, any bearing, roughly facing it) toward
+// a random target TARGET metres from the ball in any direction. Prints every trial and a summary:
+// the share of good kicks (kicked, not fallen, the ball > 2/3 of the target distance within 0.3 rad
+// of its direction), the time from the decision to the kick motion's end, and where that time
+// went (walking, aligning close to the ball, stopped, the motion).
+//
+//   bench_kick_approach [--type T] [--trials N] [--seed K] [--target D]
+//
+// It reads $SSL_SKILLS_DIR/skills_typeN.xml when that is set (solo_robot.hpp). SSL_KICK_TRIAL=K
+// runs trial K alone (the same start as in the full run); SSL_DEBUG_KICK=1 prints the robot's
+// belief and the truth every half second.
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <numbers>
+#include <random>
+#include <string_view>
+#include <vector>
+
+#include "behaviors/skills/kick_to.hpp"
+#include "solo_robot.hpp"
+
+namespace {
+
+using namespace ssl;
+using agent::Decision;
+using behaviors::testing::SoloRobot;
+
+behaviors::Decider constant(Decision d) {
+  return [d](const agent::WorldState&) { return d; };
+}
+
+struct Trial {
+  double start_distance_m = 0, time_s = 0, distance_m = 0, direction_error_rad = 0;
+  bool kicked = false, fell = false, good = false;
+  behaviors::KickTo::PhaseCycles phases;
+};
+
+Trial kick_from(int type, double distance_m, double bearing_rad, double heading_offset_rad, double target_rad,
+                double target_m) {
+  const Eigen::Vector2d ball0(-3.0, 0.0);
+  const Eigen::Vector2d start =
+      ball0 + distance_m * Eigen::Vector2d(std::cos(bearing_rad), std::sin(bearing_rad));
+  const Eigen::Vector2d target =
+      ball0 + target_m * Eigen::Vector2d(std::cos(target_rad), std::sin(target_rad));
+  SoloRobot robot(type, constant(Decision::stand()));
+  robot.trainer(server_bridge::trainer::play_mode(server_bridge::PlayMode::kPlayOn));
+  const double facing = std::atan2(ball0.y() - start.y(), ball0.x() - start.x()) + heading_offset_rad;
+  robot.place(start.x(), start.y(), facing);
+  robot.trainer(server_bridge::trainer::ball_position({ball0.x(), ball0.y(), 0.042}));
+  robot.run(100);  // the ball filter and self localization settle, as after a game's last decision
+  robot.player().set_decider(constant(Decision::kick_to(target, 0.5)));
+  Trial r;
+  r.start_distance_m = distance_m;
+  for (int i = 0; i < 1000; ++i) {
+    robot.cycle();
+    r.time_s = 0.02 * (i + 1);
+    if (agent::is_fallen(robot.player().world().self.fall)) r.fell = true;
+    if (std::getenv("SSL_DEBUG_KICK") && i % 25 == 0) {
+      const auto& w = robot.player().world();
+      const auto t = robot.truth();
+      std::printf(
+          "  %5.2f s: self %.2f %.2f %.2f (truth %.2f %.2f %.2f) ball %.2f %.2f rel %.2f %.2f fall %d\n",
+          0.02 * i, w.self.pose.position.x(), w.self.pose.position.y(), w.self.pose.heading_rad,
+          t.torso_m.x(), t.torso_m.y(), t.heading_rad, w.ball.position.x(), w.ball.position.y(),
+          w.ball.relative.x(), w.ball.relative.y(), static_cast<int>(w.self.fall));
+    }
+    const auto& reg = robot.player().registry();
+    if (reg.current() == agent::BehaviourId::kKickTo && reg.status() == behaviors::Status::kDone) {
+      r.kicked = true;
+      break;
+    }
+  }
+  if (const auto* k =
+          dynamic_cast<const behaviors::KickTo*>(robot.player().registry().find(agent::BehaviourId::kKickTo)))
+    r.phases = k->phase_cycles();
+  robot.player().set_decider(constant(Decision::stand()));
+  robot.run(150);  // the ball rolls out
+  const auto b = robot.ball_truth();
+  const Eigen::Vector2d d = Eigen::Vector2d(b->x(), b->y()) - ball0;
+  r.distance_m = d.norm();
+  r.direction_error_rad = agent::wrap_angle(std::atan2(d.y(), d.x()) - target_rad);
+  r.good =
+      r.kicked && !r.fell && r.distance_m > target_m * 2.0 / 3.0 && std::abs(r.direction_error_rad) < 0.3;
+  return r;
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int type = 0, trials = 20;
+  unsigned seed = 1;
+  double target_m = 3.0;
+  for (int i = 1; i + 1 < argc; i += 2) {
+    const std::string_view a = argv[i];
+    if (a == "--type")
+      type = std::atoi(argv[i + 1]);
+    else if (a == "--trials")
+      trials = std::atoi(argv[i + 1]);
+    else if (a == "--seed")
+      seed = static_cast<unsigned>(std::atoi(argv[i + 1]));
+    else if (a == "--target")
+      target_m = std::atof(argv[i + 1]);
+    else {
+      std::fprintf(stderr, "usage: bench_kick_approach [--type T] [--trials N] [--seed K] [--target D]\n");
+      return 2;
+    }
+  }
+  if (type < 0 || type > 4 || trials < 1 || !(target_m > 0 && target_m < 20)) {
+    std::fprintf(stderr, "bench_kick_approach: TYPE must be 0-4, N >= 1, 0 < D < 20\n");
+    return 2;
+  }
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> dist(0.6, 2.5), angle(-std::numbers::pi, std::numbers::pi),
+      off(-0.5, 0.5);
+  std::vector<double> times;
+  int good = 0, fell = 0, kicked = 0;
+  behaviors::KickTo::PhaseCycles sum;
+  std::printf("%-5s %7s %8s %8s %7s %8s %8s  %s\n", "trial", "start m", "bearing", "target", "time s",
+              "ball m", "dir deg", "walk(turn)/align/stop/kick s");
+  const int only = std::getenv("SSL_KICK_TRIAL") ? std::atoi(std::getenv("SSL_KICK_TRIAL")) : -1;
+  for (int t = 0; t < trials; ++t) {
+    const double d = dist(rng), bearing = angle(rng), heading = off(rng), target = angle(rng);
+    if (only >= 0 && t != only) continue;
+    const Trial r = kick_from(type, d, bearing, heading, target, target_m);
+    constexpr double kDeg = 180 / std::numbers::pi;
+    std::printf("%-5d %7.2f %8.0f %8.0f %7.2f %8.2f %8.1f  %.2f(%.2f)/%.2f/%.2f/%.2f%s%s%s\n", t, d,
+                bearing * kDeg, target * kDeg, r.time_s, r.distance_m, r.direction_error_rad * kDeg,
+                0.02 * r.phases.walk, 0.02 * r.phases.turn, 0.02 * r.phases.align, 0.02 * r.phases.stop,
+                0.02 * r.phases.kick, r.kicked ? "" : "  not kicked", r.fell ? "  fell" : "",
+                r.good ? "" : "  <- not good");
+    good += r.good;
+    fell += r.fell;
+    if (r.kicked) {
+      ++kicked;
+      times.push_back(r.time_s);
+      sum.walk += r.phases.walk;
+      sum.turn += r.phases.turn;
+      sum.align += r.phases.align;
+      sum.stop += r.phases.stop;
+      sum.kick += r.phases.kick;
+    }
+  }
+  double mean = 0;
+  for (double x : times) mean += x / static_cast<double>(times.size());
+  const double n = std::max(kicked, 1);
+  std::printf(
+      "\ntype %d, %d trials, target %.1f m: good %d (%.0f %%), kicked %d, fell %d; time to the kick's end "
+      "(kicked trials) median %.2f s, mean %.2f s; mean walk %.2f (turning on the spot %.2f), align %.2f, "
+      "stop "
+      "%.2f, kick %.2f s\n",
+      type, trials, target_m, good, 100.0 * good / trials, kicked, fell, median(times), mean,
+      0.02 * sum.walk / n, 0.02 * sum.turn / n, 0.02 * sum.align / n, 0.02 * sum.stop / n,
+      0.02 * sum.kick / n);
+}
