@@ -13,6 +13,7 @@ FootOffset lerp(const FootOffset& a, const FootOffset& b, double w) {
   return {a.forward_m + w * (b.forward_m - a.forward_m), a.left_m + w * (b.left_m - a.left_m),
           a.yaw_rad + w * (b.yaw_rad - a.yaw_rad)};
 }
+constexpr double kSlowing = 2.0;
 double toward(double from, double to, double max_change) {
   return from + std::clamp(to - from, -max_change, max_change);
 }
@@ -93,7 +94,10 @@ void WalkEngine::begin_step(const WalkCommand& c) {
   const double t = g.step_period_s;
   FootOffset want{std::clamp(c.forward_m_s * t, -w.max_backward_m, g.max_forward_m),
                   std::clamp(c.left_m_s * t, -w.max_side_m, w.max_side_m), 0.0};
-  step_.forward_m = toward(step_.forward_m, want.forward_m, g.step_change_m);
+  // In the slow gait shorter steps come twice as fast as longer ones: a stop that takes as long
+  // as a start walks into whatever it stops for. (The fast gait's stop is tuned as it is.)
+  const bool slowing = blend_ < 0.01 && std::abs(want.forward_m) < std::abs(step_.forward_m);
+  step_.forward_m = toward(step_.forward_m, want.forward_m, g.step_change_m * (slowing ? kSlowing : 1.0));
   step_.left_m = toward(step_.left_m, want.left_m, w.step_change_m);
   // The turn per step shrinks from the on-the-spot one to the walking one as the step asked for
   // grows toward the slow gait's longest, and is the walking one while the gait is still

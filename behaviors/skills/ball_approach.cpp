@@ -11,7 +11,7 @@ constexpr double kRadius = 0.45;     // the circle round the ball a robot walks 
 constexpr double kClearance = 0.22;  // the torso's half width, the ball's radius and a margin
 constexpr double kLeadRad = 0.9;     // past the tangent point: the next point is never at the feet
 constexpr double kArriveM = 0.25;    // from here on a goal's final heading is turned to
-constexpr double kTurnOnSpotRad = 0.6, kWalkAgainRad = 0.25;
+constexpr double kTurnOnSpotRad = 0.3, kWalkAgainRad = 0.1;
 constexpr double kPassSpeed = 0.3;  // m/s through a point on the way
 
 }  // namespace

@@ -131,17 +131,21 @@ struct KickResult {
   KickTo::PhaseCycles phases;
 };
 
-KickResult kick_toward(int type, double target_distance_m, double start_y_m) {
+// From `start` facing `heading_rad` toward a target `target_m` from the ball at (-3, 0) in the
+// direction `target_rad`; direction_rad is the ball's error from that direction.
+KickResult kick_from(int type, const Eigen::Vector2d& start, double heading_rad, double target_m,
+                     double target_rad, int max_cycles = 750) {
   const Eigen::Vector2d ball0(-3.0, 0.0);
-  const Eigen::Vector2d target = ball0 + Eigen::Vector2d(target_distance_m, 0);
+  const Eigen::Vector2d target =
+      ball0 + target_m * Eigen::Vector2d(std::cos(target_rad), std::sin(target_rad));
   SoloRobot robot(type, constant(Decision::stand()));
   robot.trainer(server_bridge::trainer::play_mode(server_bridge::PlayMode::kPlayOn));
-  robot.place(-3.6, start_y_m, 0);
+  robot.place(start.x(), start.y(), heading_rad);
   robot.trainer(server_bridge::trainer::ball_position({ball0.x(), ball0.y(), 0.042}));
   robot.run(100);  // stand and look: the ball filter and self localization settle
   robot.player().set_decider(constant(Decision::kick_to(target, 0.5)));
   KickResult r;
-  for (int i = 0; i < 750; ++i) {
+  for (int i = 0; i < max_cycles; ++i) {
     robot.cycle();
     r.time_s = 0.02 * (i + 1);
     if (std::getenv("SSL_DEBUG_FALL") && i % 10 == 0) {
@@ -162,8 +166,12 @@ KickResult kick_toward(int type, double target_distance_m, double start_y_m) {
   const auto b = robot.ball_truth();
   const Eigen::Vector2d d = Eigen::Vector2d(b->x(), b->y()) - ball0;
   r.distance_m = d.norm();
-  r.direction_rad = std::atan2(d.y(), d.x());
+  r.direction_rad = agent::wrap_angle(std::atan2(d.y(), d.x()) - target_rad);
   return r;
+}
+
+KickResult kick_toward(int type, double target_distance_m, double start_y_m) {
+  return kick_from(type, {-3.6, start_y_m}, 0, target_distance_m, 0);
 }
 
 // Where the kick's time went, in seconds: walking to the spot, aligning on the ball, stopped, kicking.
@@ -208,6 +216,27 @@ TEST_P(LongKickOnStandin, LongKickGoesFurtherThanTheShortOne) {
         "(%s)%s%s\n",
         GetParam(), y, l.distance_m, s.distance_m, l.direction_rad * 180 / M_PI, l.time_s, phases(l).c_str(),
         l.fell ? ", fell" : "", ok ? "" : "  <- missed");
+  }
+  EXPECT_GE(good, 2);
+}
+
+// From in front of the ball, facing it, with the target behind the robot: the approach walks
+// round the ball (not through it, which pushes it away) and turns to kick it back the way the
+// robot came from. Three starts to either side and straight ahead; two of the three must do it,
+// within 30 s (it takes 15-20: two turns on the spot of 90-120 degrees at about 30 degrees a
+// second, each after a stop, and the walk round).
+TEST(KickRoundTheBallOnStandin, KicksBackPastWhereItStood) {
+  int good = 0;
+  for (const double y : {0.3, -0.2, 0.0}) {
+    const Eigen::Vector2d start(-2.0, y);
+    const double facing = std::atan2(-start.y(), -3.0 - start.x());
+    const KickResult k = kick_from(0, start, facing, 3.0, 0.0, 1500);
+    const bool ok = !k.fell && k.distance_m > 2.5 && std::abs(k.direction_rad) < 0.3;
+    good += ok ? 1 : 0;
+    std::printf(
+        "kick round the ball from (%.1f, %.1f): %.2f m, direction error %.1f deg, in %.2f s (%s)%s%s\n",
+        start.x(), start.y(), k.distance_m, k.direction_rad * 180 / M_PI, k.time_s, phases(k).c_str(),
+        k.fell ? ", fell" : "", ok ? "" : "  <- missed");
   }
   EXPECT_GE(good, 2);
 }
