@@ -1,6 +1,8 @@
 // Keyframe interpolation: eased segments from the measured start, joints carried forward.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "behaviors/motion/keyframes.hpp"
 #include "behaviors/motion/skill_params.hpp"
 #include "skills_xml.hpp"
@@ -78,6 +80,23 @@ TEST(SkillParams, ShippedFilesLoadForEveryType) {
     EXPECT_EQ(&p.kick_for(2.0), &p.kicks.front());
     EXPECT_EQ(&p.kick_for(12.0), &p.kicks.back());
   }
+}
+
+TEST(SkillParams, TheTurnOnTheSpotIsTheWalkingOneUnlessGiven) {
+  const std::string kick =
+      R"(<kick name="k" min_distance_m="0" max_distance_m="5" ball_forward_m="0.2" ball_side_m="0.07"><frame duration_s="0.2"><joint name="rlj3" deg="1"/></frame></kick>)";
+  const SkillParams plain = parse_skill_params(testing::skills_xml(kick), "plain.xml");
+  EXPECT_DOUBLE_EQ(plain.walk.turn_in_place_rad, plain.walk.max_turn_rad);
+  std::string wide = testing::skills_xml(kick);
+  wide.replace(wide.find("max_turn_deg=\"10\""), 17, "max_turn_deg=\"10\" turn_in_place_deg=\"30\"");
+  EXPECT_NEAR(parse_skill_params(wide, "wide.xml").walk.turn_in_place_rad, 30 * M_PI / 180, 1e-12);
+  std::string absurd = testing::skills_xml(kick);
+  absurd.replace(absurd.find("max_turn_deg=\"10\""), 17, "max_turn_deg=\"10\" turn_in_place_deg=\"90\"");
+  EXPECT_THROW(parse_skill_params(absurd, "absurd.xml"), std::exception);
+  // Every type that ships one turns wider on the spot than walking.
+  for (int type = 0; type < 5; ++type)
+    EXPECT_GE(default_skill_params(type).walk.turn_in_place_rad,
+              default_skill_params(type).walk.max_turn_rad);
 }
 
 TEST(SkillParams, BadFilesNameTheProblem) {

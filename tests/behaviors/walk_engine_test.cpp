@@ -41,5 +41,33 @@ TEST(WalkEngine, BlendsIntoTheFastGaitABoundedAmountPerStep) {
   EXPECT_DOUBLE_EQ(engine.blend(), 0.0);
 }
 
+// The hip yaw-pitch joints a gait asks for over two seconds of a command: how far it opens a
+// foot to turn.
+double widest_hip_yaw(const WalkCommand& c) {
+  const SkillParams& params = default_skill_params(0);
+  const agent::ForwardKinematics fk(server_bridge::nao_model(0));
+  WalkEngine engine(fk, params);
+  double widest = 0;
+  for (int i = 0; i < 100; ++i) {
+    const JointTargets t = engine.step(c, 0.02, agent::TorsoTilt{});
+    for (auto j : {server_bridge::JointId::kLHipYawPitch, server_bridge::JointId::kRHipYawPitch})
+      widest = std::max(widest, std::abs(t[j].value_or(0.0)));
+  }
+  return widest;
+}
+
+TEST(WalkEngine, TurnsFurtherPerStepOnTheSpotThanWalking) {
+  const SkillParams& params = default_skill_params(0);
+  ASSERT_GT(params.walk.turn_in_place_rad, params.walk.max_turn_rad)
+      << "type 0 ships a wider turn on the spot";
+  const agent::ForwardKinematics fk(server_bridge::nao_model(0));
+  const WalkEngine engine(fk, params);
+  EXPECT_GT(engine.max_speed().turn_rad_s, engine.walking_turn_rad_s());
+  const double on_the_spot = widest_hip_yaw({0, 0, engine.max_speed().turn_rad_s});
+  const double walking =
+      widest_hip_yaw({engine.precise_speed().forward_m_s, 0, engine.max_speed().turn_rad_s});
+  EXPECT_GT(on_the_spot, 1.5 * walking);
+}
+
 }  // namespace
 }  // namespace ssl::behaviors
