@@ -9,7 +9,7 @@
 //
 // It reads $SSL_SKILLS_DIR/skills_typeN.xml when that is set (solo_robot.hpp). SSL_KICK_TRIAL=K
 // runs trial K alone (the same start as in the full run); SSL_DEBUG_KICK=1 prints the robot's
-// belief and the truth every half second.
+// belief and the truth every half second (kick_trial.hpp).
 #include <Eigen/Dense>
 
 #include <algorithm>
@@ -21,23 +21,15 @@
 #include <string_view>
 #include <vector>
 
-#include "behaviors/skills/kick_to.hpp"
-#include "solo_robot.hpp"
+#include "kick_trial.hpp"
 
 namespace {
 
 using namespace ssl;
-using agent::Decision;
-using behaviors::testing::SoloRobot;
-
-behaviors::Decider constant(Decision d) {
-  return [d](const agent::WorldState&) { return d; };
-}
 
 struct Trial {
-  double start_distance_m = 0, time_s = 0, distance_m = 0, direction_error_rad = 0;
-  bool kicked = false, fell = false, good = false;
-  behaviors::KickTo::PhaseCycles phases;
+  behaviors::testing::KickTrial kick;
+  bool good = false;
 };
 
 Trial kick_from(int type, double distance_m, double bearing_rad, double heading_offset_rad, double target_rad,
@@ -45,47 +37,10 @@ Trial kick_from(int type, double distance_m, double bearing_rad, double heading_
   const Eigen::Vector2d ball0(-3.0, 0.0);
   const Eigen::Vector2d start =
       ball0 + distance_m * Eigen::Vector2d(std::cos(bearing_rad), std::sin(bearing_rad));
-  const Eigen::Vector2d target =
-      ball0 + target_m * Eigen::Vector2d(std::cos(target_rad), std::sin(target_rad));
-  SoloRobot robot(type, constant(Decision::stand()));
-  robot.trainer(server_bridge::trainer::play_mode(server_bridge::PlayMode::kPlayOn));
   const double facing = std::atan2(ball0.y() - start.y(), ball0.x() - start.x()) + heading_offset_rad;
-  robot.place(start.x(), start.y(), facing);
-  robot.trainer(server_bridge::trainer::ball_position({ball0.x(), ball0.y(), 0.042}));
-  robot.run(100);  // the ball filter and self localization settle, as after a game's last decision
-  robot.player().set_decider(constant(Decision::kick_to(target, 0.5)));
-  Trial r;
-  r.start_distance_m = distance_m;
-  for (int i = 0; i < 1000; ++i) {
-    robot.cycle();
-    r.time_s = 0.02 * (i + 1);
-    if (agent::is_fallen(robot.player().world().self.fall)) r.fell = true;
-    if (std::getenv("SSL_DEBUG_KICK") && i % 25 == 0) {
-      const auto& w = robot.player().world();
-      const auto t = robot.truth();
-      std::printf(
-          "  %5.2f s: self %.2f %.2f %.2f (truth %.2f %.2f %.2f) ball %.2f %.2f rel %.2f %.2f fall %d\n",
-          0.02 * i, w.self.pose.position.x(), w.self.pose.position.y(), w.self.pose.heading_rad,
-          t.torso_m.x(), t.torso_m.y(), t.heading_rad, w.ball.position.x(), w.ball.position.y(),
-          w.ball.relative.x(), w.ball.relative.y(), static_cast<int>(w.self.fall));
-    }
-    const auto& reg = robot.player().registry();
-    if (reg.current() == agent::BehaviourId::kKickTo && reg.status() == behaviors::Status::kDone) {
-      r.kicked = true;
-      break;
-    }
-  }
-  if (const auto* k =
-          dynamic_cast<const behaviors::KickTo*>(robot.player().registry().find(agent::BehaviourId::kKickTo)))
-    r.phases = k->phase_cycles();
-  robot.player().set_decider(constant(Decision::stand()));
-  robot.run(150);  // the ball rolls out
-  const auto b = robot.ball_truth();
-  const Eigen::Vector2d d = Eigen::Vector2d(b->x(), b->y()) - ball0;
-  r.distance_m = d.norm();
-  r.direction_error_rad = agent::wrap_angle(std::atan2(d.y(), d.x()) - target_rad);
-  r.good =
-      r.kicked && !r.fell && r.distance_m > target_m * 2.0 / 3.0 && std::abs(r.direction_error_rad) < 0.3;
+  Trial r{behaviors::testing::kick_trial(type, start, facing, target_m, target_rad, 1000), false};
+  const auto& k = r.kick;
+  r.good = k.kicked && !k.fell && k.distance_m > target_m * 2.0 / 3.0 && std::abs(k.direction_rad) < 0.3;
   return r;
 }
 
@@ -132,14 +87,15 @@ int main(int argc, char** argv) {
   for (int t = 0; t < trials; ++t) {
     const double d = dist(rng), bearing = angle(rng), heading = off(rng), target = angle(rng);
     if (only >= 0 && t != only) continue;
-    const Trial r = kick_from(type, d, bearing, heading, target, target_m);
+    const Trial trial = kick_from(type, d, bearing, heading, target, target_m);
+    const auto& r = trial.kick;
     constexpr double kDeg = 180 / std::numbers::pi;
     std::printf("%-5d %7.2f %8.0f %8.0f %7.2f %8.2f %8.1f  %.2f(%.2f)/%.2f/%.2f/%.2f%s%s%s\n", t, d,
-                bearing * kDeg, target * kDeg, r.time_s, r.distance_m, r.direction_error_rad * kDeg,
+                bearing * kDeg, target * kDeg, r.time_s, r.distance_m, r.direction_rad * kDeg,
                 0.02 * r.phases.walk, 0.02 * r.phases.turn, 0.02 * r.phases.align, 0.02 * r.phases.stop,
                 0.02 * r.phases.kick, r.kicked ? "" : "  not kicked", r.fell ? "  fell" : "",
-                r.good ? "" : "  <- not good");
-    good += r.good;
+                trial.good ? "" : "  <- not good");
+    good += trial.good;
     fell += r.fell;
     if (r.kicked) {
       ++kicked;

@@ -9,6 +9,7 @@
 
 #include "behaviors/skills/kick_to.hpp"
 #include "fall_helpers.hpp"
+#include "kick_trial.hpp"
 #include "solo_robot.hpp"
 
 namespace ssl::behaviors {
@@ -124,50 +125,11 @@ namespace {
 
 // Kick toward a point: approach from behind (from `start_y_m` to the side), kick, and the ball
 // travels toward the target.
-struct KickResult {
-  double distance_m = 0, direction_rad = 0;
-  bool fell = false;
-  double time_s = 0;  // from the decision to the kick's end
-  KickTo::PhaseCycles phases;
-};
+using KickResult = testing::KickTrial;
 
-// From `start` facing `heading_rad` toward a target `target_m` from the ball at (-3, 0) in the
-// direction `target_rad`; direction_rad is the ball's error from that direction.
 KickResult kick_from(int type, const Eigen::Vector2d& start, double heading_rad, double target_m,
                      double target_rad, int max_cycles = 750) {
-  const Eigen::Vector2d ball0(-3.0, 0.0);
-  const Eigen::Vector2d target =
-      ball0 + target_m * Eigen::Vector2d(std::cos(target_rad), std::sin(target_rad));
-  SoloRobot robot(type, constant(Decision::stand()));
-  robot.trainer(server_bridge::trainer::play_mode(server_bridge::PlayMode::kPlayOn));
-  robot.place(start.x(), start.y(), heading_rad);
-  robot.trainer(server_bridge::trainer::ball_position({ball0.x(), ball0.y(), 0.042}));
-  robot.run(100);  // stand and look: the ball filter and self localization settle
-  robot.player().set_decider(constant(Decision::kick_to(target, 0.5)));
-  KickResult r;
-  for (int i = 0; i < max_cycles; ++i) {
-    robot.cycle();
-    r.time_s = 0.02 * (i + 1);
-    if (std::getenv("SSL_DEBUG_FALL") && i % 10 == 0) {
-      const auto& w = robot.player().world();
-      std::printf("  %.2f s: %s fall %d ball rel %.2f %.2f self %.2f %.2f %.2f\n", 0.02 * i,
-                  std::string(robot.player().registry().find(robot.player().registry().current())->name()).c_str(),
-                  static_cast<int>(w.self.fall), w.ball.relative.x(), w.ball.relative.y(), w.self.pose.position.x(),
-                  w.self.pose.position.y(), w.self.pose.heading_rad);
-    }
-    if (agent::is_fallen(robot.player().world().self.fall)) r.fell = true;
-    if (robot.player().registry().current() == BehaviourId::kKickTo && robot.player().registry().status() == Status::kDone)
-      break;
-  }
-  if (const auto* k = dynamic_cast<const KickTo*>(robot.player().registry().find(BehaviourId::kKickTo)))
-    r.phases = k->phase_cycles();
-  robot.player().set_decider(constant(Decision::stand()));
-  robot.run(150);  // the ball rolls out
-  const auto b = robot.ball_truth();
-  const Eigen::Vector2d d = Eigen::Vector2d(b->x(), b->y()) - ball0;
-  r.distance_m = d.norm();
-  r.direction_rad = agent::wrap_angle(std::atan2(d.y(), d.x()) - target_rad);
-  return r;
+  return testing::kick_trial(type, start, heading_rad, target_m, target_rad, max_cycles);
 }
 
 KickResult kick_toward(int type, double target_distance_m, double start_y_m) {

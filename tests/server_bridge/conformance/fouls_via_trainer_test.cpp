@@ -4,7 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <numbers>
+#include <string>
 #include <thread>
 
 #include "running_server.hpp"
@@ -71,6 +73,14 @@ class FoulScene : public ::testing::Test {
   // tens of cycles still in flight when the agents are done).
   void settle() {
     run("", 6);
+    // Until the monitor shows the game time the agents were last sent (it sends every second
+    // cycle, hence the margin): under load the stream can pause for longer than the quiet
+    // spell below with many cycles still to come.
+    const double agents_time = agents_game_time();
+    for (int i = 0; i < 1000 && monitor_->state().game().time_s < agents_time - 0.05; ++i) {
+      std::this_thread::sleep_for(10ms);
+      ASSERT_TRUE(monitor_->poll());
+    }
     for (int quiet = 0, i = 0; quiet < 3 && i < 200; ++i) {
       std::this_thread::sleep_for(10ms);
       auto more = monitor_->poll();
@@ -103,8 +113,19 @@ class FoulScene : public ::testing::Test {
     for (std::size_t i = 0; i < agents_.size(); ++i) EXPECT_TRUE(agents_[i]->send(message(i)));
   }
   void receive_all() {
-    for (auto& a : agents_) EXPECT_TRUE(a->receive_cycle());
+    for (auto& a : agents_) {
+      auto c = a->receive_cycle();
+      EXPECT_TRUE(c);
+      if (c) last_payload_ = c->payload;
+    }
   }
+  // The game time in the last message an agent received: (GS ... (t 12.34) ...).
+  double agents_game_time() const {
+    const auto gs = last_payload_.find("(GS");
+    const auto t = gs == std::string::npos ? gs : last_payload_.find("(t ", gs);
+    return t == std::string::npos ? 0.0 : std::strtod(last_payload_.c_str() + t + 3, nullptr);
+  }
+  std::string last_payload_;
 };
 
 TEST_F(FoulScene, AFallenPlayersFoulReachesTheMonitorInEveryCycleOfItsHold) {

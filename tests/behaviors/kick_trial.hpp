@@ -1,0 +1,72 @@
+#pragma once
+// One kick on the in-process stand-in, judged by ground truth (tests and benchmarks): the robot
+// stands at `start` facing `heading_rad` and looks for two seconds, then kicks toward a target
+// `target_m` from the ball at (-3, 0) in the direction `target_rad`, for at most `max_cycles`.
+// SSL_DEBUG_KICK=1 prints what the robot believes, and the truth, every half second.
+#include <Eigen/Core>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+#include "behaviors/skills/kick_to.hpp"
+#include "solo_robot.hpp"
+
+namespace ssl::behaviors::testing {
+
+struct KickTrial {
+  double distance_m = 0;     // how far the ball ended up from where it lay
+  double direction_rad = 0;  // its error from the target's direction
+  double time_s = 0;         // from the decision to the kick's end (or the time limit)
+  bool kicked = false, fell = false;
+  KickTo::PhaseCycles phases;
+};
+
+inline KickTrial kick_trial(int type, const Eigen::Vector2d& start, double heading_rad, double target_m,
+                            double target_rad, int max_cycles) {
+  const Eigen::Vector2d ball0(-3.0, 0.0);
+  const Eigen::Vector2d target =
+      ball0 + target_m * Eigen::Vector2d(std::cos(target_rad), std::sin(target_rad));
+  auto decide = [](agent::Decision d) { return [d](const agent::WorldState&) { return d; }; };
+  SoloRobot robot(type, decide(agent::Decision::stand()));
+  robot.trainer(server_bridge::trainer::play_mode(server_bridge::PlayMode::kPlayOn));
+  robot.place(start.x(), start.y(), heading_rad);
+  robot.trainer(server_bridge::trainer::ball_position({ball0.x(), ball0.y(), 0.042}));
+  robot.run(100);  // stand and look: the ball filter and self localization settle
+  robot.player().set_decider(decide(agent::Decision::kick_to(target, 0.5)));
+  const bool debug = std::getenv("SSL_DEBUG_KICK") != nullptr;
+  KickTrial r;
+  for (int i = 0; i < max_cycles; ++i) {
+    robot.cycle();
+    r.time_s = 0.02 * (i + 1);
+    const auto& w = robot.player().world();
+    const auto& reg = robot.player().registry();
+    if (debug && i % 25 == 0) {
+      const auto t = robot.truth();
+      std::printf(
+          "  %5.2f s: %s self %.2f %.2f %.2f (truth %.2f %.2f %.2f) ball %.2f %.2f rel %.2f %.2f fall %d\n",
+          0.02 * i, std::string(reg.find(reg.current())->name()).c_str(), w.self.pose.position.x(),
+          w.self.pose.position.y(), w.self.pose.heading_rad, t.torso_m.x(), t.torso_m.y(), t.heading_rad,
+          w.ball.position.x(), w.ball.position.y(), w.ball.relative.x(), w.ball.relative.y(),
+          static_cast<int>(w.self.fall));
+    }
+    if (agent::is_fallen(w.self.fall)) r.fell = true;
+    if (reg.current() == agent::BehaviourId::kKickTo && reg.status() == Status::kDone) {
+      r.kicked = true;
+      break;
+    }
+  }
+  if (const auto* k =
+          dynamic_cast<const KickTo*>(robot.player().registry().find(agent::BehaviourId::kKickTo)))
+    r.phases = k->phase_cycles();
+  robot.player().set_decider(decide(agent::Decision::stand()));
+  robot.run(150);  // the ball rolls out
+  const auto b = robot.ball_truth();
+  const Eigen::Vector2d d = Eigen::Vector2d(b->x(), b->y()) - ball0;
+  r.distance_m = d.norm();
+  r.direction_rad = agent::wrap_angle(std::atan2(d.y(), d.x()) - target_rad);
+  return r;
+}
+
+}  // namespace ssl::behaviors::testing
