@@ -34,6 +34,9 @@ struct FootOffset {
   double yaw_rad = 0;
 };
 
+// The turn rate a walk stepping forward may ask for, from the slow gait's walking turn per step.
+inline double walking_turn_rad_s(const WalkParams& w) { return w.max_turn_rad / w.step_period_s; }
+
 class WalkEngine {
  public:
   WalkEngine(const agent::ForwardKinematics& fk, const SkillParams& params);
@@ -55,7 +58,7 @@ class WalkEngine {
   WalkCommand max_speed() const;
   // The turn rate a walk stepping forward may ask for: a curve in the fast gait at the
   // on-the-spot rate falls.
-  double walking_turn_rad_s() const { return params_->walk.max_turn_rad / params_->walk.step_period_s; }
+  double walking_turn_rad_s() const { return behaviors::walking_turn_rad_s(params_->walk); }
   // Largest velocities of the slow gait alone: what fine positioning (a kick's last
   // centimetres) should ask for, so that the walk stays in its precise gait.
   WalkCommand precise_speed() const;

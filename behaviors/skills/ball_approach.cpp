@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
+
+#include "behaviors/skills/walk_to.hpp"
 
 namespace ssl::behaviors {
 
@@ -54,7 +57,7 @@ WalkCommand steer_to(const agent::Pose2& self, const Eigen::Vector2d& goal,
   // Past the half turn the shorter way flips with every wobble: keep the way already turning.
   if (state.turning && state.turn_sign != 0 && std::abs(error) > 2.6 &&
       std::copysign(1.0, error) != state.turn_sign)
-    error = state.turn_sign * (2 * M_PI - std::abs(error));
+    error = state.turn_sign * (2 * std::numbers::pi - std::abs(error));
   if (std::abs(error) > kTurnOnSpotRad && !state.turning) {
     state.turning = true;
     state.settled = walk_at_rest;
@@ -78,9 +81,7 @@ WalkCommand steer_to(const agent::Pose2& self, const Eigen::Vector2d& goal,
         std::clamp(1.5 * rel.x(), -limits.precise.forward_m_s * 0.5, limits.precise.forward_m_s * 0.6);
     c.left_m_s = std::clamp(2.0 * rel.y(), -limits.precise.left_m_s, limits.precise.left_m_s);
   } else {
-    const double slowing = p.slow_down_speed_m_s > 0
-                               ? p.slow_down_speed_m_s * d / std::max(p.slow_down_m, 1e-3)
-                               : limits.max.forward_m_s * d / std::max(p.slow_down_m, 1e-3);
+    const double slowing = WalkTo::arrival_speed(d, p, limits.max.forward_m_s);
     const double speed = std::min({limits.max.forward_m_s, limits.speed_cap_m_s,
                                    final_heading ? slowing : std::max(kPassSpeed, slowing)});
     c.forward_m_s = speed * std::max(0.0, std::cos(error));

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "behaviors/skills/ball_approach.hpp"
 #include "behaviors/skills/walk_to.hpp"
 
 namespace ssl::behaviors {
@@ -68,11 +67,11 @@ Status KickTo::approach(const SkillContext& ctx, SkillOutput& out) {
     // Near the point behind the spot: turn to the kick's heading there. Else toward it, round
     // the ball if it is in the way, and round other robots.
     Eigen::Vector2d via = staging;
-    if ((staging - self).norm() >= 0.25 && round_the_ball(self, ball, staging) != staging) {
+    const Eigen::Vector2d around = round_the_ball(self, ball, staging);
+    if ((staging - self).norm() >= 0.25 && around != staging) {
       // Round the ball by corners, each held until reached: a point that moves as the robot
       // walks keeps asking for a new turn, and every turn on the spot costs its stop first.
-      if (!corner_ || (ball + *corner_ - self).norm() < 0.15)
-        corner_ = round_the_ball(self, ball, staging) - ball;
+      if (!corner_ || (ball + *corner_ - self).norm() < 0.15) corner_ = around - ball;
       via = ball + *corner_;
     } else {
       corner_.reset();

@@ -36,20 +36,22 @@ WalkCommand WalkTo::command_to(const agent::Pose2& self, const agent::Pose2& tar
   // Turning a lot: turn on the spot first (it turns several times faster than a walk may curve),
   // it is cheaper than walking a curve with the wrong heading.
   const double straight = std::abs(turn_error) > 0.6 ? 0.0 : 1.0;
-  const double ahead =
-      a.slow_down_speed_m_s > 0
-          ? std::min(max.forward_m_s, a.slow_down_speed_m_s * dist / std::max(a.slow_down_m, 1e-3))
-          : scale * max.forward_m_s;
+  const double ahead = arrival_speed(dist, a, max.forward_m_s);
   c.forward_m_s = dir.x() * straight * (dir.x() >= 0 ? ahead : scale * max.forward_m_s * 0.5);
   c.left_m_s = dir.y() * scale * straight * max.left_m_s;
   // Less turn the faster forward: the fast gaits fall in a curve at full speed and the top
   // turn rate (type 0 even at half of it, bench_skills), and a game's walks curve all the time.
   if (max.forward_m_s > 0 && c.forward_m_s > 0) {
-    const double walking_turn = p.walk.max_turn_rad / p.walk.step_period_s;
-    const double turn_max = walking_turn * (1.0 - 0.6 * std::min(1.0, c.forward_m_s / max.forward_m_s));
+    const double turn_max =
+        walking_turn_rad_s(p.walk) * (1.0 - 0.6 * std::min(1.0, c.forward_m_s / max.forward_m_s));
     c.turn_rad_s = std::clamp(c.turn_rad_s, -turn_max, turn_max);
   }
   return c;
+}
+
+double WalkTo::arrival_speed(double dist_m, const ApproachParams& a, double max_forward_m_s) {
+  const double at_slow_down = a.slow_down_speed_m_s > 0 ? a.slow_down_speed_m_s : max_forward_m_s;
+  return std::min(max_forward_m_s, at_slow_down * dist_m / std::max(a.slow_down_m, 1e-3));
 }
 
 agent::Pose2 WalkTo::waypoint(const agent::WorldState& w, const agent::Pose2& target) {

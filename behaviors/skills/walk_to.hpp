@@ -20,6 +20,9 @@ class WalkTo final : public Behaviour {
   // The command that walks from `self` toward `target` (exposed for the kick's approach).
   static WalkCommand command_to(const agent::Pose2& self, const agent::Pose2& target, const SkillParams& p,
                                 const WalkCommand& max, bool turn_only, bool* arrived);
+  // The forward speed `dist_m` from where a walk stops: falling in proportion to the distance
+  // from the approach's slow-down speed at its slow-down distance, at most the top speed.
+  static double arrival_speed(double dist_m, const ApproachParams& a, double max_forward_m_s);
   // Where to walk now on the way to `target`: the target itself, or a point beside the first
   // robot in the way (detour.hpp), to be passed facing the way there.
   static agent::Pose2 waypoint(const agent::WorldState& w, const agent::Pose2& target);
