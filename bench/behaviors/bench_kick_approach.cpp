@@ -56,6 +56,10 @@ int main(int argc, char** argv) {
   int type = 0, trials = 20;
   unsigned seed = 1;
   double target_m = 3.0;
+  if (argc % 2 == 0) {
+    std::fprintf(stderr, "usage: bench_kick_approach [--type T] [--trials N] [--seed K] [--target D]\n");
+    return 2;
+  }
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string_view a = argv[i];
     if (a == "--type")
