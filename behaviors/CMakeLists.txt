@@ -20,6 +20,7 @@ ssl_add_layer(behaviors
     team/formation.cpp
     team/heuristic_strategy.cpp
     team/decision_clock.cpp
+    team/trained_decision_clock.cpp
     team/policy_strategy.cpp
   PUBLIC_LIBS ssl_agent ssl_learning_policy ssl_server_bridge ssl_core)
 

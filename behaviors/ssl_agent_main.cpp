@@ -27,8 +27,7 @@ int main(int argc, char** argv) {
   std::string policy;
   std::string formation_file;
   ssl::behaviors::PolicyStrategyOptions policy_options;
-  std::string decision_cycles =
-      std::to_string(policy_options.min_decision_cycles) + ":" + std::to_string(policy_options.max_decision_cycles);
+  std::string decision_cycles;  // empty: the policy's own
   app.add_option("--host", options.host, "server address")->capture_default_str();
   app.add_option("--port", options.port, "agent port")->capture_default_str();
   app.add_option("--team", options.team, "team name")->capture_default_str();
@@ -43,15 +42,16 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_flag("--sample-actions", policy_options.sample,
                "with --policy: draw actions from the policy's probabilities instead of the most likely one");
-  app.add_option("--decision-cycles", decision_cycles,
-                 "with --policy: MIN:MAX, the shortest and longest decision in 20 ms cycles; a new decision in "
-                 "between when the running behaviour is done (as the training environment decides)")
+  app.add_option(
+         "--decision-cycles", decision_cycles,
+         "with --policy: MIN:MAX, the shortest and longest decision in 20 ms cycles; a new decision in "
+         "between when the running behaviour is done (as the training environment decides); default: the "
+         "lengths the policy was trained with (its embedded experiment)")
       ->check([](const std::string& text) {
         const auto clock = ssl::behaviors::parse_decision_cycles(text);
         return clock ? std::string() : clock.error();
       })
-      ->type_name("MIN:MAX")
-      ->capture_default_str();
+      ->type_name("MIN:MAX");
   app.add_option("--formation", formation_file, "formation XML file (default: the shipped 11-player formation)");
   app.add_flag("--sync", options.sync, "sync mode: send (syn) every cycle");
   ssl::core::add_log_options(app, log_settings);
@@ -77,9 +77,10 @@ int main(int argc, char** argv) {
       // A policy that does not fit this agent's observation, actions or say channel is refused
       // before joining, rather than playing nonsense.
       policy_options.seed = static_cast<std::uint64_t>(options.unum) + 1;
-      const auto clock = ssl::behaviors::parse_decision_cycles(decision_cycles);  // checked by the parser
-      policy_options.min_decision_cycles = clock->min_cycles;
-      policy_options.max_decision_cycles = clock->max_cycles;
+      if (!decision_cycles.empty()) {
+        policy_options.decision_clock =
+            *ssl::behaviors::parse_decision_cycles(decision_cycles);  // checked by CLI
+      }
       auto p = ssl::behaviors::PolicyStrategy::load(policy, formation ? *formation : ssl::behaviors::default_formation(),
                                                     policy_options);
       if (!p) {
@@ -87,9 +88,10 @@ int main(int argc, char** argv) {
         return 2;
       }
       options.policy = std::make_shared<ssl::behaviors::PolicyStrategy>(std::move(*p));
-      log->info("policy {}: {} actions for a team of {}, messages of {} values, decisions of {} to {} cycles", policy,
-                options.policy->actions().size(), policy_options.team_size, options.policy->policy().message_size(),
-                policy_options.min_decision_cycles, policy_options.max_decision_cycles);
+      log->info("policy {}: {} actions for a team of {}, messages of {} values, decisions of {} to {} cycles",
+                policy, options.policy->actions().size(), policy_options.team_size,
+                options.policy->policy().message_size(), options.policy->clock().min_cycles,
+                options.policy->clock().max_cycles);
     }
     const auto r = ssl::behaviors::run_agent(options, g_stop);
     if (!r.joined) {

@@ -5,6 +5,12 @@
 // `max_cycles`, and in between it ends when the running behaviour reports done (a kick made, a
 // walk arrived, a get-up finished). A behaviour that is merely abortable is no reason to ask:
 // a walk is abortable on every cycle, and asking there would re-decide every cycle.
+//
+// The longest decision, 20 s, outlasts a kick from anywhere round the ball (a median of about
+// 16.5 s on the stand-in) and a walk across a third of the field. With 2 s, a kick is
+// re-decided several times before it is made, so a policy only kicks by choosing "kick" again
+// and again: uniformly random actions completed 0.15 Passing passes per episode that way,
+// against 1.4 with 20 s (20 episodes each), and the learner never saw a reward to learn from.
 #include <optional>
 #include <string>
 #include <string_view>
@@ -16,7 +22,7 @@ namespace ssl::behaviors {
 
 struct DecisionClock {
   int min_cycles = 10;
-  int max_cycles = 100;
+  int max_cycles = 1000;
 
   // What is wrong with the bounds (1 <= min <= max), or nothing.
   std::optional<std::string> invalid() const;

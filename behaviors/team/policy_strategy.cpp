@@ -4,6 +4,7 @@
 
 #include "agent/decision/observation.hpp"
 #include "agent/decision/received_messages.hpp"
+#include "behaviors/team/trained_decision_clock.hpp"
 
 namespace ssl::behaviors {
 
@@ -15,10 +16,21 @@ std::optional<std::string> invalid_options(const PolicyStrategyOptions& options)
   if (options.team_size < 1 || options.team_size > agent::kTeamSize) {
     return "team size " + std::to_string(options.team_size) + " (1 to 11)";
   }
-  if (auto why = DecisionClock{options.min_decision_cycles, options.max_decision_cycles}.invalid()) {
-    return "decision cycles: " + *why;
+  if (options.decision_clock) {
+    if (auto why = options.decision_clock->invalid()) return "decision cycles: " + *why;
   }
   return std::nullopt;
+}
+
+// The options with the decision clock filled in: the one given, or the policy's own.
+core::Expected<PolicyStrategyOptions, std::string> resolved(const learning::Policy& policy,
+                                                            PolicyStrategyOptions options) {
+  if (!options.decision_clock) {
+    auto trained = trained_decision_clock(policy.file(), "policy");
+    if (!trained) return core::Unexpected(trained.error());
+    options.decision_clock = *trained;
+  }
+  return options;
 }
 
 }  // namespace
@@ -39,13 +51,14 @@ agent::CommLayout policy_comm_layout(int message_size) {
   return layout;
 }
 
-PolicyStrategy::PolicyStrategy(learning::Policy policy, const Formation& formation, const PolicyStrategyOptions& options)
+PolicyStrategy::PolicyStrategy(learning::Policy policy, const Formation& formation,
+                               const PolicyStrategyOptions& options)
     : policy_(std::move(policy)),
       formation_(&formation),
       setup_(formation),
       actions_(agent::actions_for(options.team_size)),
       options_(options),
-      clock_{options.min_decision_cycles, options.max_decision_cycles},
+      clock_(options.decision_clock.value_or(DecisionClock{})),
       rng_(options.seed) {}
 
 core::Expected<PolicyStrategy, std::string> PolicyStrategy::load(const std::filesystem::path& file,
@@ -54,7 +67,9 @@ core::Expected<PolicyStrategy, std::string> PolicyStrategy::load(const std::file
   if (auto why = invalid_options(options)) return core::Unexpected(*why);
   auto p = learning::Policy::load(file, soccer_policy_expectations(options.team_size));
   if (!p) return core::Unexpected(p.error().message);
-  return PolicyStrategy(std::move(*p), formation, options);
+  auto o = resolved(*p, options);
+  if (!o) return core::Unexpected(file.string() + ": " + o.error());
+  return PolicyStrategy(std::move(*p), formation, *o);
 }
 
 core::Expected<PolicyStrategy, std::string> PolicyStrategy::from_policy(learning::Policy policy,
@@ -63,7 +78,9 @@ core::Expected<PolicyStrategy, std::string> PolicyStrategy::from_policy(learning
   if (auto why = invalid_options(options)) return core::Unexpected(*why);
   auto checked = learning::Policy::from_file(policy.file(), soccer_policy_expectations(options.team_size));
   if (!checked) return core::Unexpected(checked.error().message);
-  return PolicyStrategy(std::move(policy), formation, options);
+  auto o = resolved(policy, options);
+  if (!o) return core::Unexpected(o.error());
+  return PolicyStrategy(std::move(policy), formation, *o);
 }
 
 agent::Decision PolicyStrategy::decide(const agent::WorldState& w, Status status) {

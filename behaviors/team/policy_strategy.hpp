@@ -13,6 +13,7 @@
 // that a kick follows the teammate as the kicker sees it.
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 
 #include "agent/comm/team_message.hpp"
@@ -33,9 +34,8 @@ struct PolicyStrategyOptions {
   int team_size = agent::kTeamSize;  // N: the action layout and the message slots depend on it
   bool sample = false;               // draw from the softmax instead of the most likely action
   std::uint64_t seed = 1;            // of the draws when sampling
-  // The match environment's defaults (ssl_gym MatchConfig), in 20 ms cycles.
-  int min_decision_cycles = 10;
-  int max_decision_cycles = 100;
+  // Empty: the decision lengths the policy was trained with (trained_decision_clock.hpp).
+  std::optional<DecisionClock> decision_clock;
 };
 
 // What a policy file must declare to play in this agent (every field is checked).
@@ -47,7 +47,7 @@ class PolicyStrategy {
  public:
   // The error names the file and what does not match (observation layout version, sizes,
   // action count for the team size, a message that does not fit a say), or the decision
-  // lengths that do not make sense.
+  // lengths that do not make sense (given, or read from the policy's embedded experiment).
   static core::Expected<PolicyStrategy, std::string> load(const std::filesystem::path& file, const Formation& formation,
                                                           const PolicyStrategyOptions& options = {});
   static core::Expected<PolicyStrategy, std::string> from_policy(learning::Policy policy, const Formation& formation,

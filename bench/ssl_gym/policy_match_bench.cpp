@@ -9,16 +9,16 @@
 // set beside `ssl-eval EXPERIMENT --baseline heuristic`: the same comparison without a policy.
 //
 // The match is the scenario's as the env builds it (server, seed, noise, time limit), and the
-// agents hold their decisions by the scenario's decision lengths (ssl-agent --decision-cycles),
-// as the env does, and they are not told that they were moved (neither are the env's players
-// by default, MatchConfig::notify_moved). An episode starts as a match's play does: between
-// episodes the game is in BeforeKickOff, where the agents beam to their kick-off spots and
-// stand (a fallen one gets up first), the trainer places them and the ball, a robot that fell
-// is placed again (as MatchEnv::place does), and PlayOn starts the episode: a change of play
-// mode is a decision point of every agent, so all three decide afresh together, as the env's
-// players do after a reset. What still differs from the env, on purpose (it is what
-// deployment means): the agents are separate processes that learn of the episode only from
-// the play mode, and find themselves again from vision after the trainer moved them.
+// agents hold their decisions by the lengths the policy was trained with (read from its
+// embedded experiment, passed as ssl-agent --decision-cycles), as the env did, and they are not told that
+// they were moved (neither are the env's players by default, MatchConfig::notify_moved). An episode starts as
+// a match's play does: between episodes the game is in BeforeKickOff, where the agents beam to their kick-off
+// spots and stand (a fallen one gets up first), the trainer places them and the ball, a robot that fell is
+// placed again (as MatchEnv::place does), and PlayOn starts the episode: a change of play mode is a decision
+// point of every agent, so all three decide afresh together, as the env's players do after a reset. What
+// still differs from the env, on purpose (it is what deployment means): the agents are separate processes
+// that learn of the episode only from the play mode, and find themselves again from vision after the trainer
+// moved them.
 //
 // The judge sees every monitor update, one at a time, however far this process falls behind
 // the lock-stepped server: it compares each sample with the one before (a kick is the ball
@@ -41,8 +41,10 @@
 #include <vector>
 
 #include "behaviors/team/decision_clock.hpp"
+#include "behaviors/team/trained_decision_clock.hpp"
 #include "core/logging/log_options.hpp"
 #include "envs/api/env_registry.hpp"
+#include "learning/policy/policy_file.hpp"
 #include "server_bridge/net/monitor_client.hpp"
 #include "server_bridge/net/trainer_command.hpp"
 #include "ssl_gym/match/field_truth.hpp"
@@ -80,7 +82,7 @@ struct Options {
   bool noise = true;
   bool sample = false;
   bool heuristic = false;       // the agents play without a policy
-  std::string decision_cycles;  // MIN:MAX; empty: the scenario's default
+  std::string decision_cycles;  // MIN:MAX; empty: the policy's own (its embedded experiment)
 };
 
 // The scenario's match configuration for the bench's options, built as ssl-train builds it.
@@ -92,6 +94,12 @@ ssl::gym::MatchConfig passing_config(const Options& o) {
   if (!o.decision_cycles.empty()) {
     const auto clock = ssl::behaviors::parse_decision_cycles(o.decision_cycles);
     if (!clock) throw std::runtime_error("--decision-cycles " + clock.error());
+    params.set("min_decision_cycles", clock->min_cycles).set("max_decision_cycles", clock->max_cycles);
+  } else if (!o.heuristic) {
+    const auto file = ssl::learning::read_policy_file(o.policy);
+    if (!file) throw std::runtime_error(file.error().message);
+    const auto clock = ssl::behaviors::trained_decision_clock(*file, o.policy);
+    if (!clock) throw std::runtime_error(clock.error());
     params.set("min_decision_cycles", clock->min_cycles).set("max_decision_cycles", clock->max_cycles);
   }
   const auto env = registry.make("soccer/passing", params);  // starts no server before a reset
@@ -371,7 +379,7 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1.0, 3600.0));
   app.add_option("--seed", o.seed, "the stand-in's seed (default 1)")->check(CLI::Range(0, 2147483647));
   app.add_option("--decision-cycles", o.decision_cycles,
-                 "the policy's shortest and longest decision in cycles, as it was trained (default: the scenario's)")
+                 "the policy's shortest and longest decision in cycles (default: those it was trained with)")
       ->type_name("MIN:MAX")
       ->check([](const std::string& text) {
         const auto clock = ssl::behaviors::parse_decision_cycles(text);

@@ -3,6 +3,7 @@
 // task, and the timing of decisions, resets and the watchdog.
 #include <chrono>
 
+#include "behaviors/team/decision_clock.hpp"
 #include "ssl_gym/match/soccer_task.hpp"
 #include "ssl_gym/pool/server_command.hpp"
 
@@ -21,9 +22,10 @@ struct MatchConfig {
   int robot_type = 0;
   // A decision lasts at least min and at most max cycles; in between it ends when the player's
   // behaviour reports done (a kick made, a walk arrived, a get-up finished). The cap is the
-  // time limit of the original's asynchronous decisions, so that a long walk is re-decided.
-  int min_decision_cycles = 10;
-  int max_decision_cycles = 100;
+  // time limit of the original's asynchronous decisions, so that a long walk is re-decided
+  // (behaviors/team/decision_clock.hpp says why 20 s).
+  int min_decision_cycles = behaviors::DecisionClock{}.min_cycles;
+  int max_decision_cycles = behaviors::DecisionClock{}.max_cycles;
   // The learners play the heuristic team (behaviors/team/heuristic_strategy) with the task's
   // formation (task_formation.hpp) and the actions are ignored: the heuristic baseline, scored
   // by the same judge over the same episodes as a policy.

@@ -31,14 +31,19 @@ SoccerTask three_learners(std::string name) {
 std::vector<envs::ParamSpec> common_params() {
   using envs::ParamType;
   return {
-      {"server", ParamType::kInt, 0, 0, 1, "0: ssl-standin (SSL_STANDIN or this build's), 1: rcssserver3d (SSL_RCSSSERVER3D)"},
+      {"server", ParamType::kInt, 0, 0, 1,
+       "0: ssl-standin (SSL_STANDIN or this build's), 1: rcssserver3d (SSL_RCSSSERVER3D)"},
       {"seed", ParamType::kInt, 0, 0, 2147483647.0, "the server's seed (stand-in)"},
       {"noise", ParamType::kBool, 1, 0, 1, "vision and beam noise (stand-in)"},
       {"time_limit_s", ParamType::kReal, 100, 1, 3600, "game time after which an episode is truncated"},
-      {"max_episode_steps", ParamType::kInt, 500, 0, 1e7, "decision steps after which an episode is truncated"},
-      {"min_decision_cycles", ParamType::kInt, 10, 1, 1000, "shortest decision, in 20 ms cycles"},
-      {"max_decision_cycles", ParamType::kInt, 100, 1, 10000, "longest decision, in 20 ms cycles"},
-      {"control", ParamType::kInt, 0, 0, 1, "0: the learners' actions, 1: the heuristic team (actions ignored)"},
+      {"max_episode_steps", ParamType::kInt, 500, 0, 1e7,
+       "decision steps after which an episode is truncated"},
+      {"min_decision_cycles", ParamType::kInt, static_cast<double>(behaviors::DecisionClock{}.min_cycles), 1,
+       1000, "shortest decision, in 20 ms cycles"},
+      {"max_decision_cycles", ParamType::kInt, static_cast<double>(behaviors::DecisionClock{}.max_cycles), 1,
+       10000, "longest decision, in 20 ms cycles"},
+      {"control", ParamType::kInt, 0, 0, 1,
+       "0: the learners' actions, 1: the heuristic team (actions ignored)"},
       {"notify_moved", ParamType::kBool, 0, 0, 1,
        "tell the players where a reset put them (an ssl-agent process is not told)"},
   };

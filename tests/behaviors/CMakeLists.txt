@@ -8,6 +8,7 @@ ssl_add_test(behaviors_tests
     keyframes_test.cpp
     behaviour_registry_test.cpp
     decision_clock_test.cpp
+    trained_decision_clock_test.cpp
     heuristic_strategy_test.cpp
     detour_test.cpp
     ball_approach_test.cpp

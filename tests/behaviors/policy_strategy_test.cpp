@@ -82,7 +82,7 @@ TEST(PolicyStrategy, DrivesAPlayerWithTheNetworksMostLikelyActions) {
   const auto path = dir.path() / "synthetic.pol";
   ASSERT_TRUE(learning::write_policy_file(path, synthetic_policy()));
   const Formation& formation = default_formation();
-  auto loaded = PolicyStrategy::load(path, formation, {kTeam, false, 1});
+  auto loaded = PolicyStrategy::load(path, formation, {kTeam, false, 1, DecisionClock{10, 100}});
   ASSERT_TRUE(loaded) << loaded.error();
   auto strategy = std::make_shared<PolicyStrategy>(std::move(*loaded));
   EXPECT_EQ(strategy->comm_layout().values, kMessage);
@@ -165,8 +165,7 @@ core::Expected<PolicyStrategy, std::string> strategy_with_clock(int min_cycles, 
   if (!p) return core::Unexpected(p.error().message);
   PolicyStrategyOptions options;
   options.team_size = kTeam;
-  options.min_decision_cycles = min_cycles;
-  options.max_decision_cycles = max_cycles;
+  options.decision_clock = DecisionClock{min_cycles, max_cycles};
   return PolicyStrategy::from_policy(std::move(*p), default_formation(), options);
 }
 
@@ -222,27 +221,59 @@ TEST(PolicyStrategy, RefusesDecisionLengthsThatMakeNoSense) {
   EXPECT_NE(made.error().find("decision cycles"), std::string::npos) << made.error();
 }
 
+TEST(PolicyStrategy, DecidesByTheLengthsThePolicyWasTrainedWithUnlessTold) {
+  learning::PolicyFile f = synthetic_policy();
+  f.experiment_xml = R"(<experiment name="p" seed="1"><env name="soccer/passing">
+    <param name="min_decision_cycles" value="7"/><param name="max_decision_cycles" value="70"/></env></experiment>)";
+  PolicyStrategyOptions options;
+  options.team_size = kTeam;
+  auto p = learning::Policy::from_file(f);
+  ASSERT_TRUE(p) << p.error().message;
+  auto trained = PolicyStrategy::from_policy(*p, default_formation(), options);
+  ASSERT_TRUE(trained) << trained.error();
+  EXPECT_EQ(trained->clock().min_cycles, 7);
+  EXPECT_EQ(trained->clock().max_cycles, 70);
+  options.decision_clock = DecisionClock{10, 1000};
+  auto told = PolicyStrategy::from_policy(*p, default_formation(), options);
+  ASSERT_TRUE(told) << told.error();
+  EXPECT_EQ(told->clock().max_cycles, 1000);
+
+  // Saved and loaded, the file keeps what it was trained with; a broken experiment is refused.
+  ScratchDir dir;
+  ASSERT_TRUE(learning::write_policy_file(dir.path() / "trained.pol", f));
+  options.decision_clock.reset();
+  auto loaded = PolicyStrategy::load(dir.path() / "trained.pol", default_formation(), options);
+  ASSERT_TRUE(loaded) << loaded.error();
+  EXPECT_EQ(loaded->clock().max_cycles, 70);
+  f.experiment_xml = "<experiment><env>";
+  ASSERT_TRUE(learning::write_policy_file(dir.path() / "broken.pol", f));
+  auto broken = PolicyStrategy::load(dir.path() / "broken.pol", default_formation(), options);
+  ASSERT_FALSE(broken);
+  EXPECT_NE(broken.error().find("broken.pol"), std::string::npos) << broken.error();
+}
+
 TEST(PolicyStrategy, RefusesAPolicyForAnotherObservationLayoutOrTeam) {
   ScratchDir dir;
   const auto path = dir.path() / "other_version.pol";
   ASSERT_TRUE(learning::write_policy_file(path, synthetic_policy(agent::kObservationVersion + 1)));
-  auto r = PolicyStrategy::load(path, default_formation(), {kTeam, false, 1});
+  auto r = PolicyStrategy::load(path, default_formation(), {kTeam, false, 1, std::nullopt});
   ASSERT_FALSE(r);
   EXPECT_NE(r.error().find("observation layout version"), std::string::npos) << r.error();
 
   const auto unknown = dir.path() / "unknown_version.pol";
   ASSERT_TRUE(learning::write_policy_file(unknown, synthetic_policy(learning::kUnknownObservationVersion)));
-  r = PolicyStrategy::load(unknown, default_formation(), {kTeam, false, 1});
+  r = PolicyStrategy::load(unknown, default_formation(), {kTeam, false, 1, std::nullopt});
   ASSERT_FALSE(r);
   EXPECT_NE(r.error().find("unknown in the file"), std::string::npos) << r.error();
 
   const auto good = dir.path() / "good.pol";
   ASSERT_TRUE(learning::write_policy_file(good, synthetic_policy()));
-  r = PolicyStrategy::load(good, default_formation(), {11, false, 1});  // 13 actions for 11 players
+  r = PolicyStrategy::load(good, default_formation(),
+                           {11, false, 1, std::nullopt});  // 13 actions for 11 players
   ASSERT_FALSE(r);
   EXPECT_NE(r.error().find("action count is 5 in the file, 13 here"), std::string::npos) << r.error();
 
-  r = PolicyStrategy::load(dir.path() / "missing.pol", default_formation(), {kTeam, false, 1});
+  r = PolicyStrategy::load(dir.path() / "missing.pol", default_formation(), {kTeam, false, 1, std::nullopt});
   ASSERT_FALSE(r);
 }
 
