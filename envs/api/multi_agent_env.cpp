@@ -33,6 +33,7 @@ const TimeStep& MultiAgentEnv::reset(std::uint64_t seed, int message_size) {
   current_.terminated = false;
   current_.truncated = false;
   current_.aborted = false;
+  current_.duration = 1.0F;
   std::fill(current_.active.begin(), current_.active.end(), std::uint8_t{1});
   current_.step_index = 0;
   current_.delivery.setConstant(kNoSender);
@@ -86,6 +87,7 @@ void MultiAgentEnv::begin_step() {
   current_.terminated = false;
   current_.truncated = false;
   current_.aborted = false;
+  current_.duration = 1.0F;
   std::fill(current_.active.begin(), current_.active.end(), std::uint8_t{1});
 }
 

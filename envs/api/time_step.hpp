@@ -46,6 +46,12 @@ struct TimeStep {
   AgentMatrix received_messages;  // N x (S*C)
   // This step's value of each counter named in EnvSpec::metric_names.
   Eigen::VectorXf metrics;
+  // How long the step lasted, in the env's units of discounting: the learner discounts by
+  // γ^duration from this step to the next (semi-Markov discounting, Decision 24), so that in an
+  // env whose steps differ in length (asynchronous decisions) a run of short steps does not
+  // push a reward or a penalty further into the future than the same time in one long step.
+  // 1 (once per step) unless the env says otherwise.
+  float duration = 1.0F;
   // Steps taken in this episode so far (0 after reset).
   int step_index = 0;
 

@@ -73,10 +73,13 @@ ActorCriticStats A3c3Net<T>::actor_critic_gradient(std::span<const T> params, co
   const int c0 = seg.column(agent, first);
   const int no = model_.env().observation;
 
-  // a3c3.md §1.3: R_t = r_t + γ R_{t+1}, from the bootstrap after the last entry.
+  // a3c3.md §1.3: R_t = r_t + γ R_{t+1}, from the bootstrap after the last entry; a step
+  // longer or shorter than the env's unit discounts by γ^duration (TimeStep::duration).
+  const T gamma = static_cast<T>(config.gamma);
   T ret = seg.bootstrap[static_cast<std::size_t>(agent)];
   for (int t = seg.size; t-- > first;) {
-    ret = seg.rewards[seg.index(agent, t)] + static_cast<T>(config.gamma) * ret;
+    const T d = seg.durations[static_cast<std::size_t>(t)];
+    ret = seg.rewards[seg.index(agent, t)] + (d == T(1) ? gamma : std::pow(gamma, d)) * ret;
     returns_[t - first] = ret;
   }
 

@@ -30,6 +30,7 @@ struct Segment {
         rewards(static_cast<std::size_t>(num_agents * capacity_entries), T(0)),
         values(static_cast<std::size_t>(num_agents * capacity_entries), T(0)),
         active(static_cast<std::size_t>(num_agents * capacity_entries), 1),
+        durations(static_cast<std::size_t>(capacity_entries), T(1)),
         delivery(static_cast<std::size_t>(capacity_entries * num_agents * model.env().senders), -1),
         next_delivery(static_cast<std::size_t>(num_agents * model.env().senders), -1),
         bootstrap(static_cast<std::size_t>(num_agents), T(0)) {}
@@ -68,6 +69,7 @@ struct Segment {
       values[index(i, 0)] = values[index(i, last)];
       active[index(i, 0)] = active[index(i, last)];
     }
+    durations[0] = durations[static_cast<std::size_t>(last)];
     auto src = delivery_at(last);
     std::copy(src.begin(), src.end(), delivery_at(0).begin());
     size = 1;
@@ -91,6 +93,9 @@ struct Segment {
   // return of its last decision (R_t = r_t + γ R_{t+1} runs through it, Decision 24) but trains
   // nothing itself.
   std::vector<std::uint8_t> active;
+  // Per entry: the length of the step it starts (TimeStep::duration); γ^duration discounts
+  // the return after it.
+  std::vector<T> durations;
   std::vector<int> delivery;        // per entry, agents × S: the map that delivered `received` at t
   std::vector<int> next_delivery;   // agents × S: the map that delivers the messages of the last entry
   std::vector<T> bootstrap;         // per agent: V of the state after the last entry, or 0

@@ -95,6 +95,7 @@ EpisodeSummary A3c3Worker::run_episode(std::int64_t episode) {
     // hands back unchanged.
     if (ts->aborted) segment_.size = t;
     for (int i = 0; i < agents_ && !ts->aborted; ++i) segment_.rewards[segment_.index(i, t)] = ts->rewards(i);
+    segment_.durations[static_cast<std::size_t>(t)] = ts->duration;
     summary.episode_return += static_cast<double>(ts->team_reward);
     for (std::size_t m = 0; m < summary.env_metrics.size(); ++m) {
       summary.env_metrics[m] += static_cast<double>(ts->metrics(static_cast<Eigen::Index>(m)));

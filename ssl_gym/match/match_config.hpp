@@ -32,6 +32,11 @@ struct MatchConfig {
   bool heuristic_control = false;
   // The worker's cap of envs.md 3.6 (500 loop iterations).
   int max_episode_steps = 500;
+  // The learner's γ applies once per this many cycles of game time (TimeStep::duration), or
+  // once per step when 0 (the original's). Steps last from min to max_decision_cycles, so with
+  // once per step a team that keeps deciding on short actions (stand) pushes an end it cannot
+  // avoid (Keep-Away's -10) many steps away and learns to do nothing but that.
+  int discount_cycles = 0;
   // A reset: robots and ball moved by trainer commands, then this many cycles standing (and
   // more, up to settle_limit_cycles, while a kick in motion finishes).
   int settle_cycles = 10;

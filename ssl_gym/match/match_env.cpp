@@ -31,6 +31,10 @@ envs::EnvSpec match_spec(const MatchConfig& c) {
   if (auto why = behaviors::DecisionClock{c.min_decision_cycles, c.max_decision_cycles}.invalid()) {
     throw std::invalid_argument("MatchEnv '" + c.task.name + "': " + *why);
   }
+  if (c.discount_cycles < 0) {
+    throw std::invalid_argument("MatchEnv '" + c.task.name + "': discount_cycles " +
+                                std::to_string(c.discount_cycles) + " (0 or more)");
+  }
   envs::EnvSpec s;
   s.name = c.task.name;
   s.num_agents = n;
@@ -322,7 +326,9 @@ void MatchEnv::on_step(std::span<const int> actions, envs::TimeStep& out) {
     }
   }
   if (out.terminated || out.truncated) std::fill(due_.begin(), due_.end(), std::uint8_t{1});
-  out.metrics(kTime) = static_cast<float>(static_cast<double>(episode_cycles_ - cycles_before) * kCycle_s);
+  const auto cycles = static_cast<double>(episode_cycles_ - cycles_before);
+  out.metrics(kTime) = static_cast<float>(cycles * kCycle_s);
+  if (config_.discount_cycles > 0) out.duration = static_cast<float>(cycles / config_.discount_cycles);
   out.rewards.setConstant(reward);
   write(out);
 }

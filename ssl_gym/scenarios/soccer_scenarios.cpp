@@ -44,6 +44,8 @@ std::vector<envs::ParamSpec> common_params() {
        10000, "longest decision, in 20 ms cycles"},
       {"control", ParamType::kInt, 0, 0, 1,
        "0: the learners' actions, 1: the heuristic team (actions ignored)"},
+      {"discount_cycles", ParamType::kInt, 0, 0, 100000,
+       "the learner's discount applies once per this many 20 ms cycles of game time; 0: once per step"},
       {"notify_moved", ParamType::kBool, 0, 0, 1,
        "tell the players where a reset put them (an ssl-agent process is not told)"},
   };
@@ -65,6 +67,7 @@ MatchConfig config_from(SoccerTask task, const envs::ResolvedParams& p) {
   c.max_decision_cycles = std::max(c.min_decision_cycles, p.get_int("max_decision_cycles"));
   c.heuristic_control = p.get_int("control") == 1;
   c.notify_moved = p.get_bool("notify_moved");
+  c.discount_cycles = p.get_int("discount_cycles");
   return c;
 }
 

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "learning/a3c3/message_credit.hpp"
 #include "tests/learning/gradient_check.hpp"
 
@@ -117,6 +119,36 @@ TEST(A3c3Loss, ValueLossUsesDiscountedReturnsWithBootstrap) {
   double expected = 0;
   for (int t = 0; t < 3; ++t) expected += 0.5 * (R[t] - net.value_output()(0, t)) * (R[t] - net.value_output()(0, t));
   EXPECT_NEAR(stats.value_loss, expected, 1e-12);
+}
+
+// A step of length d (TimeStep::duration) discounts what follows it by γ^d: three steps of
+// 0.5, 2 and 1 units give the returns worked out by hand.
+TEST(A3c3Loss, StepsOfOtherLengthsDiscountByGammaToTheirDuration) {
+  const A3c3Config config = small_config(0, CriticKind::kCentral);
+  const A3c3Model model({4, 5, 3, 2}, config);
+  auto seg = random_segment(model, 2, 3, 5);
+  seg.durations[0] = 0.5;
+  seg.durations[1] = 2.0;
+  auto params = initial(model, 1);
+  A3c3Net<double> net(model, 8);
+  std::vector<double> grad(model.parameter_count(), 0.0);
+  const auto stats = net.actor_critic_gradient(params, seg, 0, config, false, grad, nullptr);
+  Mat<double> central = seg.central.middleCols(seg.column(0, 0), 3);
+  net.values(params, central, 3);
+  const double g = config.gamma;
+  const double r0 = seg.rewards[0], r1 = seg.rewards[1], r2 = seg.rewards[2], boot = seg.bootstrap[0];
+  const double R2 = r2 + g * boot;
+  const double R1 = r1 + g * g * R2;
+  const double R0 = r0 + std::sqrt(g) * R1;
+  const double R[3] = {R0, R1, R2};
+  double expected = 0;
+  for (int t = 0; t < 3; ++t)
+    expected += 0.5 * (R[t] - net.value_output()(0, t)) * (R[t] - net.value_output()(0, t));
+  EXPECT_NEAR(stats.value_loss, expected, 1e-12);
+  // The entry carried over to the next segment keeps its length.
+  seg.durations[2] = 4.0;
+  seg.carry_last();
+  EXPECT_EQ(seg.durations[0], 4.0);
 }
 
 // An entry where the agent was not deciding (TimeStep::active = 0) trains nothing, and its

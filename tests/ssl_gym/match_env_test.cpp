@@ -102,10 +102,12 @@ TEST(PassingMatch, APassMadeByAKickToATeammateIsRewardedOnce) {
 
 // A policy is asked only where its player's behaviour can be left, as ssl-agent asks it: with
 // a clock far shorter than a kick's motion, the kicker is still not asked until the motion ends.
+// Each step's length in discount units is its game time over discount_cycles.
 TEST(PassingMatch, APlayerIsNotAskedInTheMiddleOfAKick) {
   MatchConfig config = quick(kick_layout(), 40.0);
   config.min_decision_cycles = 5;
   config.max_decision_cycles = 5;
+  config.discount_cycles = 5;
   MatchEnv env(config);
   const envs::TimeStep* ts = &env.reset(1);
   const auto* kick = dynamic_cast<const behaviors::KickTo*>(
@@ -124,6 +126,7 @@ TEST(PassingMatch, APlayerIsNotAskedInTheMiddleOfAKick) {
             << "learner " << i << " asked mid-motion";
       }
     }
+    EXPECT_FLOAT_EQ(ts->duration, static_cast<float>(env.cycles() - before) / 5.0F);
     unasked = ts->active[0] ? 0 : unasked + static_cast<int>(env.cycles() - before);
     longest_unasked = std::max(longest_unasked, unasked);
     kicked = kick->kicks_started() > 0 && ts->active[0];
@@ -192,6 +195,10 @@ TEST(SoccerRegistry, RegistersBothScenariosWithTheirParameters) {
   EXPECT_DOUBLE_EQ(match->config().task.time_limit_s, 30.0);
   EXPECT_DOUBLE_EQ(match->config().task.opponents.at(0).position.x(), 2.0);
   EXPECT_EQ(env->spec().max_episode_steps, 500);
+  EXPECT_EQ(match->config().discount_cycles, 0) << "once per step unless asked";
+  EXPECT_EQ(match->config().max_decision_cycles, behaviors::DecisionClock{}.max_cycles);
+  auto timed = registry.make("soccer/passing", envs::EnvParams{}.set("discount_cycles", 100));
+  EXPECT_EQ(dynamic_cast<MatchEnv&>(*timed).config().discount_cycles, 100);
   EXPECT_THROW(registry.make("soccer/passing", envs::EnvParams{}.set("server", 2)), std::exception);
 }
 
