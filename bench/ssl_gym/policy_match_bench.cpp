@@ -10,15 +10,16 @@
 //
 // The match is the scenario's as the env builds it (server, seed, noise, time limit), and the
 // agents hold their decisions by the lengths the policy was trained with (read from its
-// embedded experiment, passed as ssl-agent --decision-cycles), as the env did, and they are not told that
-// they were moved (neither are the env's players by default, MatchConfig::notify_moved). An episode starts as
-// a match's play does: between episodes the game is in BeforeKickOff, where the agents beam to their kick-off
-// spots and stand (a fallen one gets up first), the trainer places them and the ball, a robot that fell is
-// placed again (as MatchEnv::place does), and PlayOn starts the episode: a change of play mode is a decision
-// point of every agent, so all three decide afresh together, as the env's players do after a reset. What
-// still differs from the env, on purpose (it is what deployment means): the agents are separate processes
-// that learn of the episode only from the play mode, and find themselves again from vision after the trainer
-// moved them.
+// embedded experiment, passed as ssl-agent --decision-cycles), as the env did, and they are not
+// told that they were moved (neither are the env's players by default,
+// MatchConfig::notify_moved). An episode starts as a match's play does: between episodes the
+// game is in BeforeKickOff, where the agents beam to their kick-off spots and stand (a fallen
+// one gets up first), the trainer places them and the ball, a robot that fell is placed again
+// (as MatchEnv::place does), and PlayOn starts the episode: a change of play mode is a
+// decision point of every agent, so all three decide afresh together, as the env's players do
+// after a reset. What still differs from the env, on purpose (it is what deployment means):
+// the agents are separate processes that learn of the episode only from the play mode, and
+// find themselves again from vision after the trainer moved them.
 //
 // The judge sees every monitor update, one at a time, however far this process falls behind
 // the lock-stepped server: it compares each sample with the one before (a kick is the ball

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 
 #include "learning/a3c3/message_credit.hpp"
@@ -102,23 +103,36 @@ INSTANTIATE_TEST_SUITE_P(Variants, A3c3LossGradient,
                                            LossCase{"critic_inputs", CriticKind::kCentral, true, false, false, true}),
                          [](const auto& p) { return std::string(p.param.name); });
 
-// The returns are the plain discounted sums of a3c3.md §1.3: check the value loss by hand.
-TEST(A3c3Loss, ValueLossUsesDiscountedReturnsWithBootstrap) {
-  const A3c3Config config = small_config(0, CriticKind::kCentral);
-  const A3c3Model model({4, 5, 3, 2}, config);
-  auto seg = random_segment(model, 2, 3, 5);
+// Agent 0's value loss over a 3-entry segment against the one from the returns `R`, worked out
+// by hand from the segment's rewards and bootstrap.
+template <class MakeReturns>
+void expect_value_loss_from(const A3c3Model& model, const A3c3Config& config, const Segment<double>& seg,
+                            MakeReturns make_returns) {
   auto params = initial(model, 1);
   A3c3Net<double> net(model, 8);
   std::vector<double> grad(model.parameter_count(), 0.0);
   const auto stats = net.actor_critic_gradient(params, seg, 0, config, false, grad, nullptr);
   Mat<double> central = seg.central.middleCols(seg.column(0, 0), 3);
   net.values(params, central, 3);
-  const double g = config.gamma;
-  const double r0 = seg.rewards[0], r1 = seg.rewards[1], r2 = seg.rewards[2], boot = seg.bootstrap[0];
-  const double R[3] = {r0 + g * r1 + g * g * r2 + g * g * g * boot, r1 + g * r2 + g * g * boot, r2 + g * boot};
+  const std::array<double, 3> R =
+      make_returns(config.gamma, seg.rewards[0], seg.rewards[1], seg.rewards[2], seg.bootstrap[0]);
   double expected = 0;
-  for (int t = 0; t < 3; ++t) expected += 0.5 * (R[t] - net.value_output()(0, t)) * (R[t] - net.value_output()(0, t));
+  for (int t = 0; t < 3; ++t) {
+    const double e = R[static_cast<std::size_t>(t)] - net.value_output()(0, t);
+    expected += 0.5 * e * e;
+  }
   EXPECT_NEAR(stats.value_loss, expected, 1e-12);
+}
+
+// The returns are the plain discounted sums of a3c3.md §1.3: check the value loss by hand.
+TEST(A3c3Loss, ValueLossUsesDiscountedReturnsWithBootstrap) {
+  const A3c3Config config = small_config(0, CriticKind::kCentral);
+  const A3c3Model model({4, 5, 3, 2}, config);
+  expect_value_loss_from(model, config, random_segment(model, 2, 3, 5),
+                         [](double g, double r0, double r1, double r2, double boot) {
+                           return std::array<double, 3>{r0 + g * r1 + g * g * r2 + g * g * g * boot,
+                                                        r1 + g * r2 + g * g * boot, r2 + g * boot};
+                         });
 }
 
 // A step of length d (TimeStep::duration) discounts what follows it by γ^d: three steps of
@@ -129,22 +143,11 @@ TEST(A3c3Loss, StepsOfOtherLengthsDiscountByGammaToTheirDuration) {
   auto seg = random_segment(model, 2, 3, 5);
   seg.durations[0] = 0.5;
   seg.durations[1] = 2.0;
-  auto params = initial(model, 1);
-  A3c3Net<double> net(model, 8);
-  std::vector<double> grad(model.parameter_count(), 0.0);
-  const auto stats = net.actor_critic_gradient(params, seg, 0, config, false, grad, nullptr);
-  Mat<double> central = seg.central.middleCols(seg.column(0, 0), 3);
-  net.values(params, central, 3);
-  const double g = config.gamma;
-  const double r0 = seg.rewards[0], r1 = seg.rewards[1], r2 = seg.rewards[2], boot = seg.bootstrap[0];
-  const double R2 = r2 + g * boot;
-  const double R1 = r1 + g * g * R2;
-  const double R0 = r0 + std::sqrt(g) * R1;
-  const double R[3] = {R0, R1, R2};
-  double expected = 0;
-  for (int t = 0; t < 3; ++t)
-    expected += 0.5 * (R[t] - net.value_output()(0, t)) * (R[t] - net.value_output()(0, t));
-  EXPECT_NEAR(stats.value_loss, expected, 1e-12);
+  expect_value_loss_from(model, config, seg, [](double g, double r0, double r1, double r2, double boot) {
+    const double R2 = r2 + g * boot;
+    const double R1 = r1 + g * g * R2;
+    return std::array<double, 3>{r0 + std::sqrt(g) * R1, R1, R2};
+  });
   // The entry carried over to the next segment keeps its length.
   seg.durations[2] = 4.0;
   seg.carry_last();
