@@ -2,6 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <initializer_list>
+#include <string>
+#include <utility>
+
 namespace ssl::behaviors {
 namespace {
 
@@ -18,35 +22,36 @@ std::string experiment(const std::string& params) {
 )";
 }
 
+// The clock read from an experiment whose env sets these parameters (name, value).
+core::Expected<DecisionClock, std::string> clock_of(
+    std::initializer_list<std::pair<const char*, const char*>> params) {
+  std::string lines;
+  for (const auto& [name, value] : params) {
+    lines += std::string("    <param name=\"") + name + "\" value=\"" + value + "\"/>\n";
+  }
+  return decision_clock_of_experiment(experiment(lines), "run/experiment.xml");
+}
+
 TEST(TrainedDecisionClock, ReadsTheDecisionLengthsOfTheExperimentsEnv) {
-  const auto c = decision_clock_of_experiment(experiment(R"(    <param name="min_decision_cycles" value="5"/>
-    <param name="max_decision_cycles" value="250"/>
-)"),
-                                              "run/experiment.xml");
+  const auto c = clock_of({{"min_decision_cycles", "5"}, {"max_decision_cycles", "250"}});
   ASSERT_TRUE(c) << c.error();
   EXPECT_EQ(c->min_cycles, 5);
   EXPECT_EQ(c->max_cycles, 250);
 }
 
 TEST(TrainedDecisionClock, ALengthTheExperimentDoesNotSetIsTheEnvironmentsDefault) {
-  const auto c =
-      decision_clock_of_experiment(experiment(R"(    <param name="max_decision_cycles" value="300"/>
-)"),
-                                   "x");
+  const auto c = clock_of({{"max_decision_cycles", "300"}});
   ASSERT_TRUE(c) << c.error();
   EXPECT_EQ(c->min_cycles, DecisionClock{}.min_cycles);
   EXPECT_EQ(c->max_cycles, 300);
-  const auto none = decision_clock_of_experiment(experiment(""), "x");
+  const auto none = clock_of({});
   ASSERT_TRUE(none) << none.error();
   EXPECT_EQ(none->min_cycles, DecisionClock{}.min_cycles);
   EXPECT_EQ(none->max_cycles, DecisionClock{}.max_cycles);
 }
 
 TEST(TrainedDecisionClock, AShorterLongestDecisionIsRaisedToTheShortestAsTheScenariosDo) {
-  const auto c = decision_clock_of_experiment(experiment(R"(    <param name="min_decision_cycles" value="40"/>
-    <param name="max_decision_cycles" value="20"/>
-)"),
-                                              "x");
+  const auto c = clock_of({{"min_decision_cycles", "40"}, {"max_decision_cycles", "20"}});
   ASSERT_TRUE(c) << c.error();
   EXPECT_EQ(c->min_cycles, 40);
   EXPECT_EQ(c->max_cycles, 40);
@@ -56,20 +61,13 @@ TEST(TrainedDecisionClock, WhatDoesNotParseOrFitIsNamedWithItsSource) {
   const auto broken = decision_clock_of_experiment("<experiment><env>", "run/experiment.xml");
   ASSERT_FALSE(broken);
   EXPECT_NE(broken.error().find("run/experiment.xml"), std::string::npos) << broken.error();
-  const auto not_a_number =
-      decision_clock_of_experiment(experiment(R"(    <param name="max_decision_cycles" value="long"/>
-)"),
-                                   "run/experiment.xml");
+  const auto not_a_number = clock_of({{"max_decision_cycles", "long"}});
   ASSERT_FALSE(not_a_number);
   EXPECT_NE(not_a_number.error().find("value"), std::string::npos) << not_a_number.error();
-  const auto zero =
-      decision_clock_of_experiment(experiment(R"(    <param name="min_decision_cycles" value="0"/>
-)"),
-                                   "run/experiment.xml");
+  const auto zero = clock_of({{"min_decision_cycles", "0"}});
   ASSERT_FALSE(zero);
   EXPECT_NE(zero.error().find("at least 1"), std::string::npos) << zero.error();
-  const auto other_root = decision_clock_of_experiment("<formation/>", "f.xml");
-  EXPECT_FALSE(other_root);
+  EXPECT_FALSE(decision_clock_of_experiment("<formation/>", "f.xml"));
 }
 
 TEST(TrainedDecisionClock, APolicyFileWithoutAnExperimentGetsTheDefaults) {
