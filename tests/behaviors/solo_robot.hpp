@@ -103,11 +103,7 @@ class SoloRobot {
     cycle();
   }
   server_bridge::RobotTruth truth() {
-    for (int i = 0; i < 50; ++i) {
-      auto p = monitor_->poll();
-      if (!p) throw std::runtime_error(p.error().message);
-      if (!*p) break;
-    }
+    drain_monitor();
     const auto& robots = monitor_->state().truth().robots;
     if (robots.empty()) throw std::runtime_error("no robot in the monitor's scene");
     return robots[0];
@@ -135,6 +131,13 @@ class SoloRobot {
     auto c = connection_->receive_cycle();
     if (!c) throw std::runtime_error(c.error().message);
     if (auto err = decoder_.decode(c->payload, percept_)) throw std::runtime_error(err->message);
+    // Read every cycle, so that the server's monitor writes never back up: the update of the
+    // step before this percept is then always here, and truth() is never behind.
+    drain_monitor();
+  }
+  void drain_monitor() {
+    auto p = monitor_->poll();
+    if (!p) throw std::runtime_error(p.error().message);
   }
 
   InProcessServer server_;

@@ -215,6 +215,10 @@ struct StandinServer::Impl {
         if (Clock::now() - started > options.sync_timeout + std::chrono::seconds(1)) break;
       }
       for (const auto& a : agents) a->syn = std::max(0, a->syn - 1);
+      // The wait stops at the handler that completed the syns; a trainer command that arrived
+      // before it may still sit in the reactor. Reading it now makes when a command takes
+      // effect depend on when it was sent, not on the order the reactor hands out handlers.
+      io.poll();
     }
     reap();
     // 3-5. Sense, act, step. In sync mode the percepts, which this cycle's commands cannot
