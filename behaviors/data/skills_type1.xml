@@ -3,7 +3,7 @@
 <skills type="1">
   <control gain_per_s="20" max_speed_rad_s="6.0"/>
   <walk_control gain_per_s="22.02" max_speed_rad_s="6.0" lead_s="0.005845"/>
-  <posture foot_height_m="0.385" foot_forward_m="0.0" foot_spread_m="0.01" torso_lean_deg="0" arm_pitch_deg="-90" arm_roll_deg="-10" elbow_deg="30"/>
+  <posture foot_height_m="0.385" foot_forward_m="-0.01" foot_spread_m="0.01" torso_lean_deg="0" arm_pitch_deg="-90" arm_roll_deg="-10" elbow_deg="30"/>
   <walk step_period_s="0.28" double_support="0.3" lift_m="0.02" sway_m="0.02" max_forward_m="0.05" max_backward_m="0.02" max_side_m="0.02" max_turn_deg="8" turn_in_place_deg="25" step_change_m="0.015" balance_gain="0.0"/>
   <fast_walk step_period_s="0.1258" double_support="0.195" lift_m="0.05421" sway_m="0.005975" max_forward_m="0.1286" step_change_m="0.02625" balance_gain="0.1451" foot_height_m="0.3536" foot_forward_m="-0.03987" foot_spread_m="0.002472" torso_lean_deg="4.901" blend_per_step="0.3537"/>
   <head scan_amplitude_deg="100" scan_period_s="4" pitch_deg="-20"/>

@@ -24,7 +24,7 @@
     <foot duration_s="0.297" sway_m="0.0697" forward_m="0.0750" side_m="-0.0016" lift_m="0.0186" pitch_deg="-0.2" lean_deg="2.4"/>
     <foot duration_s="0.409" sway_m="0.0000" forward_m="0.0000" side_m="0.0000" lift_m="0.0000" pitch_deg="0.0" lean_deg="0.0"/>
   </kick>
-  <motion name="get_up_front">
+  <motion name="get_up_front" lie_first="true">
     <frame duration_s="0.190">
       <joint name="raj1" deg="58.8"/>
       <joint name="raj2" deg="-5.8"/>

@@ -24,7 +24,7 @@
     <foot duration_s="0.318" sway_m="0.0871" forward_m="0.1069" side_m="-0.0027" lift_m="0.0208" pitch_deg="11.0" lean_deg="0.0"/>
     <foot duration_s="0.364" sway_m="0.0000" forward_m="0.0000" side_m="0.0000" lift_m="0.0000" pitch_deg="0.0" lean_deg="0.0"/>
   </kick>
-  <motion name="get_up_front">
+  <motion name="get_up_front" lie_first="true">
     <frame duration_s="0.187">
       <joint name="raj1" deg="33.6"/>
       <joint name="raj2" deg="-1.5"/>

@@ -13,6 +13,7 @@
 
 #include "behaviors/motion/walk_engine.hpp"
 #include "behaviors/player/think_time.hpp"
+#include "fall_helpers.hpp"
 #include "solo_robot.hpp"
 
 namespace {
@@ -116,28 +117,33 @@ WalkRun walk(int type, const behaviors::WalkCommand& cmd, double seconds, Locali
   return r;
 }
 
-double get_up_time(int type, bool front) {
-  auto owner = standing_robot(type, -2, 0);
-  SoloRobot& robot = *owner;
-  for (int i = 0; i < 150; ++i) {
-    server_bridge::Action a;
-    behaviors::write_commands(behaviors::JointCommands{}, robot.player().model(), a);
-    const double v = front ? 4.0 : -4.0;
-    for (auto j : {server_bridge::JointId::kLAnklePitch, server_bridge::JointId::kRAnklePitch})
-      a.joint_velocity_rad_s[server_bridge::index_of(j)] = v;
-    for (auto j : {server_bridge::JointId::kLHipPitch, server_bridge::JointId::kRHipPitch})
-      a.joint_velocity_rad_s[server_bridge::index_of(j)] = -0.75 * v;
-    robot.cycle(a);
-    if (agent::is_fallen(robot.player().world().self.fall) && robot.truth().uprightness < 0.3) break;
+// Get-up from the front and the back after each of the pushes of fall_helpers.hpp (each leaves
+// the robot lying otherwise), timed from lying to the end of the get-up (the robot stands and
+// may walk): the median and the slowest, and how many needed more than one attempt or were not
+// up within 10 s.
+struct GetUpFigures {
+  double median_s = -1, worst_s = -1;
+  int retried = 0, failed = 0;
+};
+
+GetUpFigures get_up_figures(int type, bool front) {
+  std::vector<double> times;
+  GetUpFigures f;
+  for (const auto& push : behaviors::testing::kPushes) {
+    const auto g = behaviors::testing::get_up_trial(type, front, push);
+    if (!g.up) {
+      ++f.failed;
+      continue;
+    }
+    if (g.attempts > 1) ++f.retried;
+    times.push_back(g.seconds);
   }
-  robot.run(10);
-  for (int i = 0; i < 750; ++i) {
-    robot.cycle();
-    if (robot.player().world().self.fall == agent::FallState::kUpright &&
-        robot.player().registry().current() != agent::BehaviourId::kGetUp && robot.truth().uprightness > 0.9)
-      return 0.02 * i;
+  if (!times.empty()) {
+    std::sort(times.begin(), times.end());
+    f.median_s = times[times.size() / 2];
+    f.worst_s = times.back();
   }
-  return -1;
+  return f;
 }
 
 struct KickRun {
@@ -181,8 +187,8 @@ int main(int argc, char** argv) {
   const bool walk_only = argc > 1 && std::string_view(argv[1]) == "walk";
   constexpr double kDeg = 180 / std::numbers::pi;
   std::printf("bench_skills: on the in-process stand-in, ground truth from the trainer port\n\n");
-  std::printf("%-5s %10s %10s %10s %12s %10s %10s %8s %8s %8s %8s\n", "type", "fwd m/s", "side m/s", "turn deg/s",
-              "falls/min", "getup F s", "getup B s", "loc p50", "loc p90", "hdg p50", "hdg p90");
+  std::printf("%-5s %10s %10s %10s %12s %8s %8s %8s %8s\n", "type", "fwd m/s", "side m/s", "turn deg/s",
+              "falls/min", "loc p50", "loc p90", "hdg p50", "hdg p90");
   for (int type = 0; type < 5; ++type) {
     const behaviors::WalkEngine engine(agent::ForwardKinematics(server_bridge::nao_model(type)),
                                        SoloRobot::params_for(type));
@@ -201,17 +207,8 @@ int main(int argc, char** argv) {
           stderr,
           "type %d falls by run: forward %d, sideways %d, turn %d, curve %d, oblique %d, back+turn %d\n",
           type, fwd.falls, side.falls, turn.falls, curve, oblique, back_turn);
-    const double front = walk_only ? -1 : get_up_time(type, true);
-    const double back = walk_only ? -1 : get_up_time(type, false);
-    auto show = [](double s) {
-      static char buf[16];
-      if (s < 0) return "failed";
-      std::snprintf(buf, sizeof buf, "%.2f", s);
-      return static_cast<const char*>(buf);
-    };
-    std::printf("%-5d %10.3f %10.3f %10.1f %12.2f %10s", type, fwd.forward_m / 10, side.left_m / 10,
-                turn.turn_rad / 10 * kDeg, falls / 1.5, show(front));
-    std::printf(" %10s", show(back));
+    std::printf("%-5d %10.3f %10.3f %10.1f %12.2f", type, fwd.forward_m / 10, side.left_m / 10,
+                turn.turn_rad / 10 * kDeg, falls / 1.5);
     std::printf(" %8.3f %8.3f %8.1f %8.1f\n", LocalizationErrors::quantile(loc.position_m, 0.5),
                 LocalizationErrors::quantile(loc.position_m, 0.9), LocalizationErrors::quantile(loc.heading_rad, 0.5) * kDeg,
                 LocalizationErrors::quantile(loc.heading_rad, 0.9) * kDeg);
@@ -219,6 +216,17 @@ int main(int argc, char** argv) {
   std::printf("(loc: self-localization error while walking, every 0.2 s of the walk runs after their first second:\n"
               " position median and p90 in m, heading median and p90 in degrees)\n");
   if (walk_only) return 0;
+  std::printf(
+      "\nget-up after %zu pushes each, from lying to standing (s): median, slowest; pushes that needed a\n"
+      "second attempt, and that were not up within 10 s\n",
+      std::size(behaviors::testing::kPushes));
+  std::printf("%-5s %-6s %8s %8s %8s %8s\n", "type", "from", "median", "slowest", "retried", "failed");
+  for (int type = 0; type < 5; ++type)
+    for (const bool front : {true, false}) {
+      const GetUpFigures g = get_up_figures(type, front);
+      std::printf("%-5d %-6s %8.2f %8.2f %8d %8d\n", type, front ? "front" : "back", g.median_s, g.worst_s,
+                  g.retried, g.failed);
+    }
   std::printf("\n%-5s %-6s %10s %10s %12s %6s\n", "type", "kick", "target m", "dist m", "dir err deg", "fell");
   behaviors::ThinkTime think;
   for (int type = 0; type < 5; ++type)

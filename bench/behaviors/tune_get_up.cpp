@@ -172,25 +172,29 @@ Outcome attempt(SoloRobot& robot, const behaviors::SkillParams& params, const Ke
   Outcome o;
   // Placed twice, so the previous attempt's posture does not carry into this one's fall; a
   // failed tip-over is the set-up's fault, not the candidate's, so it is tried again.
+  // Each attempt is pushed over in the next of the pushes (each leaves the robot lying
+  // otherwise), and its joints are then held (the player's own get-up would start otherwise) for
+  // a time that differs from one attempt to the next: in play the get-up starts as soon as the
+  // fall is seen, while the robot may still be moving, so a motion has to work from a fall that
+  // has not settled too. Four rest times against five pushes: twenty attempts before a repeat.
+  static int attempts = 0;
+  const int attempt_no = attempts++;
+  const auto& push = behaviors::testing::kPushes[attempt_no % std::size(behaviors::testing::kPushes)];
+  constexpr int kRestCycles[] = {0, 40, 8, 20};
   bool lying = false;
   for (int tries = 0; tries < 3 && !lying; ++tries) {
     robot.place(-4, 0, 0);
     robot.run(30);
     robot.place(-4, 0, 0);
     robot.run(30);
-    lying = behaviors::testing::tip_over(robot, front, 200);
+    lying = behaviors::testing::tip_over(robot, front, push, 200);
   }
   if (!lying) return o;
   const auto& model = robot.player().model();
   {
-    // Joints held (the player's own get-up would start otherwise) for a time that differs from
-    // one attempt to the next: in play the get-up starts as soon as the fall is seen, while the
-    // robot may still be moving, so a motion has to work from a fall that has not settled too.
-    static int attempts = 0;
-    constexpr int kRestCycles[] = {0, 40, 8, 20};
     server_bridge::Action still;
     behaviors::write_commands(behaviors::JointCommands{}, model, still);
-    for (int i = 0; i < kRestCycles[attempts++ % std::size(kRestCycles)]; ++i) robot.cycle(still);
+    for (int i = 0; i < kRestCycles[attempt_no % std::size(kRestCycles)]; ++i) robot.cycle(still);
   }
   const agent::ForwardKinematics fk(model);
   behaviors::WalkEngine engine(fk, params);

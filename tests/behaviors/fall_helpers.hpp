@@ -1,37 +1,95 @@
 #pragma once
 // Pushes a standing robot over onto its front or back with its own ankles (no trainer help):
-// ankle pitch drives the shanks forward or backward over flat feet.
+// ankle pitch drives the shanks forward or backward over flat feet, the hips bend with them.
+// Pushes of other speeds leave the robot lying otherwise (legs bent or straight, still rolling
+// or not), as falls in a game do; a get-up is judged from each.
 #include <cstdio>
 #include <cstdlib>
+#include <string>
 
+#include "behaviors/skills/get_up.hpp"
 #include "solo_robot.hpp"
 
 namespace ssl::behaviors::testing {
 
+struct Push {
+  double ankle_rad_s = 4.0;
+  double hip_per_ankle = 0.75;  // hip pitch speed against the ankle's, opposite sign
+};
+inline constexpr Push kPushes[] = {{4.0, 0.75}, {2.0, 0.0}, {6.0, 0.75}, {3.0, 1.5}, {5.0, 0.3}};
+
 // Drives the robot over until it lies on the wanted side by its own fall state and tilt, then
-// returns whether the ground truth agrees. The loop stops on what the agent perceives, not on
-// the ground truth: the monitor's update may be a step ahead of the percept or not (the server
-// steps while the agent thinks), and a loop stopped by it would not run alike from one run to
-// the next.
-inline bool tip_over(SoloRobot& robot, bool front, int max_cycles = 150) {
+// returns whether the ground truth agrees. Once the fall state says lying the joints hold.
+// The loop stops on what the agent perceives, not on the ground truth: the monitor's update may
+// be a step ahead of the percept or not (the server steps while the agent thinks), and a loop
+// stopped by it would not run alike from one run to the next.
+inline bool tip_over(SoloRobot& robot, bool front, Push push = {}, int max_cycles = 150) {
   const auto lying = front ? agent::FallState::kFallenFront : agent::FallState::kFallenBack;
   for (int i = 0; i < max_cycles; ++i) {
     server_bridge::Action a;
     write_commands(JointCommands{}, robot.player().model(), a);
-    const bool falling = robot.player().world().self.fall == lying;  // then the joints hold
-    const double v = falling ? 0.0 : front ? 4.0 : -4.0;
+    const bool falling = robot.player().world().self.fall == lying;
+    const double v = falling ? 0.0 : front ? push.ankle_rad_s : -push.ankle_rad_s;
     a.joint_velocity_rad_s[server_bridge::index_of(JointId::kLAnklePitch)] = v;
     a.joint_velocity_rad_s[server_bridge::index_of(JointId::kRAnklePitch)] = v;
-    a.joint_velocity_rad_s[server_bridge::index_of(JointId::kLHipPitch)] = -0.75 * v;
-    a.joint_velocity_rad_s[server_bridge::index_of(JointId::kRHipPitch)] = -0.75 * v;
+    a.joint_velocity_rad_s[server_bridge::index_of(JointId::kLHipPitch)] = -push.hip_per_ankle * v;
+    a.joint_velocity_rad_s[server_bridge::index_of(JointId::kRHipPitch)] = -push.hip_per_ankle * v;
     robot.cycle(a);
     const auto& self = robot.player().world().self;
     if (std::getenv("SSL_DEBUG_FALL") && i % 10 == 0)
       std::printf("tip %d: fall %d upright %.2f pitch %.2f\n", i, static_cast<int>(self.fall),
                   robot.truth().uprightness, self.tilt.pitch_rad());
-    if (self.fall == lying && self.tilt.up.z() < 0.3) return robot.truth().uprightness < 0.4;
+    if (self.fall == lying && self.tilt.up.z() < 0.2) {
+      // The agent's tilt runs ahead of the fall in a fast one (the accelerometer feels the
+      // fall as well as gravity): a tenth of a second more and the robot is down.
+      for (int k = 0; k < 5; ++k) robot.cycle(a);
+      return robot.truth().uprightness < 0.4;
+    }
   }
   return false;
+}
+
+struct GetUpTrial {
+  bool lay_down = false;   // the push left it lying on the wanted side
+  bool up = false;         // upright by its own world model, the get-up over, for a second
+  double seconds = -1;     // from lying to the get-up's end, when up
+  double uprightness = 0;  // ground truth at the end
+  int attempts = 0;
+};
+
+// A robot of `type` standing in PlayOn is pushed over and left to its skills: how long from
+// lying until the get-up is over and the robot stands (and stays so for a second).
+inline GetUpTrial get_up_trial(int type, bool front, Push push, double max_s = 10) {
+  SoloRobot robot(type, [](const agent::WorldState&) { return agent::Decision::stand(); });
+  robot.trainer(server_bridge::trainer::play_mode(server_bridge::PlayMode::kPlayOn));
+  robot.place(-2, 0, 0);
+  robot.run(25);
+  GetUpTrial r;
+  r.lay_down = tip_over(robot, front, push);
+  if (!r.lay_down) return r;
+  const int max_cycles = static_cast<int>(max_s / 0.02);
+  int cycles = 0, upright_for = 0;
+  while (cycles < max_cycles + 50 && upright_for < 50) {
+    robot.cycle();
+    ++cycles;
+    const auto& reg = robot.player().registry();
+    if (const auto* g = dynamic_cast<const GetUp*>(reg.find(agent::BehaviourId::kGetUp)))
+      r.attempts = std::max(r.attempts, g->attempts());
+    const bool up = robot.player().world().self.fall == agent::FallState::kUpright &&
+                    reg.current() != agent::BehaviourId::kGetUp;
+    upright_for = up ? upright_for + 1 : 0;
+    if (std::getenv("SSL_DEBUG_FALL") && cycles % 5 == 0) {
+      const auto t = robot.truth();
+      const Eigen::Vector3d right = t.torso_rotation * Eigen::Vector3d::UnitX();
+      std::printf("  %.2f s: upright %.2f right.z %.2f torso z %.2f fall %d attempts %d %s\n", 0.02 * cycles,
+                  t.uprightness, right.z(), t.torso_m.z(), static_cast<int>(robot.player().world().self.fall),
+                  r.attempts, std::string(reg.find(reg.current())->name()).c_str());
+    }
+  }
+  r.up = upright_for == 50 && cycles - upright_for <= max_cycles;
+  if (r.up) r.seconds = 0.02 * (cycles - upright_for);
+  r.uprightness = robot.truth().uprightness;
+  return r;
 }
 
 }  // namespace ssl::behaviors::testing

@@ -81,35 +81,22 @@ TEST_P(SkillsOnStandin, WalkForwardFiveSecondsWithoutFalling) {
   EXPECT_GT(dx, SoloRobot::params_for(GetParam()).fast_walk.enabled ? 1.5 : 0.3);
 }
 
-// Get-up from the front and from the back: lying (by the agent's own fall state), then upright
-// again within 10 s, and still upright a second later.
+// Get-up from the front and from the back, after each of the pushes (each leaves the robot
+// lying otherwise): upright again by its own fall state within 10 s, still so a second later,
+// and upright by the ground truth, after at least four of the five (bench_skills prints the
+// times; a get-up is a throw, and one of them may take a second attempt or more).
 void get_up_from(int type, bool front) {
-  SoloRobot robot(type, constant(Decision::stand()));
-  robot.trainer(server_bridge::trainer::play_mode(server_bridge::PlayMode::kPlayOn));
-  robot.place(-2, 0, 0);
-  robot.run(25);
-  ASSERT_TRUE(testing::tip_over(robot, front)) << "could not lie the robot down";
-  robot.run(10);  // let it come to rest
-  int cycles = 0;
-  int upright_for = 0;
-  while (cycles < (std::getenv("SSL_DEBUG_FALL") ? 200 : 500) && upright_for < 50) {
-    robot.cycle();
-    ++cycles;
-    const bool up = robot.player().world().self.fall == agent::FallState::kUpright &&
-                    robot.player().registry().current() != BehaviourId::kGetUp;
-    upright_for = up ? upright_for + 1 : 0;
-    if (std::getenv("SSL_DEBUG_FALL") && cycles % 5 == 0) {
-      const auto t = robot.truth();
-      const Eigen::Vector3d fwd = t.torso_rotation * Eigen::Vector3d::UnitY();
-      std::printf("  %.2f s: upright %.2f forward.z %.2f z %.2f fall %d\n", 0.02 * cycles, t.uprightness, fwd.z(),
-                  t.torso_m.z(), static_cast<int>(robot.player().world().self.fall));
-    }
+  int up = 0;
+  for (std::size_t p = 0; p < std::size(testing::kPushes); ++p) {
+    const testing::GetUpTrial g = testing::get_up_trial(type, front, testing::kPushes[p]);
+    std::printf("get-up type %d from %s after push %zu: %.2f s, %d attempt(s), uprightness %.3f\n", type,
+                front ? "front" : "back", p, g.seconds, g.attempts, g.uprightness);
+    ASSERT_TRUE(g.lay_down) << "push " << p << " could not lie the robot down";
+    if (!g.up) continue;
+    ++up;
+    EXPECT_GT(g.uprightness, 0.9) << "push " << p << ": up by its own fall state, not by the ground truth";
   }
-  const auto t = robot.truth();
-  std::printf("get-up type %d from %s: %.2f s, uprightness %.3f, torso z %.3f m\n", type, front ? "front" : "back",
-              0.02 * (cycles - upright_for), t.uprightness, t.torso_m.z());
-  EXPECT_EQ(upright_for, 50) << "not upright within 10 s";
-  EXPECT_GT(t.uprightness, 0.9);
+  EXPECT_GE(up, static_cast<int>(std::size(testing::kPushes)) - 1);
 }
 
 TEST_P(SkillsOnStandin, GetUpFromFront) { get_up_from(GetParam(), true); }
