@@ -25,137 +25,137 @@
     <foot duration_s="0.409" sway_m="0.0000" forward_m="0.0000" side_m="0.0000" lift_m="0.0000" pitch_deg="0.0" lean_deg="0.0"/>
   </kick>
   <motion name="get_up_front" lie_first="true">
-    <frame duration_s="0.186">
-      <joint name="raj1" deg="76.3"/>
-      <joint name="raj2" deg="-8.2"/>
-      <joint name="raj3" deg="28.5"/>
-      <joint name="raj4" deg="54.1"/>
-      <joint name="laj1" deg="76.3"/>
-      <joint name="laj2" deg="8.2"/>
-      <joint name="laj3" deg="-28.5"/>
-      <joint name="laj4" deg="-54.1"/>
-      <joint name="rlj1" deg="-21.1"/>
-      <joint name="rlj2" deg="-6.5"/>
-      <joint name="rlj3" deg="8.7"/>
-      <joint name="rlj4" deg="-11.3"/>
-      <joint name="rlj5" deg="29.9"/>
-      <joint name="rlj6" deg="26.6"/>
-      <joint name="llj1" deg="-21.1"/>
-      <joint name="llj2" deg="6.5"/>
-      <joint name="llj3" deg="8.7"/>
-      <joint name="llj4" deg="-11.3"/>
-      <joint name="llj5" deg="29.9"/>
-      <joint name="llj6" deg="-26.6"/>
+    <frame duration_s="0.181">
+      <joint name="raj1" deg="63.9"/>
+      <joint name="raj2" deg="-9.0"/>
+      <joint name="raj3" deg="33.3"/>
+      <joint name="raj4" deg="65.1"/>
+      <joint name="laj1" deg="63.9"/>
+      <joint name="laj2" deg="9.0"/>
+      <joint name="laj3" deg="-33.3"/>
+      <joint name="laj4" deg="-65.1"/>
+      <joint name="rlj1" deg="-30.0"/>
+      <joint name="rlj2" deg="-13.8"/>
+      <joint name="rlj3" deg="20.6"/>
+      <joint name="rlj4" deg="-1.0"/>
+      <joint name="rlj5" deg="27.4"/>
+      <joint name="rlj6" deg="36.6"/>
+      <joint name="llj1" deg="-30.0"/>
+      <joint name="llj2" deg="13.8"/>
+      <joint name="llj3" deg="20.6"/>
+      <joint name="llj4" deg="-1.0"/>
+      <joint name="llj5" deg="27.4"/>
+      <joint name="llj6" deg="-36.6"/>
     </frame>
-    <frame duration_s="0.373">
-      <joint name="raj1" deg="85.8"/>
-      <joint name="raj2" deg="-24.2"/>
-      <joint name="raj3" deg="14.1"/>
-      <joint name="raj4" deg="9.3"/>
-      <joint name="laj1" deg="85.8"/>
-      <joint name="laj2" deg="24.2"/>
-      <joint name="laj3" deg="-14.1"/>
-      <joint name="laj4" deg="-9.3"/>
-      <joint name="rlj1" deg="-69.5"/>
-      <joint name="rlj2" deg="-24.8"/>
-      <joint name="rlj3" deg="70.4"/>
-      <joint name="rlj4" deg="-128.0"/>
-      <joint name="rlj5" deg="-26.7"/>
-      <joint name="rlj6" deg="-16.6"/>
-      <joint name="llj1" deg="-69.5"/>
-      <joint name="llj2" deg="24.8"/>
-      <joint name="llj3" deg="70.4"/>
-      <joint name="llj4" deg="-128.0"/>
-      <joint name="llj5" deg="-26.7"/>
-      <joint name="llj6" deg="16.6"/>
+    <frame duration_s="0.364">
+      <joint name="raj1" deg="88.9"/>
+      <joint name="raj2" deg="-14.9"/>
+      <joint name="raj3" deg="17.2"/>
+      <joint name="raj4" deg="18.3"/>
+      <joint name="laj1" deg="88.9"/>
+      <joint name="laj2" deg="14.9"/>
+      <joint name="laj3" deg="-17.2"/>
+      <joint name="laj4" deg="-18.3"/>
+      <joint name="rlj1" deg="-63.7"/>
+      <joint name="rlj2" deg="-15.2"/>
+      <joint name="rlj3" deg="48.9"/>
+      <joint name="rlj4" deg="-117.6"/>
+      <joint name="rlj5" deg="-24.7"/>
+      <joint name="rlj6" deg="-5.8"/>
+      <joint name="llj1" deg="-63.7"/>
+      <joint name="llj2" deg="15.2"/>
+      <joint name="llj3" deg="48.9"/>
+      <joint name="llj4" deg="-117.6"/>
+      <joint name="llj5" deg="-24.7"/>
+      <joint name="llj6" deg="5.8"/>
     </frame>
-    <frame duration_s="0.566">
-      <joint name="raj1" deg="41.1"/>
-      <joint name="raj2" deg="-24.6"/>
-      <joint name="raj3" deg="-11.6"/>
-      <joint name="raj4" deg="1.0"/>
-      <joint name="laj1" deg="41.1"/>
-      <joint name="laj2" deg="24.6"/>
-      <joint name="laj3" deg="11.6"/>
-      <joint name="laj4" deg="-1.0"/>
-      <joint name="rlj1" deg="-88.0"/>
-      <joint name="rlj2" deg="-43.0"/>
-      <joint name="rlj3" deg="78.5"/>
-      <joint name="rlj4" deg="-110.1"/>
-      <joint name="rlj5" deg="16.9"/>
-      <joint name="rlj6" deg="-16.7"/>
-      <joint name="llj1" deg="-88.0"/>
-      <joint name="llj2" deg="43.0"/>
-      <joint name="llj3" deg="78.5"/>
-      <joint name="llj4" deg="-110.1"/>
-      <joint name="llj5" deg="16.9"/>
-      <joint name="llj6" deg="16.7"/>
+    <frame duration_s="0.369">
+      <joint name="raj1" deg="59.3"/>
+      <joint name="raj2" deg="-12.9"/>
+      <joint name="raj3" deg="42.4"/>
+      <joint name="raj4" deg="15.3"/>
+      <joint name="laj1" deg="59.3"/>
+      <joint name="laj2" deg="12.9"/>
+      <joint name="laj3" deg="-42.4"/>
+      <joint name="laj4" deg="-15.3"/>
+      <joint name="rlj1" deg="-79.1"/>
+      <joint name="rlj2" deg="-37.8"/>
+      <joint name="rlj3" deg="73.0"/>
+      <joint name="rlj4" deg="-87.1"/>
+      <joint name="rlj5" deg="21.5"/>
+      <joint name="rlj6" deg="-12.5"/>
+      <joint name="llj1" deg="-79.1"/>
+      <joint name="llj2" deg="37.8"/>
+      <joint name="llj3" deg="73.0"/>
+      <joint name="llj4" deg="-87.1"/>
+      <joint name="llj5" deg="21.5"/>
+      <joint name="llj6" deg="12.5"/>
     </frame>
-    <frame duration_s="0.550">
-      <joint name="raj1" deg="-2.2"/>
-      <joint name="raj2" deg="-27.3"/>
-      <joint name="raj3" deg="-59.5"/>
-      <joint name="raj4" deg="26.2"/>
-      <joint name="laj1" deg="-2.2"/>
-      <joint name="laj2" deg="27.3"/>
-      <joint name="laj3" deg="59.5"/>
-      <joint name="laj4" deg="-26.2"/>
-      <joint name="rlj1" deg="-87.3"/>
-      <joint name="rlj2" deg="-31.7"/>
-      <joint name="rlj3" deg="68.5"/>
-      <joint name="rlj4" deg="-101.9"/>
-      <joint name="rlj5" deg="64.7"/>
-      <joint name="rlj6" deg="26.3"/>
-      <joint name="llj1" deg="-87.3"/>
-      <joint name="llj2" deg="31.7"/>
-      <joint name="llj3" deg="68.5"/>
-      <joint name="llj4" deg="-101.9"/>
-      <joint name="llj5" deg="64.7"/>
-      <joint name="llj6" deg="-26.3"/>
-    </frame>
-    <frame duration_s="0.157">
-      <joint name="raj1" deg="25.4"/>
-      <joint name="raj2" deg="-19.8"/>
-      <joint name="raj3" deg="118.0"/>
-      <joint name="raj4" deg="11.0"/>
-      <joint name="laj1" deg="25.4"/>
-      <joint name="laj2" deg="19.8"/>
-      <joint name="laj3" deg="-118.0"/>
-      <joint name="laj4" deg="-11.0"/>
-      <joint name="rlj1" deg="-47.9"/>
-      <joint name="rlj2" deg="-29.6"/>
-      <joint name="rlj3" deg="88.0"/>
-      <joint name="rlj4" deg="-65.2"/>
-      <joint name="rlj5" deg="13.3"/>
-      <joint name="rlj6" deg="31.2"/>
-      <joint name="llj1" deg="-47.9"/>
-      <joint name="llj2" deg="29.6"/>
-      <joint name="llj3" deg="88.0"/>
-      <joint name="llj4" deg="-65.2"/>
-      <joint name="llj5" deg="13.3"/>
-      <joint name="llj6" deg="-31.2"/>
-    </frame>
-    <frame duration_s="0.375">
-      <joint name="raj1" deg="-118.0"/>
-      <joint name="raj2" deg="-20.1"/>
-      <joint name="raj3" deg="62.7"/>
+    <frame duration_s="0.522">
+      <joint name="raj1" deg="-40.0"/>
+      <joint name="raj2" deg="-10.7"/>
+      <joint name="raj3" deg="-74.1"/>
       <joint name="raj4" deg="40.2"/>
-      <joint name="laj1" deg="-118.0"/>
-      <joint name="laj2" deg="20.1"/>
-      <joint name="laj3" deg="-62.7"/>
+      <joint name="laj1" deg="-40.0"/>
+      <joint name="laj2" deg="10.7"/>
+      <joint name="laj3" deg="74.1"/>
       <joint name="laj4" deg="-40.2"/>
-      <joint name="rlj1" deg="-14.0"/>
-      <joint name="rlj2" deg="0.2"/>
-      <joint name="rlj3" deg="66.7"/>
-      <joint name="rlj4" deg="-52.1"/>
-      <joint name="rlj5" deg="3.2"/>
-      <joint name="rlj6" deg="12.4"/>
-      <joint name="llj1" deg="-14.0"/>
-      <joint name="llj2" deg="-0.2"/>
-      <joint name="llj3" deg="66.7"/>
-      <joint name="llj4" deg="-52.1"/>
-      <joint name="llj5" deg="3.2"/>
-      <joint name="llj6" deg="-12.4"/>
+      <joint name="rlj1" deg="-58.6"/>
+      <joint name="rlj2" deg="-39.9"/>
+      <joint name="rlj3" deg="65.0"/>
+      <joint name="rlj4" deg="-89.5"/>
+      <joint name="rlj5" deg="65.5"/>
+      <joint name="rlj6" deg="6.1"/>
+      <joint name="llj1" deg="-58.6"/>
+      <joint name="llj2" deg="39.9"/>
+      <joint name="llj3" deg="65.0"/>
+      <joint name="llj4" deg="-89.5"/>
+      <joint name="llj5" deg="65.5"/>
+      <joint name="llj6" deg="-6.1"/>
+    </frame>
+    <frame duration_s="0.078">
+      <joint name="raj1" deg="18.1"/>
+      <joint name="raj2" deg="-39.2"/>
+      <joint name="raj3" deg="90.4"/>
+      <joint name="raj4" deg="17.7"/>
+      <joint name="laj1" deg="18.1"/>
+      <joint name="laj2" deg="39.2"/>
+      <joint name="laj3" deg="-90.4"/>
+      <joint name="laj4" deg="-17.7"/>
+      <joint name="rlj1" deg="-47.5"/>
+      <joint name="rlj2" deg="-38.1"/>
+      <joint name="rlj3" deg="91.5"/>
+      <joint name="rlj4" deg="-49.6"/>
+      <joint name="rlj5" deg="11.8"/>
+      <joint name="rlj6" deg="26.4"/>
+      <joint name="llj1" deg="-47.5"/>
+      <joint name="llj2" deg="38.1"/>
+      <joint name="llj3" deg="91.5"/>
+      <joint name="llj4" deg="-49.6"/>
+      <joint name="llj5" deg="11.8"/>
+      <joint name="llj6" deg="-26.4"/>
+    </frame>
+    <frame duration_s="0.363">
+      <joint name="raj1" deg="-71.0"/>
+      <joint name="raj2" deg="-17.8"/>
+      <joint name="raj3" deg="46.1"/>
+      <joint name="raj4" deg="69.9"/>
+      <joint name="laj1" deg="-71.0"/>
+      <joint name="laj2" deg="17.8"/>
+      <joint name="laj3" deg="-46.1"/>
+      <joint name="laj4" deg="-69.9"/>
+      <joint name="rlj1" deg="-10.3"/>
+      <joint name="rlj2" deg="5.5"/>
+      <joint name="rlj3" deg="43.6"/>
+      <joint name="rlj4" deg="-41.9"/>
+      <joint name="rlj5" deg="14.9"/>
+      <joint name="rlj6" deg="13.3"/>
+      <joint name="llj1" deg="-10.3"/>
+      <joint name="llj2" deg="-5.5"/>
+      <joint name="llj3" deg="43.6"/>
+      <joint name="llj4" deg="-41.9"/>
+      <joint name="llj5" deg="14.9"/>
+      <joint name="llj6" deg="-13.3"/>
     </frame>
     <frame duration_s="0.600">
       <joint name="raj1" deg="-90.0"/>

@@ -25,125 +25,137 @@
     <foot duration_s="0.364" sway_m="0.0000" forward_m="0.0000" side_m="0.0000" lift_m="0.0000" pitch_deg="0.0" lean_deg="0.0"/>
   </kick>
   <motion name="get_up_front" lie_first="true">
-    <frame duration_s="0.187">
-      <joint name="raj1" deg="33.6"/>
-      <joint name="raj2" deg="-1.5"/>
-      <joint name="raj4" deg="12.0"/>
-      <joint name="laj1" deg="33.6"/>
-      <joint name="laj2" deg="1.5"/>
-      <joint name="laj4" deg="-12.0"/>
+    <frame duration_s="0.126">
+      <joint name="raj1" deg="47.7"/>
+      <joint name="raj2" deg="-8.3"/>
+      <joint name="raj3" deg="39.6"/>
+      <joint name="raj4" deg="20.2"/>
+      <joint name="laj1" deg="47.7"/>
+      <joint name="laj2" deg="8.3"/>
+      <joint name="laj3" deg="-39.6"/>
+      <joint name="laj4" deg="-20.2"/>
+      <joint name="rlj1" deg="-12.6"/>
+      <joint name="rlj2" deg="-3.7"/>
+      <joint name="rlj3" deg="29.4"/>
+      <joint name="rlj4" deg="-77.5"/>
+      <joint name="rlj5" deg="72.7"/>
+      <joint name="rlj6" deg="4.6"/>
+      <joint name="llj1" deg="-12.6"/>
+      <joint name="llj2" deg="3.7"/>
+      <joint name="llj3" deg="29.4"/>
+      <joint name="llj4" deg="-77.5"/>
+      <joint name="llj5" deg="72.7"/>
+      <joint name="llj6" deg="-4.6"/>
+    </frame>
+    <frame duration_s="0.132">
+      <joint name="raj1" deg="116.8"/>
+      <joint name="raj2" deg="-39.2"/>
+      <joint name="raj3" deg="54.1"/>
+      <joint name="raj4" deg="13.5"/>
+      <joint name="laj1" deg="116.8"/>
+      <joint name="laj2" deg="39.2"/>
+      <joint name="laj3" deg="-54.1"/>
+      <joint name="laj4" deg="-13.5"/>
       <joint name="rlj1" deg="-13.2"/>
-      <joint name="rlj2" deg="-13.3"/>
-      <joint name="rlj3" deg="27.8"/>
-      <joint name="rlj4" deg="-12.5"/>
-      <joint name="rlj5" deg="40.4"/>
-      <joint name="rlj6" deg="20.8"/>
+      <joint name="rlj2" deg="-5.5"/>
+      <joint name="rlj3" deg="3.7"/>
+      <joint name="rlj4" deg="-82.3"/>
+      <joint name="rlj5" deg="-12.3"/>
+      <joint name="rlj6" deg="-6.0"/>
       <joint name="llj1" deg="-13.2"/>
-      <joint name="llj2" deg="13.3"/>
-      <joint name="llj3" deg="27.8"/>
-      <joint name="llj4" deg="-12.5"/>
-      <joint name="llj5" deg="40.4"/>
-      <joint name="llj6" deg="-20.8"/>
+      <joint name="llj2" deg="5.5"/>
+      <joint name="llj3" deg="3.7"/>
+      <joint name="llj4" deg="-82.3"/>
+      <joint name="llj5" deg="-12.3"/>
+      <joint name="llj6" deg="6.0"/>
     </frame>
-    <frame duration_s="0.474">
-      <joint name="raj1" deg="100.8"/>
-      <joint name="raj2" deg="-2.8"/>
-      <joint name="raj4" deg="23.2"/>
-      <joint name="laj1" deg="100.8"/>
-      <joint name="laj2" deg="2.8"/>
-      <joint name="laj4" deg="-23.2"/>
-      <joint name="rlj1" deg="-78.2"/>
-      <joint name="rlj2" deg="-14.2"/>
-      <joint name="rlj3" deg="98.0"/>
-      <joint name="rlj4" deg="-118.9"/>
-      <joint name="rlj5" deg="-4.1"/>
-      <joint name="rlj6" deg="9.4"/>
-      <joint name="llj1" deg="-78.2"/>
-      <joint name="llj2" deg="14.2"/>
-      <joint name="llj3" deg="98.0"/>
-      <joint name="llj4" deg="-118.9"/>
-      <joint name="llj5" deg="-4.1"/>
-      <joint name="llj6" deg="-9.4"/>
+    <frame duration_s="0.139">
+      <joint name="raj1" deg="105.0"/>
+      <joint name="raj2" deg="-39.9"/>
+      <joint name="raj3" deg="106.4"/>
+      <joint name="raj4" deg="41.3"/>
+      <joint name="laj1" deg="105.0"/>
+      <joint name="laj2" deg="39.9"/>
+      <joint name="laj3" deg="-106.4"/>
+      <joint name="laj4" deg="-41.3"/>
+      <joint name="rlj1" deg="-69.2"/>
+      <joint name="rlj2" deg="-8.5"/>
+      <joint name="rlj3" deg="48.4"/>
+      <joint name="rlj4" deg="-108.5"/>
+      <joint name="rlj5" deg="49.0"/>
+      <joint name="rlj6" deg="-17.4"/>
+      <joint name="llj1" deg="-69.2"/>
+      <joint name="llj2" deg="8.5"/>
+      <joint name="llj3" deg="48.4"/>
+      <joint name="llj4" deg="-108.5"/>
+      <joint name="llj5" deg="49.0"/>
+      <joint name="llj6" deg="17.4"/>
     </frame>
-    <frame duration_s="0.623">
-      <joint name="raj1" deg="41.8"/>
-      <joint name="raj2" deg="-19.0"/>
-      <joint name="raj4" deg="57.0"/>
-      <joint name="laj1" deg="41.8"/>
-      <joint name="laj2" deg="19.0"/>
-      <joint name="laj4" deg="-57.0"/>
-      <joint name="rlj1" deg="-64.2"/>
-      <joint name="rlj2" deg="-22.4"/>
-      <joint name="rlj3" deg="81.7"/>
-      <joint name="rlj4" deg="-120.0"/>
-      <joint name="rlj5" deg="-20.6"/>
-      <joint name="rlj6" deg="-19.9"/>
-      <joint name="llj1" deg="-64.2"/>
-      <joint name="llj2" deg="22.4"/>
-      <joint name="llj3" deg="81.7"/>
-      <joint name="llj4" deg="-120.0"/>
-      <joint name="llj5" deg="-20.6"/>
-      <joint name="llj6" deg="19.9"/>
+    <frame duration_s="0.212">
+      <joint name="raj1" deg="-11.4"/>
+      <joint name="raj2" deg="-74.1"/>
+      <joint name="raj3" deg="70.8"/>
+      <joint name="raj4" deg="65.3"/>
+      <joint name="laj1" deg="-11.4"/>
+      <joint name="laj2" deg="74.1"/>
+      <joint name="laj3" deg="-70.8"/>
+      <joint name="laj4" deg="-65.3"/>
+      <joint name="rlj1" deg="-78.4"/>
+      <joint name="rlj2" deg="-4.1"/>
+      <joint name="rlj3" deg="80.3"/>
+      <joint name="rlj4" deg="-74.2"/>
+      <joint name="rlj5" deg="45.8"/>
+      <joint name="rlj6" deg="28.1"/>
+      <joint name="llj1" deg="-78.4"/>
+      <joint name="llj2" deg="4.1"/>
+      <joint name="llj3" deg="80.3"/>
+      <joint name="llj4" deg="-74.2"/>
+      <joint name="llj5" deg="45.8"/>
+      <joint name="llj6" deg="-28.1"/>
     </frame>
-    <frame duration_s="0.635">
-      <joint name="raj1" deg="-35.5"/>
-      <joint name="raj2" deg="-54.9"/>
-      <joint name="raj4" deg="20.9"/>
-      <joint name="laj1" deg="-35.5"/>
-      <joint name="laj2" deg="54.9"/>
-      <joint name="laj4" deg="-20.9"/>
-      <joint name="rlj1" deg="-75.1"/>
-      <joint name="rlj2" deg="-36.1"/>
-      <joint name="rlj3" deg="94.6"/>
-      <joint name="rlj4" deg="-114.9"/>
-      <joint name="rlj5" deg="28.8"/>
-      <joint name="rlj6" deg="17.8"/>
-      <joint name="llj1" deg="-75.1"/>
-      <joint name="llj2" deg="36.1"/>
-      <joint name="llj3" deg="94.6"/>
-      <joint name="llj4" deg="-114.9"/>
-      <joint name="llj5" deg="28.8"/>
-      <joint name="llj6" deg="-17.8"/>
-    </frame>
-    <frame duration_s="0.275">
-      <joint name="raj1" deg="5.8"/>
-      <joint name="raj2" deg="-11.5"/>
-      <joint name="raj4" deg="27.5"/>
-      <joint name="laj1" deg="5.8"/>
-      <joint name="laj2" deg="11.5"/>
-      <joint name="laj4" deg="-27.5"/>
-      <joint name="rlj1" deg="-22.0"/>
-      <joint name="rlj2" deg="-21.0"/>
-      <joint name="rlj3" deg="98.0"/>
-      <joint name="rlj4" deg="-113.1"/>
-      <joint name="rlj5" deg="36.4"/>
-      <joint name="rlj6" deg="23.9"/>
-      <joint name="llj1" deg="-22.0"/>
-      <joint name="llj2" deg="21.0"/>
-      <joint name="llj3" deg="98.0"/>
-      <joint name="llj4" deg="-113.1"/>
-      <joint name="llj5" deg="36.4"/>
-      <joint name="llj6" deg="-23.9"/>
-    </frame>
-    <frame duration_s="0.639">
-      <joint name="raj1" deg="-86.0"/>
-      <joint name="raj2" deg="-6.7"/>
-      <joint name="raj4" deg="24.9"/>
-      <joint name="laj1" deg="-86.0"/>
-      <joint name="laj2" deg="6.7"/>
-      <joint name="laj4" deg="-24.9"/>
-      <joint name="rlj1" deg="-10.8"/>
-      <joint name="rlj2" deg="21.4"/>
-      <joint name="rlj3" deg="41.6"/>
-      <joint name="rlj4" deg="-19.5"/>
+    <frame duration_s="0.163">
+      <joint name="raj1" deg="-44.7"/>
+      <joint name="raj2" deg="-1.6"/>
+      <joint name="raj3" deg="59.9"/>
+      <joint name="raj4" deg="71.1"/>
+      <joint name="laj1" deg="-44.7"/>
+      <joint name="laj2" deg="1.6"/>
+      <joint name="laj3" deg="-59.9"/>
+      <joint name="laj4" deg="-71.1"/>
+      <joint name="rlj1" deg="-57.9"/>
+      <joint name="rlj2" deg="-24.7"/>
+      <joint name="rlj3" deg="93.6"/>
+      <joint name="rlj4" deg="-65.2"/>
       <joint name="rlj5" deg="4.0"/>
-      <joint name="rlj6" deg="-2.8"/>
-      <joint name="llj1" deg="-10.8"/>
-      <joint name="llj2" deg="-21.4"/>
-      <joint name="llj3" deg="41.6"/>
-      <joint name="llj4" deg="-19.5"/>
+      <joint name="rlj6" deg="41.1"/>
+      <joint name="llj1" deg="-57.9"/>
+      <joint name="llj2" deg="24.7"/>
+      <joint name="llj3" deg="93.6"/>
+      <joint name="llj4" deg="-65.2"/>
       <joint name="llj5" deg="4.0"/>
-      <joint name="llj6" deg="2.8"/>
+      <joint name="llj6" deg="-41.1"/>
+    </frame>
+    <frame duration_s="0.330">
+      <joint name="raj1" deg="-39.7"/>
+      <joint name="raj2" deg="-31.8"/>
+      <joint name="raj3" deg="-2.1"/>
+      <joint name="raj4" deg="75.1"/>
+      <joint name="laj1" deg="-39.7"/>
+      <joint name="laj2" deg="31.8"/>
+      <joint name="laj3" deg="2.1"/>
+      <joint name="laj4" deg="-75.1"/>
+      <joint name="rlj1" deg="-18.4"/>
+      <joint name="rlj2" deg="-29.3"/>
+      <joint name="rlj3" deg="41.9"/>
+      <joint name="rlj4" deg="-31.9"/>
+      <joint name="rlj5" deg="-0.6"/>
+      <joint name="rlj6" deg="-6.1"/>
+      <joint name="llj1" deg="-18.4"/>
+      <joint name="llj2" deg="29.3"/>
+      <joint name="llj3" deg="41.9"/>
+      <joint name="llj4" deg="-31.9"/>
+      <joint name="llj5" deg="-0.6"/>
+      <joint name="llj6" deg="6.1"/>
     </frame>
     <frame duration_s="0.600">
       <joint name="raj1" deg="-90.0"/>

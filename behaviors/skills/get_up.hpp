@@ -9,7 +9,8 @@
 // the momentum of its legs, and the same joint targets that bring it up from one lying posture
 // leave it on its back from another (the end of a failed attempt, or a fall still rolling). So
 // it always starts from the posture it is tuned from (bench/behaviors/tune_get_up does the
-// same). A front motion that pushes up on the arms works from wherever the fall left it.
+// same). So do the shipped front motions: pushed up on the arms from wherever the fall left
+// them, some falls needed two or three attempts (docs/results/skills.md).
 #include "agent/imu/orientation_filter.hpp"
 #include "behaviors/motion/keyframes.hpp"
 #include "behaviors/motion/walk_engine.hpp"
