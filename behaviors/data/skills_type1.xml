@@ -179,115 +179,115 @@
     </frame>
   </motion>
   <motion name="get_up_back" lie_first="true">
-    <frame duration_s="0.514">
-      <joint name="raj1" deg="-56.2"/>
-      <joint name="raj2" deg="-38.0"/>
-      <joint name="raj3" deg="-72.9"/>
-      <joint name="raj4" deg="82.0"/>
-      <joint name="laj1" deg="-56.2"/>
-      <joint name="laj2" deg="38.0"/>
-      <joint name="laj3" deg="72.9"/>
-      <joint name="laj4" deg="-82.0"/>
-      <joint name="rlj1" deg="-21.9"/>
-      <joint name="rlj2" deg="5.5"/>
-      <joint name="rlj3" deg="37.1"/>
-      <joint name="rlj4" deg="-26.0"/>
-      <joint name="rlj5" deg="-12.5"/>
-      <joint name="rlj6" deg="38.9"/>
-      <joint name="llj1" deg="-21.9"/>
-      <joint name="llj2" deg="-5.5"/>
-      <joint name="llj3" deg="37.1"/>
-      <joint name="llj4" deg="-26.0"/>
-      <joint name="llj5" deg="-12.5"/>
-      <joint name="llj6" deg="-38.9"/>
+    <frame duration_s="0.476">
+      <joint name="raj1" deg="-41.3"/>
+      <joint name="raj2" deg="-35.7"/>
+      <joint name="raj3" deg="-77.9"/>
+      <joint name="raj4" deg="82.3"/>
+      <joint name="laj1" deg="-41.3"/>
+      <joint name="laj2" deg="35.7"/>
+      <joint name="laj3" deg="77.9"/>
+      <joint name="laj4" deg="-82.3"/>
+      <joint name="rlj1" deg="-27.2"/>
+      <joint name="rlj2" deg="1.8"/>
+      <joint name="rlj3" deg="41.1"/>
+      <joint name="rlj4" deg="-15.8"/>
+      <joint name="rlj5" deg="0.2"/>
+      <joint name="rlj6" deg="37.1"/>
+      <joint name="llj1" deg="-27.2"/>
+      <joint name="llj2" deg="-1.8"/>
+      <joint name="llj3" deg="41.1"/>
+      <joint name="llj4" deg="-15.8"/>
+      <joint name="llj5" deg="0.2"/>
+      <joint name="llj6" deg="-37.1"/>
     </frame>
-    <frame duration_s="0.109">
-      <joint name="raj1" deg="19.7"/>
-      <joint name="raj2" deg="-29.8"/>
-      <joint name="raj3" deg="45.6"/>
-      <joint name="raj4" deg="16.1"/>
-      <joint name="laj1" deg="19.7"/>
-      <joint name="laj2" deg="29.8"/>
-      <joint name="laj3" deg="-45.6"/>
-      <joint name="laj4" deg="-16.1"/>
-      <joint name="rlj1" deg="-52.1"/>
-      <joint name="rlj2" deg="5.2"/>
-      <joint name="rlj3" deg="75.2"/>
-      <joint name="rlj4" deg="-60.7"/>
-      <joint name="rlj5" deg="29.5"/>
-      <joint name="rlj6" deg="-10.3"/>
-      <joint name="llj1" deg="-52.1"/>
-      <joint name="llj2" deg="-5.2"/>
-      <joint name="llj3" deg="75.2"/>
-      <joint name="llj4" deg="-60.7"/>
-      <joint name="llj5" deg="29.5"/>
-      <joint name="llj6" deg="10.3"/>
+    <frame duration_s="0.125">
+      <joint name="raj1" deg="50.7"/>
+      <joint name="raj2" deg="-24.8"/>
+      <joint name="raj3" deg="14.9"/>
+      <joint name="raj4" deg="22.9"/>
+      <joint name="laj1" deg="50.7"/>
+      <joint name="laj2" deg="24.8"/>
+      <joint name="laj3" deg="-14.9"/>
+      <joint name="laj4" deg="-22.9"/>
+      <joint name="rlj1" deg="-53.0"/>
+      <joint name="rlj2" deg="12.6"/>
+      <joint name="rlj3" deg="84.4"/>
+      <joint name="rlj4" deg="-68.6"/>
+      <joint name="rlj5" deg="26.6"/>
+      <joint name="rlj6" deg="-2.6"/>
+      <joint name="llj1" deg="-53.0"/>
+      <joint name="llj2" deg="-12.6"/>
+      <joint name="llj3" deg="84.4"/>
+      <joint name="llj4" deg="-68.6"/>
+      <joint name="llj5" deg="26.6"/>
+      <joint name="llj6" deg="2.6"/>
     </frame>
-    <frame duration_s="0.112">
-      <joint name="raj1" deg="90.3"/>
-      <joint name="raj2" deg="-20.3"/>
-      <joint name="raj3" deg="23.5"/>
-      <joint name="raj4" deg="46.1"/>
-      <joint name="laj1" deg="90.3"/>
-      <joint name="laj2" deg="20.3"/>
-      <joint name="laj3" deg="-23.5"/>
-      <joint name="laj4" deg="-46.1"/>
-      <joint name="rlj1" deg="-78.3"/>
-      <joint name="rlj2" deg="-32.4"/>
-      <joint name="rlj3" deg="97.8"/>
-      <joint name="rlj4" deg="-93.1"/>
-      <joint name="rlj5" deg="27.8"/>
-      <joint name="rlj6" deg="-19.3"/>
-      <joint name="llj1" deg="-78.3"/>
-      <joint name="llj2" deg="32.4"/>
-      <joint name="llj3" deg="97.8"/>
-      <joint name="llj4" deg="-93.1"/>
-      <joint name="llj5" deg="27.8"/>
-      <joint name="llj6" deg="19.3"/>
+    <frame duration_s="0.060">
+      <joint name="raj1" deg="105.6"/>
+      <joint name="raj2" deg="-19.6"/>
+      <joint name="raj3" deg="13.7"/>
+      <joint name="raj4" deg="47.7"/>
+      <joint name="laj1" deg="105.6"/>
+      <joint name="laj2" deg="19.6"/>
+      <joint name="laj3" deg="-13.7"/>
+      <joint name="laj4" deg="-47.7"/>
+      <joint name="rlj1" deg="-81.5"/>
+      <joint name="rlj2" deg="-39.0"/>
+      <joint name="rlj3" deg="91.8"/>
+      <joint name="rlj4" deg="-103.0"/>
+      <joint name="rlj5" deg="26.1"/>
+      <joint name="rlj6" deg="-9.3"/>
+      <joint name="llj1" deg="-81.5"/>
+      <joint name="llj2" deg="39.0"/>
+      <joint name="llj3" deg="91.8"/>
+      <joint name="llj4" deg="-103.0"/>
+      <joint name="llj5" deg="26.1"/>
+      <joint name="llj6" deg="9.3"/>
     </frame>
-    <frame duration_s="0.119">
-      <joint name="raj1" deg="50.8"/>
-      <joint name="raj2" deg="-51.3"/>
-      <joint name="raj3" deg="99.5"/>
-      <joint name="raj4" deg="6.3"/>
-      <joint name="laj1" deg="50.8"/>
-      <joint name="laj2" deg="51.3"/>
-      <joint name="laj3" deg="-99.5"/>
-      <joint name="laj4" deg="-6.3"/>
-      <joint name="rlj1" deg="-88.0"/>
-      <joint name="rlj2" deg="-37.3"/>
-      <joint name="rlj3" deg="66.6"/>
-      <joint name="rlj4" deg="-124.2"/>
-      <joint name="rlj5" deg="24.9"/>
+    <frame duration_s="0.067">
+      <joint name="raj1" deg="66.1"/>
+      <joint name="raj2" deg="-43.7"/>
+      <joint name="raj3" deg="118.0"/>
+      <joint name="raj4" deg="3.3"/>
+      <joint name="laj1" deg="66.1"/>
+      <joint name="laj2" deg="43.7"/>
+      <joint name="laj3" deg="-118.0"/>
+      <joint name="laj4" deg="-3.3"/>
+      <joint name="rlj1" deg="-85.0"/>
+      <joint name="rlj2" deg="-35.2"/>
+      <joint name="rlj3" deg="65.4"/>
+      <joint name="rlj4" deg="-122.1"/>
+      <joint name="rlj5" deg="24.4"/>
       <joint name="rlj6" deg="35.7"/>
-      <joint name="llj1" deg="-88.0"/>
-      <joint name="llj2" deg="37.3"/>
-      <joint name="llj3" deg="66.6"/>
-      <joint name="llj4" deg="-124.2"/>
-      <joint name="llj5" deg="24.9"/>
+      <joint name="llj1" deg="-85.0"/>
+      <joint name="llj2" deg="35.2"/>
+      <joint name="llj3" deg="65.4"/>
+      <joint name="llj4" deg="-122.1"/>
+      <joint name="llj5" deg="24.4"/>
       <joint name="llj6" deg="-35.7"/>
     </frame>
-    <frame duration_s="0.119">
-      <joint name="raj1" deg="-69.9"/>
-      <joint name="raj2" deg="-88.7"/>
-      <joint name="raj3" deg="113.6"/>
-      <joint name="raj4" deg="36.7"/>
-      <joint name="laj1" deg="-69.9"/>
-      <joint name="laj2" deg="88.7"/>
-      <joint name="laj3" deg="-113.6"/>
-      <joint name="laj4" deg="-36.7"/>
-      <joint name="rlj1" deg="-63.5"/>
-      <joint name="rlj2" deg="-31.3"/>
-      <joint name="rlj3" deg="35.4"/>
-      <joint name="rlj4" deg="-72.5"/>
-      <joint name="rlj5" deg="33.4"/>
-      <joint name="rlj6" deg="37.6"/>
-      <joint name="llj1" deg="-63.5"/>
-      <joint name="llj2" deg="31.3"/>
-      <joint name="llj3" deg="35.4"/>
-      <joint name="llj4" deg="-72.5"/>
-      <joint name="llj5" deg="33.4"/>
-      <joint name="llj6" deg="-37.6"/>
+    <frame duration_s="0.091">
+      <joint name="raj1" deg="-61.7"/>
+      <joint name="raj2" deg="-87.2"/>
+      <joint name="raj3" deg="94.6"/>
+      <joint name="raj4" deg="47.5"/>
+      <joint name="laj1" deg="-61.7"/>
+      <joint name="laj2" deg="87.2"/>
+      <joint name="laj3" deg="-94.6"/>
+      <joint name="laj4" deg="-47.5"/>
+      <joint name="rlj1" deg="-70.4"/>
+      <joint name="rlj2" deg="-27.3"/>
+      <joint name="rlj3" deg="31.8"/>
+      <joint name="rlj4" deg="-74.4"/>
+      <joint name="rlj5" deg="43.1"/>
+      <joint name="rlj6" deg="33.7"/>
+      <joint name="llj1" deg="-70.4"/>
+      <joint name="llj2" deg="27.3"/>
+      <joint name="llj3" deg="31.8"/>
+      <joint name="llj4" deg="-74.4"/>
+      <joint name="llj5" deg="43.1"/>
+      <joint name="llj6" deg="-33.7"/>
     </frame>
     <frame duration_s="0.600">
       <joint name="raj1" deg="-90.0"/>
