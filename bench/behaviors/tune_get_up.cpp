@@ -170,8 +170,6 @@ double com_ahead_of_feet(const agent::ForwardKinematics& fk, const agent::JointA
 Outcome attempt(SoloRobot& robot, const behaviors::SkillParams& params, const KeyframeSequence& seq,
                 bool front, double stand_z) {
   Outcome o;
-  // Placed twice, so the previous attempt's posture does not carry into this one's fall; a
-  // failed tip-over is the set-up's fault, not the candidate's, so it is tried again.
   // Each attempt is pushed over in the next of the pushes (each leaves the robot lying
   // otherwise), and its joints are then held (the player's own get-up would start otherwise) for
   // a time that differs from one attempt to the next: in play the get-up starts as soon as the
@@ -181,6 +179,8 @@ Outcome attempt(SoloRobot& robot, const behaviors::SkillParams& params, const Ke
   const int attempt_no = attempts++;
   const auto& push = behaviors::testing::kPushes[attempt_no % std::size(behaviors::testing::kPushes)];
   constexpr int kRestCycles[] = {0, 40, 8, 20};
+  // Placed twice, so the previous attempt's posture does not carry into this one's fall; a
+  // failed tip-over is the set-up's fault, not the candidate's, so it is tried again.
   bool lying = false;
   for (int tries = 0; tries < 3 && !lying; ++tries) {
     robot.place(-4, 0, 0);

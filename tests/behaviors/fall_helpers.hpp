@@ -28,8 +28,8 @@ inline bool tip_over(SoloRobot& robot, bool front, Push push = {}, int max_cycle
   for (int i = 0; i < max_cycles; ++i) {
     server_bridge::Action a;
     write_commands(JointCommands{}, robot.player().model(), a);
-    const bool falling = robot.player().world().self.fall == lying;
-    const double v = falling ? 0.0 : front ? push.ankle_rad_s : -push.ankle_rad_s;
+    const bool down = robot.player().world().self.fall == lying;
+    const double v = down ? 0.0 : front ? push.ankle_rad_s : -push.ankle_rad_s;
     a.joint_velocity_rad_s[server_bridge::index_of(JointId::kLAnklePitch)] = v;
     a.joint_velocity_rad_s[server_bridge::index_of(JointId::kRAnklePitch)] = v;
     a.joint_velocity_rad_s[server_bridge::index_of(JointId::kLHipPitch)] = -push.hip_per_ankle * v;
