@@ -46,12 +46,14 @@ struct WalkRun {
 // first second (the recovery) is left out, and so are samples while the robot is down.
 struct LocalizationErrors {
   std::vector<double> position_m, heading_rad;
-  static double quantile(std::vector<double> v, double q) {
-    if (v.empty()) return -1;
-    std::sort(v.begin(), v.end());
-    return v[std::min(v.size() - 1, static_cast<std::size_t>(q * static_cast<double>(v.size())))];
-  }
 };
+
+// The q-quantile of the samples (1: the largest), -1 when there are none.
+double quantile(std::vector<double> v, double q) {
+  if (v.empty()) return -1;
+  std::sort(v.begin(), v.end());
+  return v[std::min(v.size() - 1, static_cast<std::size_t>(q * static_cast<double>(v.size())))];
+}
 
 WalkRun walk(int type, const behaviors::WalkCommand& cmd, double seconds, LocalizationErrors* loc = nullptr) {
   auto owner = standing_robot(type);
@@ -138,11 +140,8 @@ GetUpFigures get_up_figures(int type, bool front) {
     if (g.attempts > 1) ++f.retried;
     times.push_back(g.seconds);
   }
-  if (!times.empty()) {
-    std::sort(times.begin(), times.end());
-    f.median_s = times[times.size() / 2];
-    f.worst_s = times.back();
-  }
+  f.median_s = quantile(times, 0.5);
+  f.worst_s = quantile(times, 1.0);
   return f;
 }
 
@@ -209,9 +208,8 @@ int main(int argc, char** argv) {
           type, fwd.falls, side.falls, turn.falls, curve, oblique, back_turn);
     std::printf("%-5d %10.3f %10.3f %10.1f %12.2f", type, fwd.forward_m / 10, side.left_m / 10,
                 turn.turn_rad / 10 * kDeg, falls / 1.5);
-    std::printf(" %8.3f %8.3f %8.1f %8.1f\n", LocalizationErrors::quantile(loc.position_m, 0.5),
-                LocalizationErrors::quantile(loc.position_m, 0.9), LocalizationErrors::quantile(loc.heading_rad, 0.5) * kDeg,
-                LocalizationErrors::quantile(loc.heading_rad, 0.9) * kDeg);
+    std::printf(" %8.3f %8.3f %8.1f %8.1f\n", quantile(loc.position_m, 0.5), quantile(loc.position_m, 0.9),
+                quantile(loc.heading_rad, 0.5) * kDeg, quantile(loc.heading_rad, 0.9) * kDeg);
   }
   std::printf("(loc: self-localization error while walking, every 0.2 s of the walk runs after their first second:\n"
               " position median and p90 in m, heading median and p90 in degrees)\n");
