@@ -39,6 +39,7 @@ std::unique_ptr<SoloRobot> standing_robot(int type, double x = -8, double y = 0)
 struct WalkRun {
   double forward_m = 0, left_m = 0, turn_rad = 0;
   int falls = 0;
+  double first_fall_s = -1;  // into the run, -1 when it did not fall
 };
 
 // Self-localization error (world model against ground truth) sampled while walking. The robot
@@ -89,7 +90,7 @@ WalkRun walk(int type, const behaviors::WalkCommand& cmd, double seconds, Locali
         loc->heading_rad.push_back(std::abs(agent::wrap_angle(w.self.pose.heading_rad - t.heading_rad)));
       }
       if (now_down && !down) {
-        ++r.falls;
+        if (r.falls++ == 0) r.first_fall_s = 0.02 * i;
         // Stand it up again where it lies, so the run goes on.
         robot.trainer(server_bridge::trainer::agent_move(1, server_bridge::Side::kLeft,
                                                          {t.torso_m.x(), t.torso_m.y(), 0.4}, t.heading_rad));
@@ -197,15 +198,21 @@ int main(int argc, char** argv) {
     const WalkRun side = walk(type, {0, max.left_m_s, 0}, 10, &loc);
     const WalkRun turn = walk(type, {0, 0, max.turn_rad_s}, 10, &loc);
     // Falls per minute over a minute of mixed commands: forward, curve, sideways, back.
-    const int curve = walk(type, {max.forward_m_s, 0, 0.5 * engine.walking_turn_rad_s()}, 20, &loc).falls;
-    const int oblique = walk(type, {0.5 * max.forward_m_s, -max.left_m_s, 0}, 20, &loc).falls;
-    const int back_turn = walk(type, {-0.1, 0, -max.turn_rad_s}, 20, &loc).falls;
-    const int falls = curve + oblique + back_turn + fwd.falls + side.falls + turn.falls;
-    if (falls > 0)
-      std::fprintf(
-          stderr,
-          "type %d falls by run: forward %d, sideways %d, turn %d, curve %d, oblique %d, back+turn %d\n",
-          type, fwd.falls, side.falls, turn.falls, curve, oblique, back_turn);
+    const WalkRun curve = walk(type, {max.forward_m_s, 0, 0.5 * engine.walking_turn_rad_s()}, 20, &loc);
+    const WalkRun oblique = walk(type, {0.5 * max.forward_m_s, -max.left_m_s, 0}, 20, &loc);
+    const WalkRun back_turn = walk(type, {-0.1, 0, -max.turn_rad_s}, 20, &loc);
+    const std::pair<const char*, const WalkRun*> runs[] = {{"forward", &fwd},     {"sideways", &side},
+                                                           {"turn", &turn},       {"curve", &curve},
+                                                           {"oblique", &oblique}, {"back+turn", &back_turn}};
+    int falls = 0;
+    for (const auto& [name, run] : runs) falls += run->falls;
+    if (falls > 0) {
+      // When the first fall came says whether the gait or the start from the stand fell.
+      std::fprintf(stderr, "type %d falls by run (first at):", type);
+      for (const auto& [name, run] : runs)
+        if (run->falls > 0) std::fprintf(stderr, " %s %d (%.2f s)", name, run->falls, run->first_fall_s);
+      std::fprintf(stderr, "\n");
+    }
     std::printf("%-5d %10.3f %10.3f %10.1f %12.2f", type, fwd.forward_m / 10, side.left_m / 10,
                 turn.turn_rad / 10 * kDeg, falls / 1.5);
     std::printf(" %8.3f %8.3f %8.1f %8.1f\n", quantile(loc.position_m, 0.5), quantile(loc.position_m, 0.9),

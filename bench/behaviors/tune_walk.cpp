@@ -4,6 +4,11 @@
 // attributes of skills_typeN.xml and, with --out, writes the patched file.
 //
 //   tune_walk TYPE [--generations N] [--seconds S] [--seed K] [--sigma S] [--out FILE] [--report on]
+//            [--control fixed] [--check N]
+//
+// --check N walks the start parameters N times 10 s straight ahead from the spawn posture and
+// N times a 10 s curve, each with the head at another point of its scan, and prints the falls:
+// a tuned gait is taken when it falls in none (the tuning itself sees one start of each).
 //
 // It starts from $SSL_SKILLS_DIR/skills_typeN.xml when that is set (see solo_robot.hpp), else
 // from the shipped file.
@@ -46,7 +51,7 @@ struct Knob {
 };
 
 #define SSL_KNOB(e, a, lo, hi, scale, expr) Knob{e, a, lo, hi, scale, [](SkillParams& p) -> double& { return expr; }}
-const std::vector<Knob>& knobs() {
+const std::vector<Knob>& all_knobs() {
   static const std::vector<Knob> k = {
       SSL_KNOB("fast_walk", "step_period_s", 0.06, 0.30, 1, p.fast_walk.step_period_s),
       SSL_KNOB("fast_walk", "double_support", 0.0, 0.4, 1, p.fast_walk.double_support),
@@ -66,6 +71,11 @@ const std::vector<Knob>& knobs() {
   return k;
 }
 #undef SSL_KNOB
+
+// What this run tunes: all of the above, or the gait alone (--control fixed keeps the file's
+// controller, for a type whose stand the tuned controller cannot hold).
+std::vector<Knob> g_knobs;
+const std::vector<Knob>& knobs() { return g_knobs; }
 
 SkillParams decode(const SkillParams& base, const Eigen::VectorXd& x) {
   SkillParams p = base;
@@ -95,9 +105,19 @@ struct Trial {
 // One walk from a settled stand at the field's left half, facing +x. `steer` holds the start
 // line the way walk_to does (turning against heading and lateral error, here from ground truth),
 // so a gait that drifts pays in speed rather than in a penalty weight.
-// `stop_s` > 0 adds that long with a zero command at the end (a stop from speed).
+struct WalkOptions {
+  bool steer = false;
+  double stop_s = 0;  // > 0: that long with a zero command at the end (a stop from speed)
+  // From the joints all at zero, as every robot of a game starts after it connects: bending
+  // from straight legs into the stand is what some controllers cannot do.
+  bool from_spawn = false;
+  double head_phase_s = 0;  // where in its scan the head starts
+};
+
 Trial walk(SoloRobot& robot, const SkillParams& p, const behaviors::WalkCommand& cmd, double seconds,
-           bool steer = false, double stop_s = 0) {
+           const WalkOptions& o = {}) {
+  const bool steer = o.steer;
+  const double stop_s = o.stop_s;
   const agent::ForwardKinematics fk(robot.player().model());
   behaviors::WalkEngine engine(fk, p);
   robot.place(-8, 0, 0);
@@ -113,14 +133,41 @@ Trial walk(SoloRobot& robot, const SkillParams& p, const behaviors::WalkCommand&
       return a;
     });
   };
-  auto stand = [&] { return engine.stand_pose(robot.player().world().self.tilt); };
+  // The head scans all the time, as the player's head scan has it do while standing and walking:
+  // its swing is a push the gait has to stand.
+  double head_s = o.head_phase_s;
+  auto with_head = [&](behaviors::JointTargets t) {
+    head_s += 0.02;
+    t[server_bridge::JointId::kNeckYaw] =
+        p.head.scan_amplitude_rad * std::sin(2 * std::numbers::pi * head_s / p.head.scan_period_s);
+    t[server_bridge::JointId::kNeckPitch] = p.head.pitch_rad;
+    return t;
+  };
+  // Standing is the engine at rest, as the stand skill has it.
+  auto stand = [&] { return with_head(engine.step({}, 0.02, robot.player().world().self.tilt)); };
   // Placed twice: a robot that lay on the ground after the last run is first brought into the
-  // stand pose, so every run starts from a settled stand, as a walk in a game does.
-  for (int i = 0; i < 25; ++i) act(stand);
-  robot.place(-8, 0, 0);
-  for (int i = 0; i < 40; ++i) act(stand);
-  const auto start = robot.truth();
+  // stand pose, so every run starts from a stand, as a walk in a game does. Two seconds of it:
+  // a controller that makes the stand itself shake falls in them.
+  if (o.from_spawn) {
+    behaviors::JointTargets zero;
+    for (auto& a : zero.angle_rad) a = 0.0;
+    // Long enough for the joints to get there from however the last run left the robot lying.
+    for (int i = 0; i < 50; ++i) act([&] { return zero; });
+    robot.place(-8, 0, 0);
+    for (int i = 0; i < 10; ++i) act([&] { return zero; });
+  } else {
+    for (int i = 0; i < 25; ++i) act(stand);
+    robot.place(-8, 0, 0);
+  }
   Trial r;
+  for (int i = 0; i < 100; ++i) {
+    act(stand);
+    if (i % 10 == 9 && robot.truth().uprightness < 0.6) {
+      r.fell = true;
+      return r;
+    }
+  }
+  const auto start = robot.truth();
   double heading = start.heading_rad, turned = 0;
   const int moving = static_cast<int>(seconds / 0.02);
   const int cycles = moving + static_cast<int>(stop_s / 0.02);
@@ -129,7 +176,7 @@ Trial walk(SoloRobot& robot, const SkillParams& p, const behaviors::WalkCommand&
   const double max_turn = engine.walking_turn_rad_s();
   for (int i = 0; i < cycles; ++i) {
     if (i == moving) command = behaviors::WalkCommand{};
-    act([&] { return engine.step(command, 0.02, robot.player().world().self.tilt); });
+    act([&] { return with_head(engine.step(command, 0.02, robot.player().world().self.tilt)); });
     if (i % 10 == 9 || i == cycles - 1) {
       last = robot.truth();
       turned += agent::wrap_angle(last.heading_rad - heading);
@@ -163,25 +210,31 @@ double score(SoloRobot& robot, const SkillParams& p, double seconds, Trial* stra
   const behaviors::WalkEngine probe(agent::ForwardKinematics(robot.player().model()), p);
   const auto max = probe.max_speed();
   const double walking_turn = probe.walking_turn_rad_s();
+  // Each run starts with the head at another point of its scan.
+  auto head = [&](int run) { return p.head.scan_period_s * run / 7; };
   double f = 0;
   for (int run = 0; run < 2; ++run) {
-    const Trial a = walk(robot, p, {max.forward_m_s, 0, 0}, seconds, true);
+    const Trial a = walk(robot, p, {max.forward_m_s, 0, 0}, seconds,
+                         {.steer = true, .from_spawn = run == 0, .head_phase_s = head(run)});
     if (straight_out && run == 0) *straight_out = a;
     f += 0.5 * (a.forward_m - std::abs(a.left_m)) / seconds;
     if (a.fell) return f - 1.0 - (seconds - a.seconds) / seconds;
   }
   for (const double share : {0.5, 0.25}) {
     const double want = share * max.forward_m_s;
-    const Trial m = walk(robot, p, {want, 0, 0}, 4, true);
+    const Trial m =
+        walk(robot, p, {want, 0, 0}, 4, {.steer = true, .head_phase_s = head(share > 0.3 ? 2 : 3)});
     if (m.fell) return f - 0.8;
     f -= 0.5 * std::abs(m.forward_m / m.seconds - want);
   }
-  const Trial b = walk(robot, p, {max.forward_m_s, 0, 0.5 * walking_turn}, 2 * seconds);
+  const Trial b =
+      walk(robot, p, {max.forward_m_s, 0, 0.5 * walking_turn}, 2 * seconds, {.head_phase_s = head(4)});
   if (b.fell) return f - 0.7;
   // Forward and sideways at once, as the approach to a kick asks.
-  const Trial d = walk(robot, p, {0.5 * max.forward_m_s, -max.left_m_s, 0}, 4);
+  const Trial d = walk(robot, p, {0.5 * max.forward_m_s, -max.left_m_s, 0}, 4, {.head_phase_s = head(5)});
   if (d.fell) return f - 0.65;
-  const Trial s = walk(robot, p, {max.forward_m_s, 0, 0}, 3, true, 2.0);
+  const Trial s =
+      walk(robot, p, {max.forward_m_s, 0, 0}, 3, {.steer = true, .stop_s = 2.0, .head_phase_s = head(6)});
   if (s.fell) return f - 0.6;
   return f;
 }
@@ -197,7 +250,9 @@ void write_params(const SkillParams& p, int type, const std::string& out) {
 
 int main(int argc, char** argv) {
   if (argc < 2) {
-    std::fprintf(stderr, "usage: tune_walk TYPE [--generations N] [--seconds S] [--seed K] [--sigma S] [--out FILE]\n");
+    std::fprintf(stderr,
+                 "usage: tune_walk TYPE [--generations N] [--seconds S] [--seed K] [--sigma S] [--out FILE] "
+                 "[--control fixed] [--check N]\n");
     return 2;
   }
   const int type = std::atoi(argv[1]);
@@ -207,6 +262,8 @@ int main(int argc, char** argv) {
   double sigma = 0.15;
   std::string out;
   bool report = false;
+  bool tune_control = true;
+  int check = 0;
   for (int i = 2; i + 1 < argc; i += 2) {
     const std::string_view a = argv[i];
     if (a == "--generations") generations = std::atoi(argv[i + 1]);
@@ -215,6 +272,10 @@ int main(int argc, char** argv) {
     else if (a == "--sigma") sigma = std::atof(argv[i + 1]);
     else if (a == "--out") out = argv[i + 1];
     else if (a == "--report") report = std::string_view(argv[i + 1]) == "on";
+    else if (a == "--check")
+      check = std::atoi(argv[i + 1]);
+    else if (a == "--control")
+      tune_control = std::string_view(argv[i + 1]) != "fixed";
     else {
       std::fprintf(stderr, "unknown option %s\n", argv[i]);
       return 2;
@@ -224,6 +285,8 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "TYPE must be 0-4\n");
     return 2;
   }
+  for (const auto& k : all_knobs())
+    if (tune_control || std::string_view(k.element) != "walk_control") g_knobs.push_back(k);
   const SkillParams base = SoloRobot::params_for(type);
   SoloRobot robot(type, [](const agent::WorldState&) { return agent::Decision::stand(); });
   robot.trainer(server_bridge::trainer::play_mode(server_bridge::PlayMode::kPlayOn));
@@ -246,12 +309,33 @@ int main(int argc, char** argv) {
         {"curve", {max.forward_m_s, 0, 0.5 * walking_turn}},
     };
     for (const auto& [name, cmd] : cases) {
-      const Trial t = walk(robot, base, cmd, 5);
-      std::printf("%-16s cmd (%.2f, %.2f, %.0f deg/s): got (%.3f, %.3f) m/s, %.0f deg/s%s\n", name, cmd.forward_m_s,
-                  cmd.left_m_s, cmd.turn_rad_s * kDeg, t.forward_m / t.seconds, t.left_m / t.seconds,
-                  t.turn_rad / t.seconds * kDeg, t.fell ? ", FELL" : "");
+      const Trial t = walk(robot, base, cmd, 5, {.from_spawn = true});
+      std::printf("%-16s cmd (%.2f, %.2f, %.0f deg/s): got (%.3f, %.3f) m/s, %.0f deg/s%s\n", name,
+                  cmd.forward_m_s, cmd.left_m_s, cmd.turn_rad_s * kDeg,
+                  t.forward_m / std::max(t.seconds, 0.02), t.left_m / std::max(t.seconds, 0.02),
+                  t.turn_rad / std::max(t.seconds, 0.02) * kDeg, t.fell ? ", FELL" : "");
     }
     return 0;
+  }
+  if (check > 0) {
+    const behaviors::WalkEngine engine(agent::ForwardKinematics(robot.player().model()), base);
+    const auto max = engine.max_speed();
+    int falls = 0;
+    double metres = 0;
+    for (int i = 0; i < check; ++i) {
+      const double head = base.head.scan_period_s * i / check;
+      const Trial a = walk(robot, base, {max.forward_m_s, 0, 0}, 10,
+                           {.steer = true, .from_spawn = true, .head_phase_s = head});
+      const Trial b = walk(robot, base, {max.forward_m_s, 0, 0.5 * engine.walking_turn_rad_s()}, 10,
+                           {.head_phase_s = head});
+      falls += a.fell + b.fell;
+      metres += a.forward_m;
+      std::printf("check %d: straight %.3f m/s%s, curve %s\n", i, a.forward_m / 10, a.fell ? " FELL" : "",
+                  b.fell ? "FELL" : "ok");
+    }
+    std::printf("check: %d falls in %d walks of 10 s; straight %.3f m/s on average\n", falls, 2 * check,
+                metres / (10.0 * check));
+    return falls > 0 ? 1 : 0;
   }
   bench::CmaEs cma(encode(base), sigma, seed);
   double best = -std::numeric_limits<double>::infinity();
