@@ -6,15 +6,17 @@
 //   tune_walk TYPE [--generations N] [--seconds S] [--seed K] [--sigma S] [--out FILE] [--report on]
 //            [--control fixed] [--check N]
 //
-// --check N walks the start parameters N times 10 s straight ahead from the spawn posture and
-// N times a 10 s curve, each with the head at another point of its scan, and prints the falls:
+// --check N walks the start parameters N times 10 s straight ahead from the spawn posture, N
+// times a 10 s curve and N times 10 s of changing commands, each with the head at another point
+// of its scan, and prints the falls:
 // a tuned gait is taken when it falls in none (the tuning itself sees one start of each).
 //
 // It starts from $SSL_SKILLS_DIR/skills_typeN.xml when that is set (see solo_robot.hpp), else
 // from the shipped file.
 //
 // Each candidate walks straight ahead twice, at half and a quarter of its top speed, a curve
-// twice as long as the straight runs, half speed with a side step, and a stop from full speed,
+// twice as long as the straight runs, half speed with a side step, a stop from full speed, and
+// 10 s of commands changing every second as in a game,
 // so that a gait that only survives one exact start or one speed does not win.
 #include <Eigen/Dense>
 
@@ -25,6 +27,7 @@
 #include <limits>
 #include <memory>
 #include <numbers>
+#include <random>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -112,7 +115,29 @@ struct WalkOptions {
   // from straight legs into the stand is what some controllers cannot do.
   bool from_spawn = false;
   double head_phase_s = 0;  // where in its scan the head starts
+  // Non-zero: every second a new command of the kinds walk_to gives in a game (a fast curve, a
+  // turn on the spot, a slow oblique approach, backing off while turning, a stop), drawn from
+  // this seed: the changes between them are what the fixed-command runs never see.
+  unsigned changes_seed = 0;
 };
+
+behaviors::WalkCommand game_like_command(std::mt19937& rng, const behaviors::WalkEngine& engine) {
+  const auto max = engine.max_speed();
+  const double walking_turn = engine.walking_turn_rad_s();
+  std::uniform_real_distribution<double> u(-1, 1);
+  switch (std::uniform_int_distribution<int>(0, 4)(rng)) {
+    case 0:
+      return {max.forward_m_s, 0, u(rng) * walking_turn};
+    case 1:
+      return {0, 0, u(rng) > 0 ? max.turn_rad_s : -max.turn_rad_s};
+    case 2:
+      return {(0.4 + 0.2 * u(rng)) * max.forward_m_s, u(rng) * max.left_m_s, u(rng) * walking_turn};
+    case 3:
+      return {-0.15 + 0.1 * u(rng), 0, u(rng) * max.turn_rad_s};
+    default:
+      return {};
+  }
+}
 
 Trial walk(SoloRobot& robot, const SkillParams& p, const behaviors::WalkCommand& cmd, double seconds,
            const WalkOptions& o = {}) {
@@ -174,7 +199,9 @@ Trial walk(SoloRobot& robot, const SkillParams& p, const behaviors::WalkCommand&
   server_bridge::RobotTruth last = start;
   behaviors::WalkCommand command = cmd;
   const double max_turn = engine.walking_turn_rad_s();
+  std::mt19937 rng(o.changes_seed);
   for (int i = 0; i < cycles; ++i) {
+    if (o.changes_seed && i % 50 == 0 && i < moving) command = game_like_command(rng, engine);
     if (i == moving) command = behaviors::WalkCommand{};
     act([&] { return with_head(engine.step(command, 0.02, robot.player().world().self.tilt)); });
     if (i % 10 == 9 || i == cycles - 1) {
@@ -236,6 +263,8 @@ double score(SoloRobot& robot, const SkillParams& p, double seconds, Trial* stra
   const Trial s =
       walk(robot, p, {max.forward_m_s, 0, 0}, 3, {.steer = true, .stop_s = 2.0, .head_phase_s = head(6)});
   if (s.fell) return f - 0.6;
+  const Trial g = walk(robot, p, {}, 10, {.head_phase_s = head(1), .changes_seed = 1});
+  if (g.fell) return f - 0.55;
   return f;
 }
 
@@ -328,12 +357,15 @@ int main(int argc, char** argv) {
                            {.steer = true, .from_spawn = true, .head_phase_s = head});
       const Trial b = walk(robot, base, {max.forward_m_s, 0, 0.5 * engine.walking_turn_rad_s()}, 10,
                            {.head_phase_s = head});
-      falls += a.fell + b.fell;
+      // Seeds other than the tuning's (1).
+      const Trial c =
+          walk(robot, base, {}, 10, {.head_phase_s = head, .changes_seed = 100u + static_cast<unsigned>(i)});
+      falls += a.fell + b.fell + c.fell;
       metres += a.forward_m;
-      std::printf("check %d: straight %.3f m/s%s, curve %s\n", i, a.forward_m / 10, a.fell ? " FELL" : "",
-                  b.fell ? "FELL" : "ok");
+      std::printf("check %d: straight %.3f m/s%s, curve %s, changing commands %s\n", i, a.forward_m / 10,
+                  a.fell ? " FELL" : "", b.fell ? "FELL" : "ok", c.fell ? "FELL" : "ok");
     }
-    std::printf("check: %d falls in %d walks of 10 s; straight %.3f m/s on average\n", falls, 2 * check,
+    std::printf("check: %d falls in %d walks of 10 s; straight %.3f m/s on average\n", falls, 3 * check,
                 metres / (10.0 * check));
     return falls > 0 ? 1 : 0;
   }
