@@ -4,7 +4,7 @@
 // attributes of skills_typeN.xml and, with --out, writes the patched file.
 //
 //   tune_walk TYPE [--generations N] [--seconds S] [--seed K] [--sigma S] [--out FILE] [--report on]
-//            [--control fixed] [--check N]
+//            [--control fixed] [--check N] [--game-runs N]
 //
 // --check N walks the start parameters N times 10 s straight ahead from the spawn posture, N
 // times a 10 s curve and N times 10 s of changing commands, each with the head at another point
@@ -79,6 +79,8 @@ const std::vector<Knob>& all_knobs() {
 // controller, for a type whose stand the tuned controller cannot hold).
 std::vector<Knob> g_knobs;
 const std::vector<Knob>& knobs() { return g_knobs; }
+// How many runs of changing commands each candidate walks (seeds 1..N; --check uses others).
+int g_game_runs = 1;
 
 SkillParams decode(const SkillParams& base, const Eigen::VectorXd& x) {
   SkillParams p = base;
@@ -263,8 +265,11 @@ double score(SoloRobot& robot, const SkillParams& p, double seconds, Trial* stra
   const Trial s =
       walk(robot, p, {max.forward_m_s, 0, 0}, 3, {.steer = true, .stop_s = 2.0, .head_phase_s = head(6)});
   if (s.fell) return f - 0.6;
-  const Trial g = walk(robot, p, {}, 10, {.head_phase_s = head(1), .changes_seed = 1});
-  if (g.fell) return f - 0.55;
+  for (int k = 0; k < g_game_runs; ++k) {
+    const Trial g = walk(robot, p, {}, 10,
+                         {.head_phase_s = head(1 + 2 * k), .changes_seed = 1u + static_cast<unsigned>(k)});
+    if (g.fell) return f - 0.55 + 0.05 * k;
+  }
   return f;
 }
 
@@ -281,7 +286,7 @@ int main(int argc, char** argv) {
   if (argc < 2) {
     std::fprintf(stderr,
                  "usage: tune_walk TYPE [--generations N] [--seconds S] [--seed K] [--sigma S] [--out FILE] "
-                 "[--control fixed] [--check N]\n");
+                 "[--control fixed] [--check N] [--game-runs N]\n");
     return 2;
   }
   const int type = std::atoi(argv[1]);
@@ -303,6 +308,8 @@ int main(int argc, char** argv) {
     else if (a == "--report") report = std::string_view(argv[i + 1]) == "on";
     else if (a == "--check")
       check = std::atoi(argv[i + 1]);
+    else if (a == "--game-runs")
+      g_game_runs = std::max(0, std::atoi(argv[i + 1]));
     else if (a == "--control")
       tune_control = std::string_view(argv[i + 1]) != "fixed";
     else {
