@@ -4,12 +4,13 @@
 // attributes of skills_typeN.xml and, with --out, writes the patched file.
 //
 //   tune_walk TYPE [--generations N] [--seconds S] [--seed K] [--sigma S] [--out FILE] [--report on]
-//            [--control fixed] [--check N] [--game-runs N]
+//            [--control fixed] [--check N] [--game-runs N] [--game-seed S]
 //
 // --check N walks the start parameters N times 10 s straight ahead from the spawn posture, N
-// times a 10 s curve and N times 10 s of changing commands, each with the head at another point
-// of its scan, and prints the falls:
-// a tuned gait is taken when it falls in none (the tuning itself sees one start of each).
+// times a 10 s curve and N times 10 s of changing commands (seeds from 1000, which the tuning's
+// --game-seed 1-900 and --game-runs up to 99 never reach), each with the head at another point
+// of its scan, prints the falls and exits 1 if there were any: the tuning sees one start of
+// each, so a tuned gait is checked so before it is shipped.
 //
 // It starts from $SSL_SKILLS_DIR/skills_typeN.xml when that is set (see solo_robot.hpp), else
 // from the shipped file.
@@ -79,8 +80,10 @@ const std::vector<Knob>& all_knobs() {
 // controller, for a type whose stand the tuned controller cannot hold).
 std::vector<Knob> g_knobs;
 const std::vector<Knob>& knobs() { return g_knobs; }
-// How many runs of changing commands each candidate walks (seeds 1..N; --check uses others).
+// How many runs of changing commands each candidate walks, and the seed of the first (the
+// others follow it); --check uses seeds from 1000.
 int g_game_runs = 1;
+unsigned g_game_seed = 1;
 
 SkillParams decode(const SkillParams& base, const Eigen::VectorXd& x) {
   SkillParams p = base;
@@ -266,9 +269,10 @@ double score(SoloRobot& robot, const SkillParams& p, double seconds, Trial* stra
       walk(robot, p, {max.forward_m_s, 0, 0}, 3, {.steer = true, .stop_s = 2.0, .head_phase_s = head(6)});
   if (s.fell) return f - 0.6;
   for (int k = 0; k < g_game_runs; ++k) {
-    const Trial g = walk(robot, p, {}, 10,
-                         {.head_phase_s = head(1 + 2 * k), .changes_seed = 1u + static_cast<unsigned>(k)});
-    if (g.fell) return f - 0.55 + 0.05 * k;
+    const Trial g =
+        walk(robot, p, {}, 10,
+             {.head_phase_s = head(1 + 2 * k), .changes_seed = g_game_seed + static_cast<unsigned>(k)});
+    if (g.fell) return f - 0.55 + 0.05 * k;  // surviving more of them ranks higher
   }
   return f;
 }
@@ -286,7 +290,7 @@ int main(int argc, char** argv) {
   if (argc < 2) {
     std::fprintf(stderr,
                  "usage: tune_walk TYPE [--generations N] [--seconds S] [--seed K] [--sigma S] [--out FILE] "
-                 "[--control fixed] [--check N] [--game-runs N]\n");
+                 "[--control fixed] [--check N] [--game-runs N] [--game-seed S]\n");
     return 2;
   }
   const int type = std::atoi(argv[1]);
@@ -309,7 +313,9 @@ int main(int argc, char** argv) {
     else if (a == "--check")
       check = std::atoi(argv[i + 1]);
     else if (a == "--game-runs")
-      g_game_runs = std::max(0, std::atoi(argv[i + 1]));
+      g_game_runs = std::clamp(std::atoi(argv[i + 1]), 0, 99);
+    else if (a == "--game-seed")
+      g_game_seed = static_cast<unsigned>(std::clamp(std::atoi(argv[i + 1]), 1, 900));
     else if (a == "--control")
       tune_control = std::string_view(argv[i + 1]) != "fixed";
     else {
@@ -364,9 +370,8 @@ int main(int argc, char** argv) {
                            {.steer = true, .from_spawn = true, .head_phase_s = head});
       const Trial b = walk(robot, base, {max.forward_m_s, 0, 0.5 * engine.walking_turn_rad_s()}, 10,
                            {.head_phase_s = head});
-      // Seeds other than the tuning's (1).
       const Trial c =
-          walk(robot, base, {}, 10, {.head_phase_s = head, .changes_seed = 100u + static_cast<unsigned>(i)});
+          walk(robot, base, {}, 10, {.head_phase_s = head, .changes_seed = 1000u + static_cast<unsigned>(i)});
       falls += a.fell + b.fell + c.fell;
       metres += a.forward_m;
       std::printf("check %d: straight %.3f m/s%s, curve %s, changing commands %s\n", i, a.forward_m / 10,
