@@ -34,6 +34,7 @@
 #include <vector>
 
 #include "behaviors/motion/walk_engine.hpp"
+#include "behaviors/skills/head_scan.hpp"
 #include "cma_es.hpp"
 #include "skills_file_patch.hpp"
 #include "solo_robot.hpp"
@@ -146,8 +147,6 @@ behaviors::WalkCommand game_like_command(std::mt19937& rng, const behaviors::Wal
 
 Trial walk(SoloRobot& robot, const SkillParams& p, const behaviors::WalkCommand& cmd, double seconds,
            const WalkOptions& o = {}) {
-  const bool steer = o.steer;
-  const double stop_s = o.stop_s;
   const agent::ForwardKinematics fk(robot.player().model());
   behaviors::WalkEngine engine(fk, p);
   robot.place(-8, 0, 0);
@@ -165,14 +164,15 @@ Trial walk(SoloRobot& robot, const SkillParams& p, const behaviors::WalkCommand&
   };
   // The head scans all the time, as the player's head scan has it do while standing and walking:
   // its swing is a push the gait has to stand.
-  double head_s = o.head_phase_s;
+  behaviors::HeadScan scan;
   auto with_head = [&](behaviors::JointTargets t) {
-    head_s += 0.02;
-    t[server_bridge::JointId::kNeckYaw] =
-        p.head.scan_amplitude_rad * std::sin(2 * std::numbers::pi * head_s / p.head.scan_period_s);
-    t[server_bridge::JointId::kNeckPitch] = p.head.pitch_rad;
+    scan.step({robot.player().world(), p, 0.02}, t);
     return t;
   };
+  for (double s = 0; s < o.head_phase_s; s += 0.02) {
+    behaviors::JointTargets skipped;
+    scan.step({robot.player().world(), p, 0.02}, skipped);
+  }
   // Standing is the engine at rest, as the stand skill has it.
   auto stand = [&] { return with_head(engine.step({}, 0.02, robot.player().world().self.tilt)); };
   // Placed twice: a robot that lay on the ground after the last run is first brought into the
@@ -200,7 +200,7 @@ Trial walk(SoloRobot& robot, const SkillParams& p, const behaviors::WalkCommand&
   const auto start = robot.truth();
   double heading = start.heading_rad, turned = 0;
   const int moving = static_cast<int>(seconds / 0.02);
-  const int cycles = moving + static_cast<int>(stop_s / 0.02);
+  const int cycles = moving + static_cast<int>(o.stop_s / 0.02);
   server_bridge::RobotTruth last = start;
   behaviors::WalkCommand command = cmd;
   const double max_turn = engine.walking_turn_rad_s();
@@ -218,14 +218,14 @@ Trial walk(SoloRobot& robot, const SkillParams& p, const behaviors::WalkCommand&
         r.seconds = 0.02 * (i + 1);
         break;
       }
-      if (steer && i < moving) {
+      if (o.steer && i < moving) {
         const double lateral = last.torso_m.y() - start.torso_m.y();  // start faces +x
         const double heading_error = agent::wrap_angle(last.heading_rad - start.heading_rad);
         command.turn_rad_s = std::clamp(-2.0 * heading_error - 1.0 * lateral, -max_turn, max_turn);
       }
     }
   }
-  if (!r.fell) r.seconds = seconds + stop_s;
+  if (!r.fell) r.seconds = seconds + o.stop_s;
   const Eigen::Vector2d d(last.torso_m.x() - start.torso_m.x(), last.torso_m.y() - start.torso_m.y());
   const double c = std::cos(start.heading_rad), s = std::sin(start.heading_rad);
   r.forward_m = c * d.x() + s * d.y();
