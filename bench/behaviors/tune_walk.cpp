@@ -108,7 +108,7 @@ Eigen::VectorXd encode(const SkillParams& base) {
 struct Trial {
   double forward_m = 0, left_m = 0, turn_rad = 0;
   bool fell = false;
-  double seconds = 0;
+  double seconds = 0;  // how long it walked: to the fall, or 0 when it fell in the stand before
 };
 
 // One walk from a settled stand at the field's left half, facing +x. `steer` holds the start
@@ -176,8 +176,8 @@ Trial walk(SoloRobot& robot, const SkillParams& p, const behaviors::WalkCommand&
   // Standing is the engine at rest, as the stand skill has it.
   auto stand = [&] { return with_head(engine.step({}, 0.02, robot.player().world().self.tilt)); };
   // Placed twice: a robot that lay on the ground after the last run is first brought into the
-  // stand pose, so every run starts from a stand, as a walk in a game does. Two seconds of it:
-  // a controller that makes the stand itself shake falls in them.
+  // stand pose (or the spawn posture), so every run starts from a stand, as a walk in a game
+  // does. Two seconds of it: a controller that makes the stand itself shake falls in them.
   if (o.from_spawn) {
     behaviors::JointTargets zero;
     for (auto& a : zero.angle_rad) a = 0.0;
@@ -236,8 +236,8 @@ Trial walk(SoloRobot& robot, const SkillParams& p, const behaviors::WalkCommand&
 
 // Higher is better: metres per second straight ahead over two runs (their start differs with
 // whatever the previous run left), less what the gait gets wrong at the speeds between the slow
-// and the fast gait, in a curve, stepping sideways and when stopping from full speed; a fall costs more than
-// any speed earns.
+// and the fast gait, in a curve, stepping sideways, when stopping from full speed and under
+// commands that change as in a game; a fall costs more than any speed earns.
 double score(SoloRobot& robot, const SkillParams& p, double seconds, Trial* straight_out = nullptr) {
   const behaviors::WalkEngine probe(agent::ForwardKinematics(robot.player().model()), p);
   const auto max = probe.max_speed();
