@@ -20,6 +20,10 @@ struct KeyframeSequence {
   // A get-up that first lies straight and still, to start from the posture it is tuned from
   // (behaviors/skills/get_up.hpp).
   bool lie_first = false;
+  // When the lying torso counts as still: turning slower than still_rad_s for still_cycles
+  // cycles in a row. A throw from the back needs a stiller start than a push up from the front.
+  double still_rad_s = 0.3;
+  int still_cycles = 5;
   double total_s() const;
 };
 

@@ -132,6 +132,8 @@ SkillParams read(const core::XmlDocument& doc) {
     const std::string name = m.attribute("name");
     KeyframeSequence seq{name, read_frames(m)};
     seq.lie_first = m.get_or<bool>("lie_first", false);
+    seq.still_rad_s = m.get_in_or<double>("still_rad_s", 0.05, 5.0, seq.still_rad_s);
+    seq.still_cycles = m.get_in_or<int>("still_cycles", 1, 50, seq.still_cycles);
     if (name == "get_up_front") p.get_up_front = std::move(seq);
     else if (name == "get_up_back") p.get_up_back = std::move(seq);
     else m.fail("unknown motion '" + name + "' (get_up_front, get_up_back)");

@@ -28,11 +28,11 @@ bool StillnessWatch::update(const agent::TorsoTilt& tilt, double dt_s) {
   const Eigen::Vector3d up = tilt.up.normalized();
   if (has_last_ && dt_s > 0) {
     const double turned = std::acos(std::clamp(up.dot(last_), -1.0, 1.0));
-    cycles_ = turned / dt_s < kRate_rad_s ? cycles_ + 1 : 0;
+    cycles_ = turned / dt_s < rate_rad_s_ ? cycles_ + 1 : 0;
   }
   last_ = up;
   has_last_ = true;
-  return cycles_ >= kCycles;
+  return cycles_ >= cycles_needed_;
 }
 
 bool LyingPhase::done(const agent::TorsoTilt& tilt, const agent::JointAngles& joints, double dt_s) {
@@ -44,6 +44,7 @@ bool LyingPhase::done(const agent::TorsoTilt& tilt, const agent::JointAngles& jo
 void GetUp::start(const SkillContext& ctx, const agent::Decision& d) {
   (void)d;
   attempts_ = 0;
+  phases_ = {};
   begin(ctx);
 }
 
@@ -53,7 +54,7 @@ void GetUp::begin(const SkillContext& ctx) {
   front_ = fall == agent::FallState::kFallenFront ||
            (fall != agent::FallState::kFallenBack && ctx.world.self.tilt.pitch_rad() >= 0);
   lying_ = motion(ctx).lie_first;
-  lying_phase_.reset();
+  lying_phase_.reset(motion(ctx));
   ++attempts_;
   settle_s_ = 0;
   if (!lying_) play(ctx);
@@ -71,6 +72,7 @@ void GetUp::play(const SkillContext& ctx) {
 Status GetUp::step(const SkillContext& ctx, SkillOutput& out) {
   out.owns_head = true;
   if (lying_) {
+    phases_.lying_s += ctx.dt_s;
     if (lying_phase_.done(ctx.world.self.tilt, ctx.world.self.joints, ctx.dt_s)) {
       play(ctx);
     } else {
@@ -79,6 +81,7 @@ Status GetUp::step(const SkillContext& ctx, SkillOutput& out) {
     }
   }
   if (!player_.done()) {
+    phases_.motion_s += ctx.dt_s;
     out.targets = player_.step(ctx.dt_s);
     out.targets[JointId::kNeckYaw] = 0.0;
     out.targets[JointId::kNeckPitch] = 0.0;
@@ -90,6 +93,7 @@ Status GetUp::step(const SkillContext& ctx, SkillOutput& out) {
   out.targets = engine_->stand_pose(ctx.world.self.tilt);
   if (settle_s_ == 0) still_.reset();
   settle_s_ += ctx.dt_s;
+  phases_.settle_s += ctx.dt_s;
   const bool still = still_.update(ctx.world.self.tilt, ctx.dt_s);
   if (settle_s_ < 0.3 || (!still && settle_s_ < kMaxSettle_s)) return Status::kRunning;
   if (ctx.world.self.fall == agent::FallState::kUpright) return Status::kDone;

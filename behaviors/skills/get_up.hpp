@@ -30,6 +30,8 @@ class StillnessWatch {
  public:
   static constexpr double kRate_rad_s = 0.3;
   static constexpr int kCycles = 5;
+  explicit StillnessWatch(double rate_rad_s = kRate_rad_s, int cycles = kCycles)
+      : rate_rad_s_(rate_rad_s), cycles_needed_(cycles) {}
   void reset() {
     cycles_ = 0;
     has_last_ = false;
@@ -38,19 +40,22 @@ class StillnessWatch {
   bool update(const agent::TorsoTilt& tilt, double dt_s);
 
  private:
+  double rate_rad_s_;
+  int cycles_needed_;
   Eigen::Vector3d last_ = Eigen::Vector3d::UnitZ();
   bool has_last_ = false;
   int cycles_ = 0;
 };
 
 // The lying phase of a `lie_first` get-up, shared by the skill and its tuner so that both end
-// it alike: over once the joints are in lying_pose() and the torso is still, but not before
-// the shortest time that takes and not after the longest a fall takes to settle.
+// it alike: over once the joints are in lying_pose() and the torso is still by the motion's own
+// stillness (KeyframeSequence::still_rad_s, still_cycles), but not before the shortest time
+// that takes and not after the longest a fall takes to settle.
 class LyingPhase {
  public:
   static constexpr double kMin_s = 0.2, kMax_s = 1.5;
-  void reset() {
-    still_.reset();
+  void reset(const KeyframeSequence& motion) {
+    still_ = StillnessWatch(motion.still_rad_s, motion.still_cycles);
     elapsed_s_ = 0;
   }
   // One cycle of lying with this perception; true once the motion may start.
@@ -72,6 +77,11 @@ class GetUp final : public Behaviour {
   Status step(const SkillContext& ctx, SkillOutput& out) override;
   bool abortable() const override { return false; }
   int attempts() const { return attempts_; }
+  // Where the time of this get-up went so far, over all its attempts.
+  struct Phases {
+    double lying_s = 0, motion_s = 0, settle_s = 0;
+  };
+  const Phases& phases() const { return phases_; }
 
  private:
   void begin(const SkillContext& ctx);
@@ -85,6 +95,7 @@ class GetUp final : public Behaviour {
   bool lying_ = false;  // in the lying phase
   int attempts_ = 0;
   double settle_s_ = 0;
+  Phases phases_;
 };
 
 }  // namespace ssl::behaviors

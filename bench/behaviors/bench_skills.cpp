@@ -4,10 +4,11 @@
 // takes a minute or two.
 #include <algorithm>
 #include <chrono>
-#include <memory>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <numbers>
+#include <span>
 #include <string_view>
 #include <vector>
 
@@ -126,13 +127,14 @@ WalkRun walk(int type, const behaviors::WalkCommand& cmd, double seconds, Locali
 // up within 10 s.
 struct GetUpFigures {
   double median_s = -1, worst_s = -1;
+  double lying_s = -1, motion_s = -1, settle_s = -1;  // medians of the get-ups' phases
   int retried = 0, failed = 0;
 };
 
-GetUpFigures get_up_figures(int type, bool front) {
-  std::vector<double> times;
+GetUpFigures get_up_figures(int type, bool front, std::span<const behaviors::testing::Push> pushes) {
+  std::vector<double> times, lying, motion, settle;
   GetUpFigures f;
-  for (const auto& push : behaviors::testing::kPushes) {
+  for (const auto& push : pushes) {
     const auto g = behaviors::testing::get_up_trial(type, front, push);
     if (!g.up) {
       ++f.failed;
@@ -140,8 +142,14 @@ GetUpFigures get_up_figures(int type, bool front) {
     }
     if (g.attempts > 1) ++f.retried;
     times.push_back(g.seconds);
+    lying.push_back(g.phases.lying_s);
+    motion.push_back(g.phases.motion_s);
+    settle.push_back(g.phases.settle_s);
   }
   f.median_s = quantile(times, 0.5);
+  f.lying_s = quantile(lying, 0.5);
+  f.motion_s = quantile(motion, 0.5);
+  f.settle_s = quantile(settle, 0.5);
   f.worst_s = quantile(times, 1.0);
   return f;
 }
@@ -183,55 +191,68 @@ KickRun kick(int type, double target_distance_m, behaviors::ThinkTime& think) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  // "walk": the walk table only (for tuning with SSL_SKILLS_DIR, see solo_robot.hpp).
-  const bool walk_only = argc > 1 && std::string_view(argv[1]) == "walk";
+  // "walk" or "get_up": that table only (for tuning with SSL_SKILLS_DIR, see solo_robot.hpp);
+  // "get_up other": the get-up table after the twelve pushes the tuner never uses.
+  const std::string_view only = argc > 1 ? std::string_view(argv[1]) : std::string_view();
+  const bool walk_only = only == "walk", get_up_only = only == "get_up";
+  const bool other_pushes = get_up_only && argc > 2 && std::string_view(argv[2]) == "other";
+  const std::span<const behaviors::testing::Push> pushes =
+      other_pushes ? std::span<const behaviors::testing::Push>(behaviors::testing::kOtherPushes)
+                   : std::span<const behaviors::testing::Push>(behaviors::testing::kPushes);
   constexpr double kDeg = 180 / std::numbers::pi;
   std::printf("bench_skills: on the in-process stand-in, ground truth from the trainer port\n\n");
-  std::printf("%-5s %10s %10s %10s %12s %8s %8s %8s %8s\n", "type", "fwd m/s", "side m/s", "turn deg/s",
-              "falls/min", "loc p50", "loc p90", "hdg p50", "hdg p90");
-  for (int type = 0; type < 5; ++type) {
-    const behaviors::WalkEngine engine(agent::ForwardKinematics(server_bridge::nao_model(type)),
-                                       SoloRobot::params_for(type));
-    const auto max = engine.max_speed();
-    LocalizationErrors loc;
-    const WalkRun fwd = walk(type, {max.forward_m_s, 0, 0}, 10, &loc);
-    const WalkRun side = walk(type, {0, max.left_m_s, 0}, 10, &loc);
-    const WalkRun turn = walk(type, {0, 0, max.turn_rad_s}, 10, &loc);
-    // Falls per minute over a minute of mixed commands: forward, curve, sideways, back.
-    const WalkRun curve = walk(type, {max.forward_m_s, 0, 0.5 * engine.walking_turn_rad_s()}, 20, &loc);
-    const WalkRun oblique = walk(type, {0.5 * max.forward_m_s, -max.left_m_s, 0}, 20, &loc);
-    const WalkRun back_turn = walk(type, {-0.1, 0, -max.turn_rad_s}, 20, &loc);
-    const std::pair<const char*, const WalkRun*> runs[] = {{"forward", &fwd},     {"sideways", &side},
-                                                           {"turn", &turn},       {"curve", &curve},
-                                                           {"oblique", &oblique}, {"back+turn", &back_turn}};
-    int falls = 0;
-    for (const auto& [name, run] : runs) falls += run->falls;
-    if (falls > 0) {
-      // When the first fall came says whether the gait or the start from the stand fell.
-      std::fprintf(stderr, "type %d falls by run (first at):", type);
-      for (const auto& [name, run] : runs)
-        if (run->falls > 0) std::fprintf(stderr, " %s %d (%.2f s)", name, run->falls, run->first_fall_s);
-      std::fprintf(stderr, "\n");
+  if (!get_up_only) {
+    std::printf("%-5s %10s %10s %10s %12s %8s %8s %8s %8s\n", "type", "fwd m/s", "side m/s", "turn deg/s",
+                "falls/min", "loc p50", "loc p90", "hdg p50", "hdg p90");
+    for (int type = 0; type < 5; ++type) {
+      const behaviors::WalkEngine engine(agent::ForwardKinematics(server_bridge::nao_model(type)),
+                                         SoloRobot::params_for(type));
+      const auto max = engine.max_speed();
+      LocalizationErrors loc;
+      const WalkRun fwd = walk(type, {max.forward_m_s, 0, 0}, 10, &loc);
+      const WalkRun side = walk(type, {0, max.left_m_s, 0}, 10, &loc);
+      const WalkRun turn = walk(type, {0, 0, max.turn_rad_s}, 10, &loc);
+      // Falls per minute over a minute of mixed commands: forward, curve, sideways, back.
+      const WalkRun curve = walk(type, {max.forward_m_s, 0, 0.5 * engine.walking_turn_rad_s()}, 20, &loc);
+      const WalkRun oblique = walk(type, {0.5 * max.forward_m_s, -max.left_m_s, 0}, 20, &loc);
+      const WalkRun back_turn = walk(type, {-0.1, 0, -max.turn_rad_s}, 20, &loc);
+      const std::pair<const char*, const WalkRun*> runs[] = {
+          {"forward", &fwd}, {"sideways", &side},   {"turn", &turn},
+          {"curve", &curve}, {"oblique", &oblique}, {"back+turn", &back_turn}};
+      int falls = 0;
+      for (const auto& [name, run] : runs) falls += run->falls;
+      if (falls > 0) {
+        // When the first fall came says whether the gait or the start from the stand fell.
+        std::fprintf(stderr, "type %d falls by run (first at):", type);
+        for (const auto& [name, run] : runs)
+          if (run->falls > 0) std::fprintf(stderr, " %s %d (%.2f s)", name, run->falls, run->first_fall_s);
+        std::fprintf(stderr, "\n");
+      }
+      std::printf("%-5d %10.3f %10.3f %10.1f %12.2f", type, fwd.forward_m / 10, side.left_m / 10,
+                  turn.turn_rad / 10 * kDeg, falls / 1.5);
+      std::printf(" %8.3f %8.3f %8.1f %8.1f\n", quantile(loc.position_m, 0.5), quantile(loc.position_m, 0.9),
+                  quantile(loc.heading_rad, 0.5) * kDeg, quantile(loc.heading_rad, 0.9) * kDeg);
     }
-    std::printf("%-5d %10.3f %10.3f %10.1f %12.2f", type, fwd.forward_m / 10, side.left_m / 10,
-                turn.turn_rad / 10 * kDeg, falls / 1.5);
-    std::printf(" %8.3f %8.3f %8.1f %8.1f\n", quantile(loc.position_m, 0.5), quantile(loc.position_m, 0.9),
-                quantile(loc.heading_rad, 0.5) * kDeg, quantile(loc.heading_rad, 0.9) * kDeg);
+    std::printf(
+        "(loc: self-localization error while walking, every 0.2 s of the walk runs after their first "
+        "second:\n"
+        " position median and p90 in m, heading median and p90 in degrees)\n");
   }
-  std::printf("(loc: self-localization error while walking, every 0.2 s of the walk runs after their first second:\n"
-              " position median and p90 in m, heading median and p90 in degrees)\n");
   if (walk_only) return 0;
   std::printf(
       "\nget-up after %zu pushes each, from lying to standing (s): median, slowest; pushes that needed a\n"
-      "second attempt, and that were not up within 10 s\n",
-      std::size(behaviors::testing::kPushes));
-  std::printf("%-5s %-6s %8s %8s %8s %8s\n", "type", "from", "median", "slowest", "retried", "failed");
+      "second attempt, and that were not up within 10 s; the medians of the get-up's phases (s): lying\n"
+      "straight and still first, the motion, holding the stand until the torso is still\n",
+      pushes.size());
+  std::printf("%-5s %-6s %8s %8s %8s %8s %8s %8s %8s\n", "type", "from", "median", "slowest", "retried",
+              "failed", "lying", "motion", "settle");
   for (int type = 0; type < 5; ++type)
     for (const bool front : {true, false}) {
-      const GetUpFigures g = get_up_figures(type, front);
-      std::printf("%-5d %-6s %8.2f %8.2f %8d %8d\n", type, front ? "front" : "back", g.median_s, g.worst_s,
-                  g.retried, g.failed);
+      const GetUpFigures g = get_up_figures(type, front, pushes);
+      std::printf("%-5d %-6s %8.2f %8.2f %8d %8d %8.2f %8.2f %8.2f\n", type, front ? "front" : "back",
+                  g.median_s, g.worst_s, g.retried, g.failed, g.lying_s, g.motion_s, g.settle_s);
     }
+  if (get_up_only) return 0;
   std::printf("\n%-5s %-6s %10s %10s %12s %6s\n", "type", "kick", "target m", "dist m", "dir err deg", "fell");
   behaviors::ThinkTime think;
   for (int type = 0; type < 5; ++type)

@@ -8,7 +8,7 @@
 //
 //   tune_get_up TYPE front|back [--generations N] [--seed K] [--sigma S] [--frames F] [--trials T]
 //               [--out FILE] [--trace on] [--asymmetric on] [--goal roll] [--lie-first on|off]
-//               [--duration-weight W]
+//               [--duration-weight W] [--still-rad-s R] [--still-cycles N] [--stand-duration on]
 //
 // Each candidate is scored by the mean over T attempts (each starts from however the robot
 // came to rest, which varies). A motion marked lie_first (or any, with --lie-first on) starts
@@ -66,6 +66,10 @@ constexpr Slot kSlots[] = {
 };
 constexpr int kSlotCount = static_cast<int>(std::size(kSlots));
 constexpr double kMinDuration = 0.06, kMaxDuration = 0.8;
+// --stand-duration on: the duration of the last frame (the rise into the stand, otherwise kept
+// as shipped) is searched too, in this range.
+constexpr double kMinStand = 0.2, kMaxStand = 0.8;
+bool g_tune_stand = false;
 
 // --asymmetric: each frame sets both sides (a roll onto the front needs them to differ); the
 // left side's values are searched in the right side's (mirrored) coordinates.
@@ -76,6 +80,10 @@ bool g_roll = false;
 // Whether the tuned motion starts lying straight and still (KeyframeSequence::lie_first): the
 // shipped motion's setting unless --lie-first says otherwise.
 bool g_lie_first = false;
+// When its lying torso counts as still (KeyframeSequence::still_rad_s, still_cycles): the
+// shipped motion's unless --still-rad-s / --still-cycles say otherwise.
+double g_still_rad_s = behaviors::StillnessWatch::kRate_rad_s;
+int g_still_cycles = behaviors::StillnessWatch::kCycles;
 // --duration-weight: the score's cost per second of motion (a faster get-up is worth this much).
 double g_duration_weight = 0.15;
 
@@ -101,6 +109,8 @@ KeyframeSequence decode(const Eigen::VectorXd& x, int frames, const behaviors::K
   KeyframeSequence seq;
   seq.name = "tuned";
   seq.lie_first = g_lie_first;
+  seq.still_rad_s = g_still_rad_s;
+  seq.still_cycles = g_still_cycles;
   const int n = per_frame();
   for (int f = 0; f < frames; ++f) {
     behaviors::Keyframe k;
@@ -110,13 +120,21 @@ KeyframeSequence decode(const Eigen::VectorXd& x, int frames, const behaviors::K
     k.duration_s = kMinDuration + std::clamp(x[f * n + n - 1], 0.0, 1.0) * (kMaxDuration - kMinDuration);
     seq.frames.push_back(k);
   }
-  if (!g_roll) seq.frames.push_back(last);
+  if (!g_roll) {
+    seq.frames.push_back(last);
+    if (g_tune_stand)
+      seq.frames.back().duration_s =
+          kMinStand + std::clamp(x[frames * n], 0.0, 1.0) * (kMaxStand - kMinStand);
+  }
   return seq;
 }
 
 Eigen::VectorXd encode(const KeyframeSequence& seq, int frames) {
   const int n = per_frame();
-  Eigen::VectorXd x = Eigen::VectorXd::Constant(frames * n, 0.5);
+  Eigen::VectorXd x = Eigen::VectorXd::Constant(frames * n + (g_tune_stand ? 1 : 0), 0.5);
+  if (g_tune_stand && !seq.frames.empty())
+    x[frames * n] =
+        std::clamp((seq.frames.back().duration_s - kMinStand) / (kMaxStand - kMinStand), 0.0, 1.0);
   JointTargets carried;
   const int tuned = static_cast<int>(seq.frames.size()) - (g_roll ? 0 : 1);
   // Frames beyond the start motion's own begin as copies of its last one (the added frame
@@ -212,6 +230,7 @@ Outcome attempt(SoloRobot& robot, const behaviors::SkillParams& params, const Ke
   // back needs the same start every time); so does every attempt here.
   if (seq.lie_first) {
     behaviors::LyingPhase phase;
+    phase.reset(seq);
     do {
       act([] { return behaviors::lying_pose(); });
     } while (!phase.done(robot.player().world().self.tilt, robot.player().world().self.joints, 0.02));
@@ -321,8 +340,15 @@ Outcome attempt(SoloRobot& robot, const behaviors::SkillParams& params, const Ke
 std::string motion_xml(const KeyframeSequence& seq, bool front) {
   std::string x;
   char buf[160];
-  std::snprintf(buf, sizeof buf, "  <motion name=\"%s\"%s>\n", front ? "get_up_front" : "get_up_back",
-                seq.lie_first ? " lie_first=\"true\"" : "");
+  std::string still;
+  if (seq.still_rad_s != behaviors::StillnessWatch::kRate_rad_s ||
+      seq.still_cycles != behaviors::StillnessWatch::kCycles) {
+    std::snprintf(buf, sizeof buf, " still_rad_s=\"%g\" still_cycles=\"%d\"", seq.still_rad_s,
+                  seq.still_cycles);
+    still = buf;
+  }
+  std::snprintf(buf, sizeof buf, "  <motion name=\"%s\"%s%s>\n", front ? "get_up_front" : "get_up_back",
+                seq.lie_first ? " lie_first=\"true\"" : "", still.c_str());
   x += buf;
   for (const auto& k : seq.frames) {
     std::snprintf(buf, sizeof buf, "    <frame duration_s=\"%.3f\">\n", k.duration_s);
@@ -366,6 +392,8 @@ int main(int argc, char** argv) {
   unsigned seed = 1;
   double sigma = 0.2;
   std::optional<bool> lie_first;
+  std::optional<double> still_rad_s;
+  std::optional<int> still_cycles;
   for (int i = 3; i + 1 < argc; i += 2) {
     const std::string_view a = argv[i];
     if (a == "--generations")
@@ -388,6 +416,12 @@ int main(int argc, char** argv) {
       g_roll = std::string_view(argv[i + 1]) == "roll";
     else if (a == "--lie-first")
       lie_first = std::string_view(argv[i + 1]) == "on";
+    else if (a == "--stand-duration")
+      g_tune_stand = std::string_view(argv[i + 1]) == "on";
+    else if (a == "--still-rad-s")
+      still_rad_s = std::atof(argv[i + 1]);
+    else if (a == "--still-cycles")
+      still_cycles = std::atoi(argv[i + 1]);
     else if (a == "--duration-weight")
       g_duration_weight = std::atof(argv[i + 1]);
     else {
@@ -403,6 +437,14 @@ int main(int argc, char** argv) {
   KeyframeSequence shipped = front ? params.get_up_front : params.get_up_back;
   if (lie_first) shipped.lie_first = *lie_first;
   g_lie_first = shipped.lie_first;
+  if (still_rad_s) shipped.still_rad_s = *still_rad_s;
+  if (still_cycles) shipped.still_cycles = *still_cycles;
+  if (shipped.still_rad_s <= 0 || shipped.still_cycles < 1) {
+    std::fprintf(stderr, "--still-rad-s must be > 0 and --still-cycles >= 1\n");
+    return 2;
+  }
+  g_still_rad_s = shipped.still_rad_s;
+  g_still_cycles = shipped.still_cycles;
   SoloRobot robot(type, [](const agent::WorldState&) { return agent::Decision::stand(); });
   robot.trainer(server_bridge::trainer::play_mode(server_bridge::PlayMode::kPlayOn));
   robot.place(-4, 0, 0);

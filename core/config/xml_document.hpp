@@ -63,6 +63,11 @@ class XmlElement {
     if (v < lo || v > hi) fail_range(attr, std::to_string(v), std::to_string(lo), std::to_string(hi));
     return v;
   }
+  // The same, with a fallback when the attribute is absent (a present one must be in range).
+  template <class T>
+  T get_in_or(std::string_view attr, T lo, T hi, T fallback) const {
+    return has_attribute(attr) ? get_in<T>(attr, lo, hi) : fallback;
+  }
   template <class T>
   T text_as() const {
     return convert<T>(text(), {});

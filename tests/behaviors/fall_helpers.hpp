@@ -17,6 +17,10 @@ struct Push {
   double hip_per_ankle = 0.75;  // hip pitch speed against the ankle's, opposite sign
 };
 inline constexpr Push kPushes[] = {{4.0, 0.75}, {2.0, 0.0}, {6.0, 0.75}, {3.0, 1.5}, {5.0, 0.3}};
+// Twelve more, never used in tuning: whether a get-up holds on falls it was not tuned on.
+inline constexpr Push kOtherPushes[] = {{1.5, 0.0}, {1.5, 1.0}, {2.5, 0.5}, {2.5, 1.8},
+                                        {3.5, 0.0}, {3.5, 1.2}, {4.5, 0.5}, {4.5, 1.8},
+                                        {5.5, 0.0}, {5.5, 1.2}, {7.0, 0.3}, {7.0, 1.5}};
 
 // Drives the robot over until it lies on the wanted side by its own fall state and tilt, then
 // returns whether the ground truth agrees. Once the fall state says lying the joints hold.
@@ -55,6 +59,9 @@ struct GetUpTrial {
   double seconds = -1;     // from lying to the get-up's end, when up
   double uprightness = 0;  // ground truth at the end
   int attempts = 0;
+  // Of the last get-up, from lying: the get-up begins while the push still holds the joints,
+  // and what it spent lying before the clock started is left out.
+  GetUp::Phases phases;
 };
 
 // A robot of `type` standing in PlayOn is pushed over and left to its skills: how long from
@@ -69,12 +76,19 @@ inline GetUpTrial get_up_trial(int type, bool front, Push push, double max_s = 1
   if (!r.lay_down) return r;
   const int max_cycles = static_cast<int>(max_s / 0.02);
   int cycles = 0, upright_for = 0;
+  double lying_before_s = 0;
+  if (const auto* g = dynamic_cast<const GetUp*>(robot.player().registry().find(agent::BehaviourId::kGetUp));
+      g && robot.player().registry().current() == agent::BehaviourId::kGetUp)
+    lying_before_s = g->phases().lying_s;
   while (cycles < max_cycles + 50 && upright_for < 50) {
     robot.cycle();
     ++cycles;
     const auto& reg = robot.player().registry();
-    if (const auto* g = dynamic_cast<const GetUp*>(reg.find(agent::BehaviourId::kGetUp)))
+    if (const auto* g = dynamic_cast<const GetUp*>(reg.find(agent::BehaviourId::kGetUp))) {
       r.attempts = std::max(r.attempts, g->attempts());
+      r.phases = g->phases();
+      if (r.phases.lying_s >= lying_before_s) r.phases.lying_s -= lying_before_s;
+    }
     const bool up = robot.player().world().self.fall == agent::FallState::kUpright &&
                     reg.current() != agent::BehaviourId::kGetUp;
     upright_for = up ? upright_for + 1 : 0;

@@ -54,8 +54,34 @@ TEST(LyingPhase, EndsWhenStraightAndStillButNotBeforeItsShortestNorAfterItsLonge
   EXPECT_GE(cycles * 0.02, LyingPhase::kMax_s - 1e-9);
   EXPECT_LE(cycles * 0.02, LyingPhase::kMax_s + 0.02 + 1e-9);
   // reset() starts the clock again.
-  slow.reset();
+  slow.reset(KeyframeSequence{});
   EXPECT_FALSE(slow.done(tilted(1.5), straight, 0.02));
+}
+
+TEST(LyingPhase, StillnessIsTheMotionsOwn) {
+  agent::JointAngles straight{};
+  const JointTargets pose = lying_pose();
+  for (std::size_t i = 0; i < straight.size(); ++i) straight[i] = *pose.angle_rad[i];
+  // Straight, the torso rocking at 0.5 rad/s: never still by the default (0.3 rad/s), so the
+  // phase runs to its longest; a motion that takes 0.6 rad/s for 3 cycles as still starts at
+  // the shortest time.
+  auto cycles_until_done = [&](const KeyframeSequence& motion) {
+    LyingPhase phase;
+    phase.reset(motion);
+    int cycles = 1;
+    while (!phase.done(tilted(1.0 + 0.5 * 0.02 * cycles), straight, 0.02)) ++cycles;
+    return cycles;
+  };
+  EXPECT_NEAR(cycles_until_done(KeyframeSequence{}) * 0.02, LyingPhase::kMax_s, 0.021);
+  KeyframeSequence loose;
+  loose.still_rad_s = 0.6;
+  loose.still_cycles = 3;
+  EXPECT_NEAR(cycles_until_done(loose) * 0.02, LyingPhase::kMin_s, 0.021);
+  // Three quiet cycles are not enough where five are asked for, even at 0.6 rad/s.
+  StillnessWatch five(0.6, 5);
+  for (int i = 0; i < 4; ++i) EXPECT_FALSE(five.update(tilted(1.5), 0.02));
+  EXPECT_FALSE(five.update(tilted(1.5), 0.02));
+  EXPECT_TRUE(five.update(tilted(1.5), 0.02));
 }
 
 TEST(GetUp, LiesStraightWithTheArmsAlongTheBody) {

@@ -5,6 +5,7 @@
 
 #include "behaviors/motion/keyframes.hpp"
 #include "behaviors/motion/skill_params.hpp"
+#include "behaviors/skills/get_up.hpp"
 #include "skills_xml.hpp"
 
 namespace ssl::behaviors {
@@ -97,6 +98,25 @@ TEST(SkillParams, TheTurnOnTheSpotIsTheWalkingOneUnlessGiven) {
   for (int type = 0; type < 5; ++type)
     EXPECT_GE(default_skill_params(type).walk.turn_in_place_rad,
               default_skill_params(type).walk.max_turn_rad);
+}
+
+TEST(SkillParams, AMotionMaySayWhenItsLyingStartIsStill) {
+  const auto params = [](const std::string& attributes) {
+    std::string xml = testing::skills_xml(
+        R"(<kick name="k" min_distance_m="0" max_distance_m="5" ball_forward_m="0.2" ball_side_m="0.07"><frame duration_s="0.2"><joint name="rlj3" deg="1"/></frame></kick>)");
+    const std::string open = "<motion name=\"get_up_front\"";
+    xml.replace(xml.find(open), open.size(), open + attributes);
+    return parse_skill_params(xml, "still.xml");
+  };
+  const SkillParams plain = params("");
+  EXPECT_DOUBLE_EQ(plain.get_up_front.still_rad_s, StillnessWatch::kRate_rad_s);
+  EXPECT_EQ(plain.get_up_front.still_cycles, StillnessWatch::kCycles);
+  const SkillParams loose = params(R"( lie_first="true" still_rad_s="0.6" still_cycles="3")");
+  EXPECT_DOUBLE_EQ(loose.get_up_front.still_rad_s, 0.6);
+  EXPECT_EQ(loose.get_up_front.still_cycles, 3);
+  EXPECT_EQ(loose.get_up_back.still_cycles, StillnessWatch::kCycles);
+  EXPECT_THROW(params(R"( still_rad_s="0")"), std::exception);
+  EXPECT_THROW(params(R"( still_cycles="0")"), std::exception);
 }
 
 TEST(SkillParams, BadFilesNameTheProblem) {

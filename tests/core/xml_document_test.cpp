@@ -52,6 +52,8 @@ TEST(XmlDocument, ValidFileGivesTypedValues) {
   EXPECT_EQ(root.child("env").get<int>("agents"), 4);
   EXPECT_DOUBLE_EQ(root.child("learning").get<double>("rate"), 1e-4);
   EXPECT_EQ(root.child("learning").get_in<int>("workers", 1, 8), 2);
+  EXPECT_EQ(root.child("learning").get_in_or<int>("workers", 1, 8, 5), 2);
+  EXPECT_EQ(root.child("learning").get_in_or<int>("absent", 1, 8, 5), 5);
   // Defaults declared in the schema are filled in by validation.
   EXPECT_TRUE(root.child("learning").get<bool>("communication"));
   const auto layers = root.children("layer");
@@ -75,6 +77,7 @@ TEST(XmlDocument, AccessorErrorsNameFileAndLine) {
               std::string::npos)
         << e.what();
   }
+  EXPECT_THROW((void)env.get_in_or<int>("agents", 1, 3, 2), ConfigError);
   EXPECT_THROW((void)env.get<double>("name"), ConfigError);
   EXPECT_THROW((void)env.attribute("nope"), ConfigError);
   EXPECT_THROW((void)doc.root().child("nope"), ConfigError);
