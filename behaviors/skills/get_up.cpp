@@ -95,7 +95,7 @@ Status GetUp::step(const SkillContext& ctx, SkillOutput& out) {
   settle_s_ += ctx.dt_s;
   phases_.settle_s += ctx.dt_s;
   const bool still = still_.update(ctx.world.self.tilt, ctx.dt_s);
-  if (settle_s_ < 0.3 || (!still && settle_s_ < kMaxSettle_s)) return Status::kRunning;
+  if (settle_s_ < kMinSettle_s || (!still && settle_s_ < kMaxSettle_s)) return Status::kRunning;
   if (ctx.world.self.fall == agent::FallState::kUpright) return Status::kDone;
   if (agent::is_fallen(ctx.world.self.fall)) begin(ctx);
   // Leaning but not down: the registry starts it again if the robot does fall.

@@ -68,8 +68,9 @@ class LyingPhase {
 
 class GetUp final : public Behaviour {
  public:
-  // After the motion, the stand is held until the torso is still, for at most this long.
-  static constexpr double kMaxSettle_s = 1.5;
+  // After the motion, the stand is held until the torso is still, at least kMinSettle_s and at
+  // most kMaxSettle_s.
+  static constexpr double kMinSettle_s = 0.3, kMaxSettle_s = 1.5;
 
   explicit GetUp(WalkEngine& engine) : engine_(&engine) {}
   std::string_view name() const override { return "get_up"; }

@@ -9,6 +9,7 @@
 //   tune_get_up TYPE front|back [--generations N] [--seed K] [--sigma S] [--frames F] [--trials T]
 //               [--out FILE] [--trace on] [--asymmetric on] [--goal roll] [--lie-first on|off]
 //               [--duration-weight W] [--still-rad-s R] [--still-cycles N] [--stand-duration on]
+//               [--count-settle on]
 //
 // Each candidate is scored by the mean over T attempts (each starts from however the robot
 // came to rest, which varies). A motion marked lie_first (or any, with --lie-first on) starts
@@ -66,6 +67,9 @@ constexpr Slot kSlots[] = {
 };
 constexpr int kSlotCount = static_cast<int>(std::size(kSlots));
 constexpr double kMinDuration = 0.06, kMaxDuration = 0.8;
+// --count-settle on: the duration cost also covers the stand held after the motion until the
+// torso is still, as the skill holds it (GetUp), so that a motion ending in a sway pays for it.
+bool g_count_settle = false;
 // --stand-duration on: the duration of the last frame (the rise into the stand, otherwise kept
 // as shipped) is searched too, in this range.
 constexpr double kMinStand = 0.2, kMaxStand = 0.8;
@@ -300,9 +304,16 @@ Outcome attempt(SoloRobot& robot, const behaviors::SkillParams& params, const Ke
   // cannot stop falls over within it.
   const int hold = 100;
   const JointTargets final_pose = player.step(0);
+  behaviors::StillnessWatch settle;
+  double settle_s = -1;
   for (int i = 0; i < hold; ++i) {
     act([&] { return g_roll ? final_pose : engine.stand_pose(robot.player().world().self.tilt); });
     ++cycle;
+    const bool still = settle.update(robot.player().world().self.tilt, 0.02);
+    const double held_s = 0.02 * (i + 1);
+    if (settle_s < 0 && ((still && held_s >= behaviors::GetUp::kMinSettle_s - 1e-9) ||
+                         held_s >= behaviors::GetUp::kMaxSettle_s - 1e-9))
+      settle_s = held_s;
     trace(seq.frames.size());
     if (g_roll && i % 5 == 4 && i >= hold / 2) {
       const Eigen::Vector3d forward = robot.truth().torso_rotation * Eigen::Vector3d::UnitY();
@@ -331,8 +342,9 @@ Outcome attempt(SoloRobot& robot, const behaviors::SkillParams& params, const Ke
     return o;
   }
   const bool up = o.uprightness > 0.9 && o.torso_z > 0.85 * stand_z;
-  o.score = sum / n + 0.3 * best_pose + 0.5 * squat + balance - g_duration_weight * seq.total_s() +
-            (up ? 1.0 : 0.0);
+  const double duration_s = seq.total_s() + (g_count_settle ? std::max(settle_s, 0.0) : 0.0);
+  o.score =
+      sum / n + 0.3 * best_pose + 0.5 * squat + balance - g_duration_weight * duration_s + (up ? 1.0 : 0.0);
   if (!up) o.up_after_s = -1;
   return o;
 }
@@ -416,6 +428,8 @@ int main(int argc, char** argv) {
       g_roll = std::string_view(argv[i + 1]) == "roll";
     else if (a == "--lie-first")
       lie_first = std::string_view(argv[i + 1]) == "on";
+    else if (a == "--count-settle")
+      g_count_settle = std::string_view(argv[i + 1]) == "on";
     else if (a == "--stand-duration")
       g_tune_stand = std::string_view(argv[i + 1]) == "on";
     else if (a == "--still-rad-s")
