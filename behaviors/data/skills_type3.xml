@@ -24,140 +24,140 @@
     <foot duration_s="0.274" sway_m="0.0711" forward_m="0.0933" side_m="0.0118" lift_m="0.0167" pitch_deg="-2.5" lean_deg="3.2"/>
     <foot duration_s="0.418" sway_m="0.0000" forward_m="0.0000" side_m="0.0000" lift_m="0.0000" pitch_deg="0.0" lean_deg="0.0"/>
   </kick>
-  <motion name="get_up_front" lie_first="true">
+  <motion name="get_up_front" lie_first="true" still_rad_s="0.6" still_cycles="3">
     <frame duration_s="0.060">
-      <joint name="raj1" deg="34.0"/>
+      <joint name="raj1" deg="71.2"/>
       <joint name="raj2" deg="-1.0"/>
-      <joint name="raj3" deg="73.2"/>
-      <joint name="raj4" deg="67.8"/>
-      <joint name="laj1" deg="34.0"/>
+      <joint name="raj3" deg="80.7"/>
+      <joint name="raj4" deg="69.4"/>
+      <joint name="laj1" deg="71.2"/>
       <joint name="laj2" deg="1.0"/>
-      <joint name="laj3" deg="-73.2"/>
-      <joint name="laj4" deg="-67.8"/>
-      <joint name="rlj1" deg="-23.2"/>
-      <joint name="rlj2" deg="7.6"/>
-      <joint name="rlj3" deg="45.8"/>
-      <joint name="rlj4" deg="-20.5"/>
-      <joint name="rlj5" deg="70.7"/>
-      <joint name="rlj6" deg="24.3"/>
-      <joint name="llj1" deg="-23.2"/>
-      <joint name="llj2" deg="-7.6"/>
-      <joint name="llj3" deg="45.8"/>
-      <joint name="llj4" deg="-20.5"/>
-      <joint name="llj5" deg="70.7"/>
-      <joint name="llj6" deg="-24.3"/>
+      <joint name="laj3" deg="-80.7"/>
+      <joint name="laj4" deg="-69.4"/>
+      <joint name="rlj1" deg="-7.7"/>
+      <joint name="rlj2" deg="8.1"/>
+      <joint name="rlj3" deg="28.3"/>
+      <joint name="rlj4" deg="-13.1"/>
+      <joint name="rlj5" deg="65.3"/>
+      <joint name="rlj6" deg="23.1"/>
+      <joint name="llj1" deg="-7.7"/>
+      <joint name="llj2" deg="-8.1"/>
+      <joint name="llj3" deg="28.3"/>
+      <joint name="llj4" deg="-13.1"/>
+      <joint name="llj5" deg="65.3"/>
+      <joint name="llj6" deg="-23.1"/>
     </frame>
-    <frame duration_s="0.350">
-      <joint name="raj1" deg="28.0"/>
-      <joint name="raj2" deg="-23.4"/>
-      <joint name="raj3" deg="64.7"/>
-      <joint name="raj4" deg="14.4"/>
-      <joint name="laj1" deg="28.0"/>
-      <joint name="laj2" deg="23.4"/>
-      <joint name="laj3" deg="-64.7"/>
-      <joint name="laj4" deg="-14.4"/>
-      <joint name="rlj1" deg="-53.5"/>
-      <joint name="rlj2" deg="-22.1"/>
-      <joint name="rlj3" deg="-0.8"/>
-      <joint name="rlj4" deg="-75.1"/>
-      <joint name="rlj5" deg="-35.7"/>
-      <joint name="rlj6" deg="-6.1"/>
-      <joint name="llj1" deg="-53.5"/>
-      <joint name="llj2" deg="22.1"/>
-      <joint name="llj3" deg="-0.8"/>
-      <joint name="llj4" deg="-75.1"/>
-      <joint name="llj5" deg="-35.7"/>
-      <joint name="llj6" deg="6.1"/>
+    <frame duration_s="0.221">
+      <joint name="raj1" deg="-10.6"/>
+      <joint name="raj2" deg="-28.4"/>
+      <joint name="raj3" deg="88.7"/>
+      <joint name="raj4" deg="7.5"/>
+      <joint name="laj1" deg="-10.6"/>
+      <joint name="laj2" deg="28.4"/>
+      <joint name="laj3" deg="-88.7"/>
+      <joint name="laj4" deg="-7.5"/>
+      <joint name="rlj1" deg="-59.2"/>
+      <joint name="rlj2" deg="-28.9"/>
+      <joint name="rlj3" deg="12.1"/>
+      <joint name="rlj4" deg="-68.9"/>
+      <joint name="rlj5" deg="-21.9"/>
+      <joint name="rlj6" deg="-15.6"/>
+      <joint name="llj1" deg="-59.2"/>
+      <joint name="llj2" deg="28.9"/>
+      <joint name="llj3" deg="12.1"/>
+      <joint name="llj4" deg="-68.9"/>
+      <joint name="llj5" deg="-21.9"/>
+      <joint name="llj6" deg="15.6"/>
     </frame>
-    <frame duration_s="0.178">
-      <joint name="raj1" deg="83.5"/>
-      <joint name="raj2" deg="-7.0"/>
-      <joint name="raj3" deg="-51.6"/>
-      <joint name="raj4" deg="1.6"/>
-      <joint name="laj1" deg="83.5"/>
-      <joint name="laj2" deg="7.0"/>
-      <joint name="laj3" deg="51.6"/>
-      <joint name="laj4" deg="-1.6"/>
-      <joint name="rlj1" deg="-50.8"/>
-      <joint name="rlj2" deg="-13.7"/>
-      <joint name="rlj3" deg="80.1"/>
-      <joint name="rlj4" deg="-67.1"/>
-      <joint name="rlj5" deg="23.6"/>
-      <joint name="rlj6" deg="15.9"/>
-      <joint name="llj1" deg="-50.8"/>
-      <joint name="llj2" deg="13.7"/>
-      <joint name="llj3" deg="80.1"/>
-      <joint name="llj4" deg="-67.1"/>
-      <joint name="llj5" deg="23.6"/>
-      <joint name="llj6" deg="-15.9"/>
+    <frame duration_s="0.110">
+      <joint name="raj1" deg="94.7"/>
+      <joint name="raj2" deg="-8.2"/>
+      <joint name="raj3" deg="-35.1"/>
+      <joint name="raj4" deg="5.7"/>
+      <joint name="laj1" deg="94.7"/>
+      <joint name="laj2" deg="8.2"/>
+      <joint name="laj3" deg="35.1"/>
+      <joint name="laj4" deg="-5.7"/>
+      <joint name="rlj1" deg="-53.3"/>
+      <joint name="rlj2" deg="-12.3"/>
+      <joint name="rlj3" deg="61.5"/>
+      <joint name="rlj4" deg="-89.3"/>
+      <joint name="rlj5" deg="22.8"/>
+      <joint name="rlj6" deg="10.3"/>
+      <joint name="llj1" deg="-53.3"/>
+      <joint name="llj2" deg="12.3"/>
+      <joint name="llj3" deg="61.5"/>
+      <joint name="llj4" deg="-89.3"/>
+      <joint name="llj5" deg="22.8"/>
+      <joint name="llj6" deg="-10.3"/>
     </frame>
-    <frame duration_s="0.519">
-      <joint name="raj1" deg="49.1"/>
-      <joint name="raj2" deg="-4.7"/>
-      <joint name="raj3" deg="-36.5"/>
-      <joint name="raj4" deg="74.0"/>
-      <joint name="laj1" deg="49.1"/>
-      <joint name="laj2" deg="4.7"/>
-      <joint name="laj3" deg="36.5"/>
-      <joint name="laj4" deg="-74.0"/>
-      <joint name="rlj1" deg="-80.7"/>
-      <joint name="rlj2" deg="-41.3"/>
-      <joint name="rlj3" deg="90.1"/>
-      <joint name="rlj4" deg="-100.7"/>
-      <joint name="rlj5" deg="73.0"/>
-      <joint name="rlj6" deg="37.0"/>
-      <joint name="llj1" deg="-80.7"/>
-      <joint name="llj2" deg="41.3"/>
-      <joint name="llj3" deg="90.1"/>
-      <joint name="llj4" deg="-100.7"/>
-      <joint name="llj5" deg="73.0"/>
-      <joint name="llj6" deg="-37.0"/>
+    <frame duration_s="0.546">
+      <joint name="raj1" deg="57.6"/>
+      <joint name="raj2" deg="-9.9"/>
+      <joint name="raj3" deg="21.0"/>
+      <joint name="raj4" deg="80.9"/>
+      <joint name="laj1" deg="57.6"/>
+      <joint name="laj2" deg="9.9"/>
+      <joint name="laj3" deg="-21.0"/>
+      <joint name="laj4" deg="-80.9"/>
+      <joint name="rlj1" deg="-58.3"/>
+      <joint name="rlj2" deg="-28.4"/>
+      <joint name="rlj3" deg="85.6"/>
+      <joint name="rlj4" deg="-96.1"/>
+      <joint name="rlj5" deg="69.1"/>
+      <joint name="rlj6" deg="38.2"/>
+      <joint name="llj1" deg="-58.3"/>
+      <joint name="llj2" deg="28.4"/>
+      <joint name="llj3" deg="85.6"/>
+      <joint name="llj4" deg="-96.1"/>
+      <joint name="llj5" deg="69.1"/>
+      <joint name="llj6" deg="-38.2"/>
     </frame>
-    <frame duration_s="0.381">
-      <joint name="raj1" deg="-43.1"/>
-      <joint name="raj2" deg="-37.7"/>
-      <joint name="raj3" deg="31.4"/>
-      <joint name="raj4" deg="9.5"/>
-      <joint name="laj1" deg="-43.1"/>
-      <joint name="laj2" deg="37.7"/>
-      <joint name="laj3" deg="-31.4"/>
-      <joint name="laj4" deg="-9.5"/>
-      <joint name="rlj1" deg="-41.3"/>
-      <joint name="rlj2" deg="-27.0"/>
-      <joint name="rlj3" deg="90.1"/>
-      <joint name="rlj4" deg="-115.6"/>
-      <joint name="rlj5" deg="38.4"/>
-      <joint name="rlj6" deg="40.6"/>
-      <joint name="llj1" deg="-41.3"/>
-      <joint name="llj2" deg="27.0"/>
-      <joint name="llj3" deg="90.1"/>
-      <joint name="llj4" deg="-115.6"/>
-      <joint name="llj5" deg="38.4"/>
-      <joint name="llj6" deg="-40.6"/>
+    <frame duration_s="0.368">
+      <joint name="raj1" deg="-56.3"/>
+      <joint name="raj2" deg="-32.0"/>
+      <joint name="raj3" deg="72.1"/>
+      <joint name="raj4" deg="4.4"/>
+      <joint name="laj1" deg="-56.3"/>
+      <joint name="laj2" deg="32.0"/>
+      <joint name="laj3" deg="-72.1"/>
+      <joint name="laj4" deg="-4.4"/>
+      <joint name="rlj1" deg="-54.3"/>
+      <joint name="rlj2" deg="-30.9"/>
+      <joint name="rlj3" deg="97.0"/>
+      <joint name="rlj4" deg="-125.3"/>
+      <joint name="rlj5" deg="32.3"/>
+      <joint name="rlj6" deg="38.7"/>
+      <joint name="llj1" deg="-54.3"/>
+      <joint name="llj2" deg="30.9"/>
+      <joint name="llj3" deg="97.0"/>
+      <joint name="llj4" deg="-125.3"/>
+      <joint name="llj5" deg="32.3"/>
+      <joint name="llj6" deg="-38.7"/>
     </frame>
-    <frame duration_s="0.477">
-      <joint name="raj1" deg="0.6"/>
-      <joint name="raj2" deg="-43.2"/>
-      <joint name="raj3" deg="102.3"/>
-      <joint name="raj4" deg="36.9"/>
-      <joint name="laj1" deg="0.6"/>
-      <joint name="laj2" deg="43.2"/>
-      <joint name="laj3" deg="-102.3"/>
-      <joint name="laj4" deg="-36.9"/>
-      <joint name="rlj1" deg="-15.6"/>
-      <joint name="rlj2" deg="8.6"/>
-      <joint name="rlj3" deg="50.6"/>
-      <joint name="rlj4" deg="-39.7"/>
-      <joint name="rlj5" deg="3.0"/>
-      <joint name="rlj6" deg="9.3"/>
-      <joint name="llj1" deg="-15.6"/>
-      <joint name="llj2" deg="-8.6"/>
-      <joint name="llj3" deg="50.6"/>
-      <joint name="llj4" deg="-39.7"/>
-      <joint name="llj5" deg="3.0"/>
-      <joint name="llj6" deg="-9.3"/>
+    <frame duration_s="0.296">
+      <joint name="raj1" deg="13.7"/>
+      <joint name="raj2" deg="-48.5"/>
+      <joint name="raj3" deg="118.0"/>
+      <joint name="raj4" deg="54.9"/>
+      <joint name="laj1" deg="13.7"/>
+      <joint name="laj2" deg="48.5"/>
+      <joint name="laj3" deg="-118.0"/>
+      <joint name="laj4" deg="-54.9"/>
+      <joint name="rlj1" deg="-22.8"/>
+      <joint name="rlj2" deg="-0.9"/>
+      <joint name="rlj3" deg="45.6"/>
+      <joint name="rlj4" deg="-42.2"/>
+      <joint name="rlj5" deg="9.7"/>
+      <joint name="rlj6" deg="6.4"/>
+      <joint name="llj1" deg="-22.8"/>
+      <joint name="llj2" deg="0.9"/>
+      <joint name="llj3" deg="45.6"/>
+      <joint name="llj4" deg="-42.2"/>
+      <joint name="llj5" deg="9.7"/>
+      <joint name="llj6" deg="-6.4"/>
     </frame>
-    <frame duration_s="0.600">
+    <frame duration_s="0.592">
       <joint name="raj1" deg="-90.0"/>
       <joint name="raj2" deg="-10.0"/>
       <joint name="raj4" deg="30.0"/>
