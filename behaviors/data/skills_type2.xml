@@ -24,140 +24,140 @@
     <foot duration_s="0.297" sway_m="0.0697" forward_m="0.0750" side_m="-0.0016" lift_m="0.0186" pitch_deg="-0.2" lean_deg="2.4"/>
     <foot duration_s="0.409" sway_m="0.0000" forward_m="0.0000" side_m="0.0000" lift_m="0.0000" pitch_deg="0.0" lean_deg="0.0"/>
   </kick>
-  <motion name="get_up_front" lie_first="true">
-    <frame duration_s="0.096">
-      <joint name="raj1" deg="36.6"/>
-      <joint name="raj2" deg="-28.5"/>
-      <joint name="raj3" deg="74.4"/>
-      <joint name="raj4" deg="40.5"/>
-      <joint name="laj1" deg="36.6"/>
-      <joint name="laj2" deg="28.5"/>
-      <joint name="laj3" deg="-74.4"/>
-      <joint name="laj4" deg="-40.5"/>
-      <joint name="rlj1" deg="-29.4"/>
-      <joint name="rlj2" deg="4.2"/>
-      <joint name="rlj3" deg="1.0"/>
-      <joint name="rlj4" deg="-40.5"/>
-      <joint name="rlj5" deg="54.0"/>
-      <joint name="rlj6" deg="17.1"/>
-      <joint name="llj1" deg="-29.4"/>
-      <joint name="llj2" deg="-4.2"/>
-      <joint name="llj3" deg="1.0"/>
-      <joint name="llj4" deg="-40.5"/>
-      <joint name="llj5" deg="54.0"/>
-      <joint name="llj6" deg="-17.1"/>
+  <motion name="get_up_front" lie_first="true" still_rad_s="0.6" still_cycles="3">
+    <frame duration_s="0.060">
+      <joint name="raj1" deg="11.1"/>
+      <joint name="raj2" deg="-49.1"/>
+      <joint name="raj3" deg="62.9"/>
+      <joint name="raj4" deg="30.3"/>
+      <joint name="laj1" deg="11.1"/>
+      <joint name="laj2" deg="49.1"/>
+      <joint name="laj3" deg="-62.9"/>
+      <joint name="laj4" deg="-30.3"/>
+      <joint name="rlj1" deg="-28.7"/>
+      <joint name="rlj2" deg="5.5"/>
+      <joint name="rlj3" deg="-8.1"/>
+      <joint name="rlj4" deg="-1.0"/>
+      <joint name="rlj5" deg="52.3"/>
+      <joint name="rlj6" deg="10.6"/>
+      <joint name="llj1" deg="-28.7"/>
+      <joint name="llj2" deg="-5.5"/>
+      <joint name="llj3" deg="-8.1"/>
+      <joint name="llj4" deg="-1.0"/>
+      <joint name="llj5" deg="52.3"/>
+      <joint name="llj6" deg="-10.6"/>
     </frame>
-    <frame duration_s="0.128">
-      <joint name="raj1" deg="68.6"/>
-      <joint name="raj2" deg="-26.9"/>
-      <joint name="raj3" deg="57.5"/>
-      <joint name="raj4" deg="16.3"/>
-      <joint name="laj1" deg="68.6"/>
-      <joint name="laj2" deg="26.9"/>
-      <joint name="laj3" deg="-57.5"/>
-      <joint name="laj4" deg="-16.3"/>
-      <joint name="rlj1" deg="-38.7"/>
-      <joint name="rlj2" deg="-8.7"/>
-      <joint name="rlj3" deg="39.4"/>
-      <joint name="rlj4" deg="-111.9"/>
-      <joint name="rlj5" deg="6.4"/>
-      <joint name="rlj6" deg="2.7"/>
-      <joint name="llj1" deg="-38.7"/>
-      <joint name="llj2" deg="8.7"/>
-      <joint name="llj3" deg="39.4"/>
-      <joint name="llj4" deg="-111.9"/>
-      <joint name="llj5" deg="6.4"/>
-      <joint name="llj6" deg="-2.7"/>
+    <frame duration_s="0.169">
+      <joint name="raj1" deg="75.3"/>
+      <joint name="raj2" deg="-20.7"/>
+      <joint name="raj3" deg="91.2"/>
+      <joint name="raj4" deg="1.0"/>
+      <joint name="laj1" deg="75.3"/>
+      <joint name="laj2" deg="20.7"/>
+      <joint name="laj3" deg="-91.2"/>
+      <joint name="laj4" deg="-1.0"/>
+      <joint name="rlj1" deg="-37.7"/>
+      <joint name="rlj2" deg="8.0"/>
+      <joint name="rlj3" deg="74.0"/>
+      <joint name="rlj4" deg="-71.5"/>
+      <joint name="rlj5" deg="0.3"/>
+      <joint name="rlj6" deg="6.1"/>
+      <joint name="llj1" deg="-37.7"/>
+      <joint name="llj2" deg="-8.0"/>
+      <joint name="llj3" deg="74.0"/>
+      <joint name="llj4" deg="-71.5"/>
+      <joint name="llj5" deg="0.3"/>
+      <joint name="llj6" deg="-6.1"/>
     </frame>
-    <frame duration_s="0.091">
-      <joint name="raj1" deg="98.4"/>
-      <joint name="raj2" deg="-25.1"/>
-      <joint name="raj3" deg="90.2"/>
-      <joint name="raj4" deg="41.6"/>
-      <joint name="laj1" deg="98.4"/>
-      <joint name="laj2" deg="25.1"/>
-      <joint name="laj3" deg="-90.2"/>
-      <joint name="laj4" deg="-41.6"/>
-      <joint name="rlj1" deg="-76.4"/>
-      <joint name="rlj2" deg="0.1"/>
-      <joint name="rlj3" deg="66.7"/>
-      <joint name="rlj4" deg="-85.7"/>
-      <joint name="rlj5" deg="32.5"/>
-      <joint name="rlj6" deg="-6.2"/>
-      <joint name="llj1" deg="-76.4"/>
-      <joint name="llj2" deg="-0.1"/>
-      <joint name="llj3" deg="66.7"/>
-      <joint name="llj4" deg="-85.7"/>
-      <joint name="llj5" deg="32.5"/>
-      <joint name="llj6" deg="6.2"/>
+    <frame duration_s="0.066">
+      <joint name="raj1" deg="95.8"/>
+      <joint name="raj2" deg="-13.5"/>
+      <joint name="raj3" deg="33.1"/>
+      <joint name="raj4" deg="62.1"/>
+      <joint name="laj1" deg="95.8"/>
+      <joint name="laj2" deg="13.5"/>
+      <joint name="laj3" deg="-33.1"/>
+      <joint name="laj4" deg="-62.1"/>
+      <joint name="rlj1" deg="-69.9"/>
+      <joint name="rlj2" deg="-0.6"/>
+      <joint name="rlj3" deg="66.8"/>
+      <joint name="rlj4" deg="-124.5"/>
+      <joint name="rlj5" deg="13.4"/>
+      <joint name="rlj6" deg="-14.5"/>
+      <joint name="llj1" deg="-69.9"/>
+      <joint name="llj2" deg="0.6"/>
+      <joint name="llj3" deg="66.8"/>
+      <joint name="llj4" deg="-124.5"/>
+      <joint name="llj5" deg="13.4"/>
+      <joint name="llj6" deg="14.5"/>
     </frame>
-    <frame duration_s="0.300">
-      <joint name="raj1" deg="33.5"/>
-      <joint name="raj2" deg="-73.9"/>
-      <joint name="raj3" deg="21.6"/>
-      <joint name="raj4" deg="68.4"/>
-      <joint name="laj1" deg="33.5"/>
-      <joint name="laj2" deg="73.9"/>
-      <joint name="laj3" deg="-21.6"/>
-      <joint name="laj4" deg="-68.4"/>
-      <joint name="rlj1" deg="-73.4"/>
-      <joint name="rlj2" deg="-21.0"/>
-      <joint name="rlj3" deg="85.1"/>
-      <joint name="rlj4" deg="-73.4"/>
-      <joint name="rlj5" deg="39.9"/>
+    <frame duration_s="0.255">
+      <joint name="raj1" deg="-26.4"/>
+      <joint name="raj2" deg="-51.5"/>
+      <joint name="raj3" deg="17.6"/>
+      <joint name="raj4" deg="67.2"/>
+      <joint name="laj1" deg="-26.4"/>
+      <joint name="laj2" deg="51.5"/>
+      <joint name="laj3" deg="-17.6"/>
+      <joint name="laj4" deg="-67.2"/>
+      <joint name="rlj1" deg="-65.1"/>
+      <joint name="rlj2" deg="-20.5"/>
+      <joint name="rlj3" deg="89.2"/>
+      <joint name="rlj4" deg="-84.9"/>
+      <joint name="rlj5" deg="48.1"/>
+      <joint name="rlj6" deg="35.2"/>
+      <joint name="llj1" deg="-65.1"/>
+      <joint name="llj2" deg="20.5"/>
+      <joint name="llj3" deg="89.2"/>
+      <joint name="llj4" deg="-84.9"/>
+      <joint name="llj5" deg="48.1"/>
+      <joint name="llj6" deg="-35.2"/>
+    </frame>
+    <frame duration_s="0.204">
+      <joint name="raj1" deg="-45.0"/>
+      <joint name="raj2" deg="-16.8"/>
+      <joint name="raj3" deg="77.7"/>
+      <joint name="raj4" deg="79.8"/>
+      <joint name="laj1" deg="-45.0"/>
+      <joint name="laj2" deg="16.8"/>
+      <joint name="laj3" deg="-77.7"/>
+      <joint name="laj4" deg="-79.8"/>
+      <joint name="rlj1" deg="-59.2"/>
+      <joint name="rlj2" deg="-21.7"/>
+      <joint name="rlj3" deg="98.0"/>
+      <joint name="rlj4" deg="-81.7"/>
+      <joint name="rlj5" deg="0.6"/>
+      <joint name="rlj6" deg="35.8"/>
+      <joint name="llj1" deg="-59.2"/>
+      <joint name="llj2" deg="21.7"/>
+      <joint name="llj3" deg="98.0"/>
+      <joint name="llj4" deg="-81.7"/>
+      <joint name="llj5" deg="0.6"/>
+      <joint name="llj6" deg="-35.8"/>
+    </frame>
+    <frame duration_s="0.382">
+      <joint name="raj1" deg="-109.4"/>
+      <joint name="raj2" deg="-31.2"/>
+      <joint name="raj3" deg="-9.6"/>
+      <joint name="raj4" deg="61.2"/>
+      <joint name="laj1" deg="-109.4"/>
+      <joint name="laj2" deg="31.2"/>
+      <joint name="laj3" deg="9.6"/>
+      <joint name="laj4" deg="-61.2"/>
+      <joint name="rlj1" deg="-27.2"/>
+      <joint name="rlj2" deg="-17.9"/>
+      <joint name="rlj3" deg="3.6"/>
+      <joint name="rlj4" deg="-10.0"/>
+      <joint name="rlj5" deg="-4.2"/>
       <joint name="rlj6" deg="8.0"/>
-      <joint name="llj1" deg="-73.4"/>
-      <joint name="llj2" deg="21.0"/>
-      <joint name="llj3" deg="85.1"/>
-      <joint name="llj4" deg="-73.4"/>
-      <joint name="llj5" deg="39.9"/>
+      <joint name="llj1" deg="-27.2"/>
+      <joint name="llj2" deg="17.9"/>
+      <joint name="llj3" deg="3.6"/>
+      <joint name="llj4" deg="-10.0"/>
+      <joint name="llj5" deg="-4.2"/>
       <joint name="llj6" deg="-8.0"/>
     </frame>
-    <frame duration_s="0.282">
-      <joint name="raj1" deg="-31.0"/>
-      <joint name="raj2" deg="-1.0"/>
-      <joint name="raj3" deg="118.0"/>
-      <joint name="raj4" deg="56.3"/>
-      <joint name="laj1" deg="-31.0"/>
-      <joint name="laj2" deg="1.0"/>
-      <joint name="laj3" deg="-118.0"/>
-      <joint name="laj4" deg="-56.3"/>
-      <joint name="rlj1" deg="-45.6"/>
-      <joint name="rlj2" deg="-24.4"/>
-      <joint name="rlj3" deg="85.4"/>
-      <joint name="rlj4" deg="-73.5"/>
-      <joint name="rlj5" deg="16.0"/>
-      <joint name="rlj6" deg="38.4"/>
-      <joint name="llj1" deg="-45.6"/>
-      <joint name="llj2" deg="24.4"/>
-      <joint name="llj3" deg="85.4"/>
-      <joint name="llj4" deg="-73.5"/>
-      <joint name="llj5" deg="16.0"/>
-      <joint name="llj6" deg="-38.4"/>
-    </frame>
-    <frame duration_s="0.407">
-      <joint name="raj1" deg="-37.0"/>
-      <joint name="raj2" deg="-33.5"/>
-      <joint name="raj3" deg="15.4"/>
-      <joint name="raj4" deg="78.0"/>
-      <joint name="laj1" deg="-37.0"/>
-      <joint name="laj2" deg="33.5"/>
-      <joint name="laj3" deg="-15.4"/>
-      <joint name="laj4" deg="-78.0"/>
-      <joint name="rlj1" deg="-1.0"/>
-      <joint name="rlj2" deg="-20.8"/>
-      <joint name="rlj3" deg="11.5"/>
-      <joint name="rlj4" deg="-33.3"/>
-      <joint name="rlj5" deg="23.4"/>
-      <joint name="rlj6" deg="1.3"/>
-      <joint name="llj1" deg="-1.0"/>
-      <joint name="llj2" deg="20.8"/>
-      <joint name="llj3" deg="11.5"/>
-      <joint name="llj4" deg="-33.3"/>
-      <joint name="llj5" deg="23.4"/>
-      <joint name="llj6" deg="-1.3"/>
-    </frame>
-    <frame duration_s="0.600">
+    <frame duration_s="0.497">
       <joint name="raj1" deg="-90.0"/>
       <joint name="raj2" deg="-10.0"/>
       <joint name="raj4" deg="30.0"/>

@@ -179,117 +179,117 @@
     </frame>
   </motion>
   <motion name="get_up_back" lie_first="true">
-    <frame duration_s="0.519">
-      <joint name="raj1" deg="-118.0"/>
-      <joint name="raj2" deg="-33.9"/>
-      <joint name="raj3" deg="-61.3"/>
-      <joint name="raj4" deg="68.8"/>
-      <joint name="laj1" deg="-118.0"/>
-      <joint name="laj2" deg="33.9"/>
-      <joint name="laj3" deg="61.3"/>
-      <joint name="laj4" deg="-68.8"/>
-      <joint name="rlj1" deg="-8.0"/>
-      <joint name="rlj2" deg="10.9"/>
-      <joint name="rlj3" deg="22.3"/>
-      <joint name="rlj4" deg="-14.1"/>
-      <joint name="rlj5" deg="-10.9"/>
-      <joint name="rlj6" deg="38.0"/>
-      <joint name="llj1" deg="-8.0"/>
-      <joint name="llj2" deg="-10.9"/>
-      <joint name="llj3" deg="22.3"/>
-      <joint name="llj4" deg="-14.1"/>
-      <joint name="llj5" deg="-10.9"/>
-      <joint name="llj6" deg="-38.0"/>
+    <frame duration_s="0.418">
+      <joint name="raj1" deg="-100.1"/>
+      <joint name="raj2" deg="-40.9"/>
+      <joint name="raj3" deg="-73.0"/>
+      <joint name="raj4" deg="78.3"/>
+      <joint name="laj1" deg="-100.1"/>
+      <joint name="laj2" deg="40.9"/>
+      <joint name="laj3" deg="73.0"/>
+      <joint name="laj4" deg="-78.3"/>
+      <joint name="rlj1" deg="-18.1"/>
+      <joint name="rlj2" deg="2.4"/>
+      <joint name="rlj3" deg="41.2"/>
+      <joint name="rlj4" deg="-19.7"/>
+      <joint name="rlj5" deg="-15.8"/>
+      <joint name="rlj6" deg="33.4"/>
+      <joint name="llj1" deg="-18.1"/>
+      <joint name="llj2" deg="-2.4"/>
+      <joint name="llj3" deg="41.2"/>
+      <joint name="llj4" deg="-19.7"/>
+      <joint name="llj5" deg="-15.8"/>
+      <joint name="llj6" deg="-33.4"/>
     </frame>
-    <frame duration_s="0.089">
-      <joint name="raj1" deg="32.7"/>
-      <joint name="raj2" deg="-42.2"/>
-      <joint name="raj3" deg="41.9"/>
-      <joint name="raj4" deg="7.0"/>
-      <joint name="laj1" deg="32.7"/>
-      <joint name="laj2" deg="42.2"/>
-      <joint name="laj3" deg="-41.9"/>
-      <joint name="laj4" deg="-7.0"/>
-      <joint name="rlj1" deg="-50.9"/>
-      <joint name="rlj2" deg="4.0"/>
-      <joint name="rlj3" deg="64.8"/>
-      <joint name="rlj4" deg="-72.0"/>
-      <joint name="rlj5" deg="3.8"/>
-      <joint name="rlj6" deg="-20.8"/>
-      <joint name="llj1" deg="-50.9"/>
-      <joint name="llj2" deg="-4.0"/>
-      <joint name="llj3" deg="64.8"/>
-      <joint name="llj4" deg="-72.0"/>
-      <joint name="llj5" deg="3.8"/>
-      <joint name="llj6" deg="20.8"/>
-    </frame>
-    <frame duration_s="0.223">
-      <joint name="raj1" deg="109.1"/>
-      <joint name="raj2" deg="-9.3"/>
-      <joint name="raj3" deg="57.2"/>
-      <joint name="raj4" deg="38.6"/>
-      <joint name="laj1" deg="109.1"/>
-      <joint name="laj2" deg="9.3"/>
-      <joint name="laj3" deg="-57.2"/>
-      <joint name="laj4" deg="-38.6"/>
+    <frame duration_s="0.082">
+      <joint name="raj1" deg="2.3"/>
+      <joint name="raj2" deg="-35.0"/>
+      <joint name="raj3" deg="53.7"/>
+      <joint name="raj4" deg="16.7"/>
+      <joint name="laj1" deg="2.3"/>
+      <joint name="laj2" deg="35.0"/>
+      <joint name="laj3" deg="-53.7"/>
+      <joint name="laj4" deg="-16.7"/>
       <joint name="rlj1" deg="-60.3"/>
-      <joint name="rlj2" deg="-42.1"/>
-      <joint name="rlj3" deg="93.7"/>
-      <joint name="rlj4" deg="-89.7"/>
-      <joint name="rlj5" deg="29.4"/>
-      <joint name="rlj6" deg="-21.5"/>
+      <joint name="rlj2" deg="-12.9"/>
+      <joint name="rlj3" deg="60.9"/>
+      <joint name="rlj4" deg="-55.0"/>
+      <joint name="rlj5" deg="-3.9"/>
+      <joint name="rlj6" deg="-5.0"/>
       <joint name="llj1" deg="-60.3"/>
-      <joint name="llj2" deg="42.1"/>
-      <joint name="llj3" deg="93.7"/>
-      <joint name="llj4" deg="-89.7"/>
-      <joint name="llj5" deg="29.4"/>
-      <joint name="llj6" deg="21.5"/>
+      <joint name="llj2" deg="12.9"/>
+      <joint name="llj3" deg="60.9"/>
+      <joint name="llj4" deg="-55.0"/>
+      <joint name="llj5" deg="-3.9"/>
+      <joint name="llj6" deg="5.0"/>
     </frame>
-    <frame duration_s="0.187">
-      <joint name="raj1" deg="67.5"/>
-      <joint name="raj2" deg="-60.5"/>
-      <joint name="raj3" deg="43.5"/>
-      <joint name="raj4" deg="5.0"/>
-      <joint name="laj1" deg="67.5"/>
-      <joint name="laj2" deg="60.5"/>
-      <joint name="laj3" deg="-43.5"/>
-      <joint name="laj4" deg="-5.0"/>
-      <joint name="rlj1" deg="-88.0"/>
-      <joint name="rlj2" deg="-40.2"/>
-      <joint name="rlj3" deg="62.4"/>
-      <joint name="rlj4" deg="-91.0"/>
-      <joint name="rlj5" deg="26.4"/>
-      <joint name="rlj6" deg="32.2"/>
-      <joint name="llj1" deg="-88.0"/>
-      <joint name="llj2" deg="40.2"/>
-      <joint name="llj3" deg="62.4"/>
-      <joint name="llj4" deg="-91.0"/>
-      <joint name="llj5" deg="26.4"/>
-      <joint name="llj6" deg="-32.2"/>
+    <frame duration_s="0.135">
+      <joint name="raj1" deg="118.0"/>
+      <joint name="raj2" deg="-22.2"/>
+      <joint name="raj3" deg="54.0"/>
+      <joint name="raj4" deg="37.1"/>
+      <joint name="laj1" deg="118.0"/>
+      <joint name="laj2" deg="22.2"/>
+      <joint name="laj3" deg="-54.0"/>
+      <joint name="laj4" deg="-37.1"/>
+      <joint name="rlj1" deg="-66.0"/>
+      <joint name="rlj2" deg="-30.7"/>
+      <joint name="rlj3" deg="91.0"/>
+      <joint name="rlj4" deg="-62.4"/>
+      <joint name="rlj5" deg="15.2"/>
+      <joint name="rlj6" deg="-16.6"/>
+      <joint name="llj1" deg="-66.0"/>
+      <joint name="llj2" deg="30.7"/>
+      <joint name="llj3" deg="91.0"/>
+      <joint name="llj4" deg="-62.4"/>
+      <joint name="llj5" deg="15.2"/>
+      <joint name="llj6" deg="16.6"/>
+    </frame>
+    <frame duration_s="0.222">
+      <joint name="raj1" deg="13.3"/>
+      <joint name="raj2" deg="-61.4"/>
+      <joint name="raj3" deg="60.2"/>
+      <joint name="raj4" deg="28.2"/>
+      <joint name="laj1" deg="13.3"/>
+      <joint name="laj2" deg="61.4"/>
+      <joint name="laj3" deg="-60.2"/>
+      <joint name="laj4" deg="-28.2"/>
+      <joint name="rlj1" deg="-81.5"/>
+      <joint name="rlj2" deg="-26.4"/>
+      <joint name="rlj3" deg="41.2"/>
+      <joint name="rlj4" deg="-88.5"/>
+      <joint name="rlj5" deg="43.8"/>
+      <joint name="rlj6" deg="22.5"/>
+      <joint name="llj1" deg="-81.5"/>
+      <joint name="llj2" deg="26.4"/>
+      <joint name="llj3" deg="41.2"/>
+      <joint name="llj4" deg="-88.5"/>
+      <joint name="llj5" deg="43.8"/>
+      <joint name="llj6" deg="-22.5"/>
     </frame>
     <frame duration_s="0.143">
-      <joint name="raj1" deg="-67.8"/>
-      <joint name="raj2" deg="-48.6"/>
-      <joint name="raj3" deg="101.2"/>
-      <joint name="raj4" deg="44.9"/>
-      <joint name="laj1" deg="-67.8"/>
-      <joint name="laj2" deg="48.6"/>
-      <joint name="laj3" deg="-101.2"/>
-      <joint name="laj4" deg="-44.9"/>
-      <joint name="rlj1" deg="-68.4"/>
-      <joint name="rlj2" deg="-37.0"/>
-      <joint name="rlj3" deg="1.6"/>
-      <joint name="rlj4" deg="-48.1"/>
-      <joint name="rlj5" deg="40.3"/>
-      <joint name="rlj6" deg="32.2"/>
-      <joint name="llj1" deg="-68.4"/>
-      <joint name="llj2" deg="37.0"/>
-      <joint name="llj3" deg="1.6"/>
-      <joint name="llj4" deg="-48.1"/>
-      <joint name="llj5" deg="40.3"/>
-      <joint name="llj6" deg="-32.2"/>
+      <joint name="raj1" deg="-19.1"/>
+      <joint name="raj2" deg="-42.4"/>
+      <joint name="raj3" deg="118.0"/>
+      <joint name="raj4" deg="68.2"/>
+      <joint name="laj1" deg="-19.1"/>
+      <joint name="laj2" deg="42.4"/>
+      <joint name="laj3" deg="-118.0"/>
+      <joint name="laj4" deg="-68.2"/>
+      <joint name="rlj1" deg="-75.5"/>
+      <joint name="rlj2" deg="-26.4"/>
+      <joint name="rlj3" deg="-4.1"/>
+      <joint name="rlj4" deg="-61.3"/>
+      <joint name="rlj5" deg="47.4"/>
+      <joint name="rlj6" deg="19.4"/>
+      <joint name="llj1" deg="-75.5"/>
+      <joint name="llj2" deg="26.4"/>
+      <joint name="llj3" deg="-4.1"/>
+      <joint name="llj4" deg="-61.3"/>
+      <joint name="llj5" deg="47.4"/>
+      <joint name="llj6" deg="-19.4"/>
     </frame>
-    <frame duration_s="0.600">
+    <frame duration_s="0.472">
       <joint name="raj1" deg="-90.0"/>
       <joint name="raj2" deg="-10.0"/>
       <joint name="raj3" deg="0.0"/>
