@@ -24,140 +24,140 @@
     <foot duration_s="0.318" sway_m="0.0871" forward_m="0.1069" side_m="-0.0027" lift_m="0.0208" pitch_deg="11.0" lean_deg="0.0"/>
     <foot duration_s="0.364" sway_m="0.0000" forward_m="0.0000" side_m="0.0000" lift_m="0.0000" pitch_deg="0.0" lean_deg="0.0"/>
   </kick>
-  <motion name="get_up_front" lie_first="true">
-    <frame duration_s="0.126">
-      <joint name="raj1" deg="47.7"/>
-      <joint name="raj2" deg="-8.3"/>
-      <joint name="raj3" deg="39.6"/>
-      <joint name="raj4" deg="20.2"/>
-      <joint name="laj1" deg="47.7"/>
-      <joint name="laj2" deg="8.3"/>
-      <joint name="laj3" deg="-39.6"/>
-      <joint name="laj4" deg="-20.2"/>
-      <joint name="rlj1" deg="-12.6"/>
-      <joint name="rlj2" deg="-3.7"/>
-      <joint name="rlj3" deg="29.4"/>
-      <joint name="rlj4" deg="-77.5"/>
-      <joint name="rlj5" deg="72.7"/>
-      <joint name="rlj6" deg="4.6"/>
-      <joint name="llj1" deg="-12.6"/>
-      <joint name="llj2" deg="3.7"/>
-      <joint name="llj3" deg="29.4"/>
-      <joint name="llj4" deg="-77.5"/>
-      <joint name="llj5" deg="72.7"/>
-      <joint name="llj6" deg="-4.6"/>
+  <motion name="get_up_front" lie_first="true" still_rad_s="0.6" still_cycles="3">
+    <frame duration_s="0.060">
+      <joint name="raj1" deg="78.8"/>
+      <joint name="raj2" deg="-41.1"/>
+      <joint name="raj3" deg="6.2"/>
+      <joint name="raj4" deg="19.0"/>
+      <joint name="laj1" deg="78.8"/>
+      <joint name="laj2" deg="41.1"/>
+      <joint name="laj3" deg="-6.2"/>
+      <joint name="laj4" deg="-19.0"/>
+      <joint name="rlj1" deg="-19.2"/>
+      <joint name="rlj2" deg="3.3"/>
+      <joint name="rlj3" deg="-4.5"/>
+      <joint name="rlj4" deg="-45.0"/>
+      <joint name="rlj5" deg="73.0"/>
+      <joint name="rlj6" deg="9.6"/>
+      <joint name="llj1" deg="-19.2"/>
+      <joint name="llj2" deg="-3.3"/>
+      <joint name="llj3" deg="-4.5"/>
+      <joint name="llj4" deg="-45.0"/>
+      <joint name="llj5" deg="73.0"/>
+      <joint name="llj6" deg="-9.6"/>
     </frame>
-    <frame duration_s="0.132">
-      <joint name="raj1" deg="116.8"/>
-      <joint name="raj2" deg="-39.2"/>
-      <joint name="raj3" deg="54.1"/>
-      <joint name="raj4" deg="13.5"/>
-      <joint name="laj1" deg="116.8"/>
-      <joint name="laj2" deg="39.2"/>
-      <joint name="laj3" deg="-54.1"/>
-      <joint name="laj4" deg="-13.5"/>
-      <joint name="rlj1" deg="-13.2"/>
-      <joint name="rlj2" deg="-5.5"/>
-      <joint name="rlj3" deg="3.7"/>
-      <joint name="rlj4" deg="-82.3"/>
-      <joint name="rlj5" deg="-12.3"/>
-      <joint name="rlj6" deg="-6.0"/>
-      <joint name="llj1" deg="-13.2"/>
-      <joint name="llj2" deg="5.5"/>
-      <joint name="llj3" deg="3.7"/>
-      <joint name="llj4" deg="-82.3"/>
-      <joint name="llj5" deg="-12.3"/>
-      <joint name="llj6" deg="6.0"/>
+    <frame duration_s="0.074">
+      <joint name="raj1" deg="96.9"/>
+      <joint name="raj2" deg="-33.9"/>
+      <joint name="raj3" deg="90.6"/>
+      <joint name="raj4" deg="4.8"/>
+      <joint name="laj1" deg="96.9"/>
+      <joint name="laj2" deg="33.9"/>
+      <joint name="laj3" deg="-90.6"/>
+      <joint name="laj4" deg="-4.8"/>
+      <joint name="rlj1" deg="-5.1"/>
+      <joint name="rlj2" deg="-6.0"/>
+      <joint name="rlj3" deg="8.3"/>
+      <joint name="rlj4" deg="-112.2"/>
+      <joint name="rlj5" deg="-1.8"/>
+      <joint name="rlj6" deg="-2.1"/>
+      <joint name="llj1" deg="-5.1"/>
+      <joint name="llj2" deg="6.0"/>
+      <joint name="llj3" deg="8.3"/>
+      <joint name="llj4" deg="-112.2"/>
+      <joint name="llj5" deg="-1.8"/>
+      <joint name="llj6" deg="2.1"/>
     </frame>
-    <frame duration_s="0.139">
-      <joint name="raj1" deg="105.0"/>
-      <joint name="raj2" deg="-39.9"/>
-      <joint name="raj3" deg="106.4"/>
-      <joint name="raj4" deg="41.3"/>
-      <joint name="laj1" deg="105.0"/>
-      <joint name="laj2" deg="39.9"/>
-      <joint name="laj3" deg="-106.4"/>
-      <joint name="laj4" deg="-41.3"/>
-      <joint name="rlj1" deg="-69.2"/>
-      <joint name="rlj2" deg="-8.5"/>
-      <joint name="rlj3" deg="48.4"/>
-      <joint name="rlj4" deg="-108.5"/>
-      <joint name="rlj5" deg="49.0"/>
-      <joint name="rlj6" deg="-17.4"/>
-      <joint name="llj1" deg="-69.2"/>
-      <joint name="llj2" deg="8.5"/>
-      <joint name="llj3" deg="48.4"/>
-      <joint name="llj4" deg="-108.5"/>
-      <joint name="llj5" deg="49.0"/>
-      <joint name="llj6" deg="17.4"/>
+    <frame duration_s="0.127">
+      <joint name="raj1" deg="89.4"/>
+      <joint name="raj2" deg="-53.7"/>
+      <joint name="raj3" deg="85.8"/>
+      <joint name="raj4" deg="72.5"/>
+      <joint name="laj1" deg="89.4"/>
+      <joint name="laj2" deg="53.7"/>
+      <joint name="laj3" deg="-85.8"/>
+      <joint name="laj4" deg="-72.5"/>
+      <joint name="rlj1" deg="-63.9"/>
+      <joint name="rlj2" deg="-16.9"/>
+      <joint name="rlj3" deg="57.8"/>
+      <joint name="rlj4" deg="-115.1"/>
+      <joint name="rlj5" deg="22.5"/>
+      <joint name="rlj6" deg="-18.8"/>
+      <joint name="llj1" deg="-63.9"/>
+      <joint name="llj2" deg="16.9"/>
+      <joint name="llj3" deg="57.8"/>
+      <joint name="llj4" deg="-115.1"/>
+      <joint name="llj5" deg="22.5"/>
+      <joint name="llj6" deg="18.8"/>
     </frame>
-    <frame duration_s="0.212">
-      <joint name="raj1" deg="-11.4"/>
-      <joint name="raj2" deg="-74.1"/>
-      <joint name="raj3" deg="70.8"/>
-      <joint name="raj4" deg="65.3"/>
-      <joint name="laj1" deg="-11.4"/>
-      <joint name="laj2" deg="74.1"/>
-      <joint name="laj3" deg="-70.8"/>
-      <joint name="laj4" deg="-65.3"/>
-      <joint name="rlj1" deg="-78.4"/>
-      <joint name="rlj2" deg="-4.1"/>
-      <joint name="rlj3" deg="80.3"/>
-      <joint name="rlj4" deg="-74.2"/>
-      <joint name="rlj5" deg="45.8"/>
-      <joint name="rlj6" deg="28.1"/>
-      <joint name="llj1" deg="-78.4"/>
-      <joint name="llj2" deg="4.1"/>
-      <joint name="llj3" deg="80.3"/>
-      <joint name="llj4" deg="-74.2"/>
-      <joint name="llj5" deg="45.8"/>
-      <joint name="llj6" deg="-28.1"/>
+    <frame duration_s="0.209">
+      <joint name="raj1" deg="-2.0"/>
+      <joint name="raj2" deg="-62.6"/>
+      <joint name="raj3" deg="57.7"/>
+      <joint name="raj4" deg="73.3"/>
+      <joint name="laj1" deg="-2.0"/>
+      <joint name="laj2" deg="62.6"/>
+      <joint name="laj3" deg="-57.7"/>
+      <joint name="laj4" deg="-73.3"/>
+      <joint name="rlj1" deg="-75.5"/>
+      <joint name="rlj2" deg="-5.9"/>
+      <joint name="rlj3" deg="64.3"/>
+      <joint name="rlj4" deg="-49.3"/>
+      <joint name="rlj5" deg="44.9"/>
+      <joint name="rlj6" deg="32.3"/>
+      <joint name="llj1" deg="-75.5"/>
+      <joint name="llj2" deg="5.9"/>
+      <joint name="llj3" deg="64.3"/>
+      <joint name="llj4" deg="-49.3"/>
+      <joint name="llj5" deg="44.9"/>
+      <joint name="llj6" deg="-32.3"/>
     </frame>
-    <frame duration_s="0.163">
-      <joint name="raj1" deg="-44.7"/>
-      <joint name="raj2" deg="-1.6"/>
-      <joint name="raj3" deg="59.9"/>
-      <joint name="raj4" deg="71.1"/>
-      <joint name="laj1" deg="-44.7"/>
-      <joint name="laj2" deg="1.6"/>
-      <joint name="laj3" deg="-59.9"/>
-      <joint name="laj4" deg="-71.1"/>
-      <joint name="rlj1" deg="-57.9"/>
-      <joint name="rlj2" deg="-24.7"/>
-      <joint name="rlj3" deg="93.6"/>
-      <joint name="rlj4" deg="-65.2"/>
-      <joint name="rlj5" deg="4.0"/>
-      <joint name="rlj6" deg="41.1"/>
-      <joint name="llj1" deg="-57.9"/>
-      <joint name="llj2" deg="24.7"/>
-      <joint name="llj3" deg="93.6"/>
-      <joint name="llj4" deg="-65.2"/>
-      <joint name="llj5" deg="4.0"/>
-      <joint name="llj6" deg="-41.1"/>
+    <frame duration_s="0.179">
+      <joint name="raj1" deg="-20.3"/>
+      <joint name="raj2" deg="-16.6"/>
+      <joint name="raj3" deg="52.7"/>
+      <joint name="raj4" deg="79.0"/>
+      <joint name="laj1" deg="-20.3"/>
+      <joint name="laj2" deg="16.6"/>
+      <joint name="laj3" deg="-52.7"/>
+      <joint name="laj4" deg="-79.0"/>
+      <joint name="rlj1" deg="-47.8"/>
+      <joint name="rlj2" deg="-29.4"/>
+      <joint name="rlj3" deg="98.0"/>
+      <joint name="rlj4" deg="-74.6"/>
+      <joint name="rlj5" deg="13.5"/>
+      <joint name="rlj6" deg="39.6"/>
+      <joint name="llj1" deg="-47.8"/>
+      <joint name="llj2" deg="29.4"/>
+      <joint name="llj3" deg="98.0"/>
+      <joint name="llj4" deg="-74.6"/>
+      <joint name="llj5" deg="13.5"/>
+      <joint name="llj6" deg="-39.6"/>
     </frame>
-    <frame duration_s="0.330">
-      <joint name="raj1" deg="-39.7"/>
-      <joint name="raj2" deg="-31.8"/>
-      <joint name="raj3" deg="-2.1"/>
-      <joint name="raj4" deg="75.1"/>
-      <joint name="laj1" deg="-39.7"/>
-      <joint name="laj2" deg="31.8"/>
-      <joint name="laj3" deg="2.1"/>
-      <joint name="laj4" deg="-75.1"/>
-      <joint name="rlj1" deg="-18.4"/>
-      <joint name="rlj2" deg="-29.3"/>
-      <joint name="rlj3" deg="41.9"/>
-      <joint name="rlj4" deg="-31.9"/>
-      <joint name="rlj5" deg="-0.6"/>
-      <joint name="rlj6" deg="-6.1"/>
-      <joint name="llj1" deg="-18.4"/>
-      <joint name="llj2" deg="29.3"/>
-      <joint name="llj3" deg="41.9"/>
-      <joint name="llj4" deg="-31.9"/>
-      <joint name="llj5" deg="-0.6"/>
-      <joint name="llj6" deg="6.1"/>
+    <frame duration_s="0.358">
+      <joint name="raj1" deg="-1.5"/>
+      <joint name="raj2" deg="-8.6"/>
+      <joint name="raj3" deg="-2.6"/>
+      <joint name="raj4" deg="69.6"/>
+      <joint name="laj1" deg="-1.5"/>
+      <joint name="laj2" deg="8.6"/>
+      <joint name="laj3" deg="2.6"/>
+      <joint name="laj4" deg="-69.6"/>
+      <joint name="rlj1" deg="-13.6"/>
+      <joint name="rlj2" deg="-32.3"/>
+      <joint name="rlj3" deg="64.7"/>
+      <joint name="rlj4" deg="-59.2"/>
+      <joint name="rlj5" deg="13.8"/>
+      <joint name="rlj6" deg="12.4"/>
+      <joint name="llj1" deg="-13.6"/>
+      <joint name="llj2" deg="32.3"/>
+      <joint name="llj3" deg="64.7"/>
+      <joint name="llj4" deg="-59.2"/>
+      <joint name="llj5" deg="13.8"/>
+      <joint name="llj6" deg="-12.4"/>
     </frame>
-    <frame duration_s="0.600">
+    <frame duration_s="0.367">
       <joint name="raj1" deg="-90.0"/>
       <joint name="raj2" deg="-10.0"/>
       <joint name="raj4" deg="30.0"/>
