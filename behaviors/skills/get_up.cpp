@@ -41,6 +41,12 @@ bool LyingPhase::done(const agent::TorsoTilt& tilt, const agent::JointAngles& jo
   return (still && elapsed_s_ >= kMin_s) || elapsed_s_ >= kMax_s;
 }
 
+bool SettlePhase::done(const agent::TorsoTilt& tilt, double dt_s) {
+  elapsed_s_ += dt_s;
+  const bool still = still_.update(tilt, dt_s);
+  return elapsed_s_ >= kMin_s && (still || elapsed_s_ >= kMax_s);
+}
+
 void GetUp::start(const SkillContext& ctx, const agent::Decision& d) {
   (void)d;
   attempts_ = 0;
@@ -56,7 +62,7 @@ void GetUp::begin(const SkillContext& ctx) {
   lying_ = motion(ctx).lie_first;
   lying_phase_.reset(motion(ctx));
   ++attempts_;
-  settle_s_ = 0;
+  settle_.reset();
   if (!lying_) play(ctx);
 }
 
@@ -87,19 +93,15 @@ Status GetUp::step(const SkillContext& ctx, SkillOutput& out) {
     out.targets[JointId::kNeckPitch] = 0.0;
     return Status::kRunning;
   }
-  // Motion over: hold the stand pose until the torso is still (a get-up can come up with
-  // momentum that a walk started at once would turn into a fall), then judge whether it worked.
+  // Motion over: hold the stand pose until the torso is still, then judge whether it worked.
   engine_->reset();
   out.targets = engine_->stand_pose(ctx.world.self.tilt);
-  if (settle_s_ == 0) still_.reset();
-  settle_s_ += ctx.dt_s;
   phases_.settle_s += ctx.dt_s;
-  const bool still = still_.update(ctx.world.self.tilt, ctx.dt_s);
-  if (settle_s_ < kMinSettle_s || (!still && settle_s_ < kMaxSettle_s)) return Status::kRunning;
+  if (!settle_.done(ctx.world.self.tilt, ctx.dt_s)) return Status::kRunning;
   if (ctx.world.self.fall == agent::FallState::kUpright) return Status::kDone;
   if (agent::is_fallen(ctx.world.self.fall)) begin(ctx);
   // Leaning but not down: the registry starts it again if the robot does fall.
-  return settle_s_ > kMaxSettle_s ? Status::kDone : Status::kRunning;
+  return settle_.elapsed_s() > SettlePhase::kMax_s ? Status::kDone : Status::kRunning;
 }
 
 }  // namespace ssl::behaviors

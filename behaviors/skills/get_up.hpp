@@ -66,11 +66,27 @@ class LyingPhase {
   double elapsed_s_ = 0;
 };
 
+// The stand held after a get-up's motion, shared by the skill and its tuner so that both end
+// it alike: over once the torso is still (a get-up can come up with momentum that a walk started
+// at once would turn into a fall), but not before kMin_s and not after kMax_s.
+class SettlePhase {
+ public:
+  static constexpr double kMin_s = 0.3, kMax_s = 1.5;
+  void reset() {
+    still_.reset();
+    elapsed_s_ = 0;
+  }
+  // One cycle of standing with this perception; true once the stand may be judged.
+  bool done(const agent::TorsoTilt& tilt, double dt_s);
+  double elapsed_s() const { return elapsed_s_; }
+
+ private:
+  StillnessWatch still_;
+  double elapsed_s_ = 0;
+};
+
 class GetUp final : public Behaviour {
  public:
-  // After the motion, the stand is held until the torso is still, at least kMinSettle_s and at
-  // most kMaxSettle_s.
-  static constexpr double kMinSettle_s = 0.3, kMaxSettle_s = 1.5;
 
   explicit GetUp(WalkEngine& engine) : engine_(&engine) {}
   std::string_view name() const override { return "get_up"; }
@@ -90,12 +106,11 @@ class GetUp final : public Behaviour {
   const KeyframeSequence& motion(const SkillContext& ctx) const;
   WalkEngine* engine_;
   KeyframePlayer player_;
-  StillnessWatch still_;  // after the motion
   LyingPhase lying_phase_;
+  SettlePhase settle_;
   bool front_ = true;
   bool lying_ = false;  // in the lying phase
   int attempts_ = 0;
-  double settle_s_ = 0;
   Phases phases_;
 };
 

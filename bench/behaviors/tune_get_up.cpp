@@ -304,16 +304,12 @@ Outcome attempt(SoloRobot& robot, const behaviors::SkillParams& params, const Ke
   // cannot stop falls over within it.
   const int hold = 100;
   const JointTargets final_pose = player.step(0);
-  behaviors::StillnessWatch settle;
+  behaviors::SettlePhase settle;
   double settle_s = -1;
   for (int i = 0; i < hold; ++i) {
     act([&] { return g_roll ? final_pose : engine.stand_pose(robot.player().world().self.tilt); });
     ++cycle;
-    const bool still = settle.update(robot.player().world().self.tilt, 0.02);
-    const double held_s = 0.02 * (i + 1);
-    if (settle_s < 0 && ((still && held_s >= behaviors::GetUp::kMinSettle_s - 1e-9) ||
-                         held_s >= behaviors::GetUp::kMaxSettle_s - 1e-9))
-      settle_s = held_s;
+    if (settle_s < 0 && settle.done(robot.player().world().self.tilt, 0.02)) settle_s = settle.elapsed_s();
     trace(seq.frames.size());
     if (g_roll && i % 5 == 4 && i >= hold / 2) {
       const Eigen::Vector3d forward = robot.truth().torso_rotation * Eigen::Vector3d::UnitY();

@@ -1,5 +1,5 @@
-// The back get-up's lying phase: the posture it starts from, when the torso counts as still, and
-// when the phase ends.
+// The get-up's lying phase (the posture it starts from, when the torso counts as still, when
+// the phase ends) and the stand held after its motion.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -56,6 +56,24 @@ TEST(LyingPhase, EndsWhenStraightAndStillButNotBeforeItsShortestNorAfterItsLonge
   // reset() starts the clock again.
   slow.reset(KeyframeSequence{});
   EXPECT_FALSE(slow.done(tilted(1.5), straight, 0.02));
+}
+
+TEST(SettlePhase, EndsWhenStillButNotBeforeItsShortestNorAfterItsLongestTime) {
+  SettlePhase still;
+  still.reset();
+  int cycles = 1;
+  while (!still.done(tilted(0.05), 0.02)) ++cycles;
+  EXPECT_NEAR(cycles * 0.02, SettlePhase::kMin_s, 0.021);
+  // Swaying at 0.5 rad/s: held to the longest time, then judged anyway.
+  SettlePhase sway;
+  sway.reset();
+  cycles = 1;
+  while (!sway.done(tilted(0.5 * 0.02 * (cycles % 2)), 0.02)) ++cycles;
+  EXPECT_NEAR(cycles * 0.02, SettlePhase::kMax_s, 0.021);
+  EXPECT_NEAR(sway.elapsed_s(), cycles * 0.02, 1e-9);
+  sway.reset();
+  EXPECT_FALSE(sway.done(tilted(0.05), 0.02));
+  EXPECT_DOUBLE_EQ(sway.elapsed_s(), 0.02);
 }
 
 TEST(LyingPhase, StillnessIsTheMotionsOwn) {
