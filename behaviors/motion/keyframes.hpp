@@ -22,8 +22,10 @@ struct KeyframeSequence {
   bool lie_first = false;
   // When the lying torso counts as still: turning slower than still_rad_s for still_cycles
   // cycles in a row. A throw from the back needs a stiller start than a push up from the front.
-  double still_rad_s = 0.3;
-  int still_cycles = 5;
+  static constexpr double kDefaultStill_rad_s = 0.3;
+  static constexpr int kDefaultStillCycles = 5;
+  double still_rad_s = kDefaultStill_rad_s;
+  int still_cycles = kDefaultStillCycles;
   double total_s() const;
 };
 

@@ -28,8 +28,9 @@ bool in_lying_pose(const agent::JointAngles& joints, double tolerance_rad = 0.1)
 // `cycles` cycles in a row. Shared by the skill and its tuner (bench/behaviors/tune_get_up).
 class StillnessWatch {
  public:
-  static constexpr double kRate_rad_s = 0.3;
-  static constexpr int kCycles = 5;
+  // A motion's lying start uses its own (KeyframeSequence::still_rad_s); these are the default.
+  static constexpr double kRate_rad_s = KeyframeSequence::kDefaultStill_rad_s;
+  static constexpr int kCycles = KeyframeSequence::kDefaultStillCycles;
   explicit StillnessWatch(double rate_rad_s = kRate_rad_s, int cycles = kCycles)
       : rate_rad_s_(rate_rad_s), cycles_needed_(cycles) {}
   void reset() {
