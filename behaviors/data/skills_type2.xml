@@ -178,7 +178,7 @@
       <joint name="llj6" deg="-0.0"/>
     </frame>
   </motion>
-  <motion name="get_up_back" lie_first="true">
+  <motion name="get_up_back" lie_first="true" still_rad_s="0.5" still_cycles="5">
     <frame duration_s="0.435">
       <joint name="raj1" deg="-100.7"/>
       <joint name="raj2" deg="-30.7"/>
