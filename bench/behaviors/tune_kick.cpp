@@ -4,7 +4,8 @@
 // (foot_kick.hpp), every number of every foot frame; for a joint-keyframe kick, the middle
 // frames (both legs' pitch and roll joints and each frame's duration).
 //
-//   tune_kick TYPE NAME [--generations N] [--seed K] [--sigma S] [--trials T] [--target D] [--out FILE]
+//   tune_kick TYPE NAME [--generations N] [--seed K] [--sigma S] [--trials T] [--target D] [--aim free]
+//             [--out FILE]
 //
 // Keyframe kicks keep their first frame (the stance the kick starts from) and their last one
 // (the stand it ends in) as they are in the file; the recovery before it is tuned, so the kick
@@ -68,9 +69,9 @@ struct FootRange {
   double lo, hi;
 };
 const FootRange kFootRanges[] = {
-    {&behaviors::FootFrame::duration_s, 0.04, 0.8}, {&behaviors::FootFrame::sway_m, -0.02, 0.09},
-    {&behaviors::FootFrame::forward_m, -0.15, 0.25}, {&behaviors::FootFrame::side_m, -0.05, 0.12},
-    {&behaviors::FootFrame::lift_m, 0.0, 0.12},      {&behaviors::FootFrame::pitch_rad, -0.7, 0.7},
+    {&behaviors::FootFrame::duration_s, 0.04, 0.8}, {&behaviors::FootFrame::sway_m, -0.02, 0.11},
+    {&behaviors::FootFrame::forward_m, -0.2, 0.32}, {&behaviors::FootFrame::side_m, -0.05, 0.12},
+    {&behaviors::FootFrame::lift_m, 0.0, 0.12},     {&behaviors::FootFrame::pitch_rad, -0.7, 0.7},
     {&behaviors::FootFrame::lean_rad, -0.35, 0.5},
 };
 constexpr int kFootFields = static_cast<int>(std::size(kFootRanges));
@@ -141,10 +142,36 @@ struct Outcome {
   double score = -10;
   double distance_m = 0, side_m = 0;
   bool fell = false;
+  double fall_cost = 0;
 };
 
 bool g_trace = false;  // --trace on: uprightness around each attempt
 double g_target_m = 0;  // --target D: score the distance's closeness to D instead of its length
+
+// --aim free: the side error is judged against the candidate's own mean direction rather than
+// straight ahead, since KickTo faces a kick's angle_deg the other way; only the scatter about
+// that direction costs, and a direction more than kFreeAngleRad off.
+bool g_aim_free = false;
+constexpr double kFreeAngleRad = 0.26;
+
+double aimed_score(const std::vector<Outcome>& os) {
+  double angle_sum = 0;
+  int angles = 0;
+  for (const auto& o : os)
+    if (!o.fell && o.distance_m > 0.5) {
+      angle_sum += std::atan2(o.side_m, o.distance_m);
+      ++angles;
+    }
+  const double angle = angles > 0 ? angle_sum / angles : 0.0;
+  double sum = 0;
+  for (const auto& o : os) {
+    const double reach = g_target_m > 0 ? -std::abs(o.distance_m - g_target_m) : o.distance_m;
+    const double scatter = std::abs(o.side_m - o.distance_m * std::tan(angle));
+    sum += reach - 0.5 * scatter - 0.5 * std::max(0.0, std::abs(angle) - kFreeAngleRad) * o.distance_m -
+           o.fall_cost;
+  }
+  return sum / static_cast<double>(os.size());
+}
 
 // `offset` shifts the ball from the wanted placement (the approach is never exact); `left`
 // kicks a foot-space kick with the left foot, the offset mirrored with it.
@@ -221,7 +248,8 @@ Outcome attempt(SoloRobot& robot, const behaviors::SkillParams& params, const Ki
   // A fall costs more than any distance earns, and less the longer the robot stayed up, so
   // the search has a slope toward kicks it survives.
   const double reach = g_target_m > 0 ? -std::abs(o.distance_m - g_target_m) : o.distance_m;
-  o.score = reach - 0.5 * std::abs(o.side_m) - (o.fell ? 4.0 + 4.0 * (0.6 - std::max(lowest, -1.0)) : 0.0);
+  o.fall_cost = o.fell ? 4.0 + 4.0 * (0.6 - std::max(lowest, -1.0)) : 0.0;
+  o.score = reach - 0.5 * std::abs(o.side_m) - o.fall_cost;
   return o;
 }
 
@@ -268,7 +296,9 @@ void write_kick(const KickParams& k, int type, const std::string& out) {
 
 int main(int argc, char** argv) {
   if (argc < 3) {
-    std::fprintf(stderr, "usage: tune_kick TYPE NAME [--generations N] [--seed K] [--sigma S] [--trials T] [--target D] [--foot left] [--out FILE]\n");
+    std::fprintf(stderr,
+                 "usage: tune_kick TYPE NAME [--generations N] [--seed K] [--sigma S] [--trials T] [--target "
+                 "D] [--aim free] [--foot left] [--out FILE]\n");
     return 2;
   }
   const int type = std::atoi(argv[1]);
@@ -292,6 +322,8 @@ int main(int argc, char** argv) {
     else if (a == "--probe-side") probe_side = std::atof(argv[i + 1]);
     else if (a == "--target") g_target_m = std::atof(argv[i + 1]);
     else if (a == "--foot") left = std::string_view(argv[i + 1]) == "left";
+    else if (a == "--aim")
+      g_aim_free = std::string_view(argv[i + 1]) == "free";
     else {
       std::fprintf(stderr, "unknown option %s\n", argv[i]);
       return 2;
@@ -324,12 +356,14 @@ int main(int argc, char** argv) {
   const std::vector<Eigen::Vector2d> offsets = {{0, 0}, {tol * 0.6, 0}, {0, tol * 0.6}, {-tol * 0.6, -tol * 0.6}};
   auto evaluate = [&](const KickParams& k, Outcome* first = nullptr) {
     double sum = 0;
+    std::vector<Outcome> os;
     for (int t = 0; t < trials; ++t) {
       const Outcome o = attempt(robot, params, k, offsets[static_cast<std::size_t>(t) % offsets.size()], t % 2 == 1);
       if (first && t == 0) *first = o;
       sum += o.score;
+      os.push_back(o);
     }
-    return sum / trials;
+    return g_aim_free ? aimed_score(os) : sum / trials;
   };
   {
     Outcome o;
