@@ -3,8 +3,8 @@
 <skills type="3">
   <control gain_per_s="20" max_speed_rad_s="6.0"/>
   <walk_control gain_per_s="20" max_speed_rad_s="6.0" lead_s="0"/>
-  <posture foot_height_m="0.4" foot_forward_m="0.0" foot_spread_m="0.01" torso_lean_deg="0" arm_pitch_deg="-90" arm_roll_deg="-10" elbow_deg="30"/>
-  <walk step_period_s="0.28" double_support="0.3" lift_m="0.02" sway_m="0.02" max_forward_m="0.05" max_backward_m="0.02" max_side_m="0.02" max_turn_deg="8" step_change_m="0.015" balance_gain="0.0"/>
+  <posture foot_height_m="0.4" foot_forward_m="0.0" foot_spread_m="0.01" torso_lean_deg="0" arm_pitch_deg="-90" arm_roll_deg="-22" elbow_deg="30"/>
+  <walk step_period_s="0.28" double_support="0.3" lift_m="0.02" sway_m="0.02" max_forward_m="0.05" max_backward_m="0.02" max_side_m="0.02" max_turn_deg="8" turn_in_place_deg="25" step_change_m="0.015" balance_gain="0.0"/>
   <fast_walk step_period_s="0.1771" double_support="0.0663" lift_m="0.05001" sway_m="0.007225" max_forward_m="0.19" step_change_m="0.04906" balance_gain="0.1586" foot_height_m="0.3583" foot_forward_m="-0.02002" foot_spread_m="-0.008924" torso_lean_deg="7.09" blend_per_step="0.4198"/>
   <head scan_amplitude_deg="100" scan_period_s="4" pitch_deg="-20"/>
   <approach position_tolerance_m="0.15" heading_tolerance_deg="12" slow_down_m="0.4" slow_down_speed_m_s="0.4" turn_gain="1.2" kick_tolerance_m="0.03"/>
@@ -16,13 +16,13 @@
     <foot duration_s="0.377" sway_m="0.0358" forward_m="0.0740" side_m="-0.0063" lift_m="0.0112" pitch_deg="24.0" lean_deg="-9.5"/>
     <foot duration_s="0.222" sway_m="0.0000" forward_m="0.0000" side_m="0.0000" lift_m="0.0000" pitch_deg="0.0" lean_deg="0.0"/>
   </kick>
-  <kick name="long" min_distance_m="5" max_distance_m="40" ball_forward_m="0.1838" ball_side_m="0.06165" angle_deg="6">
-    <foot duration_s="0.556" sway_m="0.0461" forward_m="0.0102" side_m="0.0075" lift_m="0.0018" pitch_deg="-10.3" lean_deg="-4.7"/>
-    <foot duration_s="0.346" sway_m="0.0900" forward_m="-0.0497" side_m="-0.0101" lift_m="0.0108" pitch_deg="-0.4" lean_deg="9.2"/>
-    <foot duration_s="0.134" sway_m="0.0467" forward_m="0.2500" side_m="0.0021" lift_m="0.0277" pitch_deg="-15.4" lean_deg="-0.0"/>
-    <foot duration_s="0.462" sway_m="0.0451" forward_m="-0.0237" side_m="0.0123" lift_m="0.0127" pitch_deg="-7.6" lean_deg="3.8"/>
-    <foot duration_s="0.274" sway_m="0.0711" forward_m="0.0933" side_m="0.0118" lift_m="0.0167" pitch_deg="-2.5" lean_deg="3.2"/>
-    <foot duration_s="0.418" sway_m="0.0000" forward_m="0.0000" side_m="0.0000" lift_m="0.0000" pitch_deg="0.0" lean_deg="0.0"/>
+  <kick name="long" min_distance_m="5" max_distance_m="40" ball_forward_m="0.1774" ball_side_m="0.07273" angle_deg="10.51">
+    <foot duration_s="0.398" sway_m="0.0376" forward_m="0.0412" side_m="0.0097" lift_m="0.0109" pitch_deg="1.6" lean_deg="-7.5"/>
+    <foot duration_s="0.408" sway_m="0.1001" forward_m="-0.0657" side_m="-0.0015" lift_m="0.0121" pitch_deg="3.6" lean_deg="11.4"/>
+    <foot duration_s="0.092" sway_m="0.0507" forward_m="0.2387" side_m="0.0154" lift_m="0.0131" pitch_deg="-14.4" lean_deg="1.0"/>
+    <foot duration_s="0.466" sway_m="0.0489" forward_m="-0.0365" side_m="0.0160" lift_m="0.0233" pitch_deg="-4.5" lean_deg="0.1"/>
+    <foot duration_s="0.271" sway_m="0.0604" forward_m="0.0709" side_m="0.0226" lift_m="0.0195" pitch_deg="3.4" lean_deg="0.6"/>
+    <foot duration_s="0.521" sway_m="0.0000" forward_m="0.0000" side_m="0.0000" lift_m="0.0000" pitch_deg="0.0" lean_deg="0.0"/>
   </kick>
   <motion name="get_up_front" lie_first="true" still_rad_s="0.6" still_cycles="3">
     <frame duration_s="0.060">
