@@ -16,13 +16,13 @@
     <foot duration_s="0.393" sway_m="0.0510" forward_m="0.0014" side_m="-0.0461" lift_m="0.0161" pitch_deg="18.6" lean_deg="-6.7"/>
     <foot duration_s="0.146" sway_m="0.0000" forward_m="0.0000" side_m="0.0000" lift_m="0.0000" pitch_deg="0.0" lean_deg="0.0"/>
   </kick>
-  <kick name="long" min_distance_m="5" max_distance_m="40" ball_forward_m="0.173" ball_side_m="0.07067" angle_deg="12.5">
-    <foot duration_s="0.727" sway_m="0.0462" forward_m="-0.0076" side_m="0.0263" lift_m="0.0089" pitch_deg="-14.0" lean_deg="3.5"/>
-    <foot duration_s="0.359" sway_m="0.0900" forward_m="-0.0637" side_m="0.0328" lift_m="0.0304" pitch_deg="12.8" lean_deg="19.3"/>
-    <foot duration_s="0.113" sway_m="0.0453" forward_m="0.1777" side_m="0.0256" lift_m="0.0219" pitch_deg="-29.4" lean_deg="-3.7"/>
-    <foot duration_s="0.351" sway_m="0.0492" forward_m="-0.0031" side_m="0.0186" lift_m="0.0009" pitch_deg="-8.2" lean_deg="12.6"/>
-    <foot duration_s="0.318" sway_m="0.0871" forward_m="0.1069" side_m="-0.0027" lift_m="0.0208" pitch_deg="11.0" lean_deg="0.0"/>
-    <foot duration_s="0.364" sway_m="0.0000" forward_m="0.0000" side_m="0.0000" lift_m="0.0000" pitch_deg="0.0" lean_deg="0.0"/>
+  <kick name="long" min_distance_m="5" max_distance_m="40" ball_forward_m="0.1706" ball_side_m="0.09409" angle_deg="9.736">
+    <foot duration_s="0.743" sway_m="0.0532" forward_m="-0.0290" side_m="0.0449" lift_m="0.0192" pitch_deg="-15.5" lean_deg="-2.5"/>
+    <foot duration_s="0.151" sway_m="0.0798" forward_m="-0.0868" side_m="0.0525" lift_m="0.0417" pitch_deg="6.4" lean_deg="17.4"/>
+    <foot duration_s="0.125" sway_m="0.0553" forward_m="0.1648" side_m="0.0185" lift_m="0.0057" pitch_deg="-31.6" lean_deg="-3.2"/>
+    <foot duration_s="0.253" sway_m="0.0696" forward_m="0.0679" side_m="0.0269" lift_m="0.0033" pitch_deg="-12.6" lean_deg="15.1"/>
+    <foot duration_s="0.096" sway_m="0.0563" forward_m="0.1211" side_m="0.0167" lift_m="0.0077" pitch_deg="20.8" lean_deg="-2.7"/>
+    <foot duration_s="0.316" sway_m="0.0000" forward_m="0.0000" side_m="0.0000" lift_m="0.0000" pitch_deg="0.0" lean_deg="0.0"/>
   </kick>
   <motion name="get_up_front" lie_first="true" still_rad_s="0.6" still_cycles="3">
     <frame duration_s="0.060">
