@@ -129,13 +129,19 @@ struct GetUpFigures {
   double median_s = -1, worst_s = -1;
   double lying_s = -1, motion_s = -1, settle_s = -1;  // medians of the get-ups' phases
   int retried = 0, failed = 0;
+  int not_lying = 0;  // pushes that did not leave the robot lying that way
 };
 
-GetUpFigures get_up_figures(int type, bool front, std::span<const behaviors::testing::Push> pushes) {
+GetUpFigures get_up_figures(int type, behaviors::testing::Lying from,
+                            std::span<const behaviors::testing::Push> pushes) {
   std::vector<double> times, lying, motion, settle;
   GetUpFigures f;
   for (const auto& push : pushes) {
-    const auto g = behaviors::testing::get_up_trial(type, front, push);
+    const auto g = behaviors::testing::get_up_trial(type, from, push);
+    if (!g.lay_down) {
+      ++f.not_lying;
+      continue;
+    }
     if (!g.up) {
       ++f.failed;
       continue;
@@ -192,10 +198,12 @@ KickRun kick(int type, double target_distance_m, behaviors::ThinkTime& think) {
 
 int main(int argc, char** argv) {
   // "walk" or "get_up": that table only (for tuning with SSL_SKILLS_DIR, see solo_robot.hpp);
-  // "get_up other": the get-up table after the twelve pushes the tuner never uses.
+  // "get_up other": the get-up table after the twelve pushes the tuner never uses; "get_up
+  // side": after the five pushes turned sideways, onto the left and the right side.
   const std::string_view only = argc > 1 ? std::string_view(argv[1]) : std::string_view();
   const bool walk_only = only == "walk", get_up_only = only == "get_up";
   const bool other_pushes = get_up_only && argc > 2 && std::string_view(argv[2]) == "other";
+  const bool sideways = get_up_only && argc > 2 && std::string_view(argv[2]) == "side";
   const std::span<const behaviors::testing::Push> pushes =
       other_pushes ? std::span<const behaviors::testing::Push>(behaviors::testing::kOtherPushes)
                    : std::span<const behaviors::testing::Push>(behaviors::testing::kPushes);
@@ -244,13 +252,16 @@ int main(int argc, char** argv) {
       "second attempt, and that were not up within 10 s; the medians of the get-up's phases (s): lying\n"
       "straight and still first, the motion, holding the stand until the torso is still\n",
       pushes.size());
-  std::printf("%-5s %-6s %8s %8s %8s %8s %8s %8s %8s\n", "type", "from", "median", "slowest", "retried",
-              "failed", "lying", "motion", "settle");
+  std::printf("%-5s %-6s %8s %8s %8s %8s %8s %8s %8s %10s\n", "type", "from", "median", "slowest", "retried",
+              "failed", "lying", "motion", "settle", "not lying");
+  using behaviors::testing::Lying;
+  const std::pair<Lying, const char*> front_back[] = {{Lying::kFront, "front"}, {Lying::kBack, "back"}};
+  const std::pair<Lying, const char*> left_right[] = {{Lying::kLeft, "left"}, {Lying::kRight, "right"}};
   for (int type = 0; type < 5; ++type)
-    for (const bool front : {true, false}) {
-      const GetUpFigures g = get_up_figures(type, front, pushes);
-      std::printf("%-5d %-6s %8.2f %8.2f %8d %8d %8.2f %8.2f %8.2f\n", type, front ? "front" : "back",
-                  g.median_s, g.worst_s, g.retried, g.failed, g.lying_s, g.motion_s, g.settle_s);
+    for (const auto& [from, name] : sideways ? left_right : front_back) {
+      const GetUpFigures g = get_up_figures(type, from, pushes);
+      std::printf("%-5d %-6s %8.2f %8.2f %8d %8d %8.2f %8.2f %8.2f %10d\n", type, name, g.median_s, g.worst_s,
+                  g.retried, g.failed, g.lying_s, g.motion_s, g.settle_s, g.not_lying);
     }
   if (get_up_only) return 0;
   std::printf("\n%-5s %-6s %10s %10s %12s %6s\n", "type", "kick", "target m", "dist m", "dir err deg", "fell");

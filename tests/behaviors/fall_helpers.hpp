@@ -53,6 +53,33 @@ inline bool tip_over(SoloRobot& robot, bool front, Push push = {}, int max_cycle
   return false;
 }
 
+// The same sideways: the ankle rolls tip the shanks over the feet's outer edges toward `left`,
+// the hip rolls bend the other way, until the robot lies on that side by its own fall state.
+inline bool tip_over_sideways(SoloRobot& robot, bool left, Push push = {}, int max_cycles = 150) {
+  const auto lying = left ? agent::FallState::kFallenLeft : agent::FallState::kFallenRight;
+  for (int i = 0; i < max_cycles; ++i) {
+    server_bridge::Action a;
+    write_commands(JointCommands{}, robot.player().model(), a);
+    const auto& self = robot.player().world().self;
+    const bool down = self.fall == lying;
+    const double v = down ? 0.0 : left ? push.ankle_rad_s : -push.ankle_rad_s;
+    a.joint_velocity_rad_s[server_bridge::index_of(JointId::kLAnkleRoll)] = v;
+    a.joint_velocity_rad_s[server_bridge::index_of(JointId::kRAnkleRoll)] = v;
+    a.joint_velocity_rad_s[server_bridge::index_of(JointId::kLHipRoll)] = -push.hip_per_ankle * v;
+    a.joint_velocity_rad_s[server_bridge::index_of(JointId::kRHipRoll)] = -push.hip_per_ankle * v;
+    robot.cycle(a);
+    if (std::getenv("SSL_DEBUG_FALL") && i % 10 == 0)
+      std::printf("tip sideways %d: fall %d upright %.2f roll %.2f\n", i, static_cast<int>(self.fall),
+                  robot.truth().uprightness, self.tilt.roll_rad());
+    // On a side the shoulder props the torso up to about 70 degrees.
+    if (self.fall == lying && self.tilt.up.z() < 0.45) {
+      for (int k = 0; k < 5; ++k) robot.cycle(a);
+      return robot.truth().uprightness < 0.45;
+    }
+  }
+  return false;
+}
+
 struct GetUpTrial {
   bool lay_down = false;   // the push left it lying on the wanted side
   bool up = false;         // upright by its own world model, the get-up over, for a second
@@ -64,15 +91,19 @@ struct GetUpTrial {
   GetUp::Phases phases;
 };
 
+enum class Lying : std::uint8_t { kFront, kBack, kLeft, kRight };
+
 // A robot of `type` standing in PlayOn is pushed over and left to its skills: how long from
 // lying until the get-up is over and the robot stands (and stays so for a second).
-inline GetUpTrial get_up_trial(int type, bool front, Push push, double max_s = 10) {
+inline GetUpTrial get_up_trial(int type, Lying lying, Push push, double max_s = 10) {
   SoloRobot robot(type, [](const agent::WorldState&) { return agent::Decision::stand(); });
   robot.trainer(server_bridge::trainer::play_mode(server_bridge::PlayMode::kPlayOn));
   robot.place(-2, 0, 0);
   robot.run(25);
   GetUpTrial r;
-  r.lay_down = tip_over(robot, front, push);
+  r.lay_down = lying == Lying::kFront || lying == Lying::kBack
+                   ? tip_over(robot, lying == Lying::kFront, push)
+                   : tip_over_sideways(robot, lying == Lying::kLeft, push);
   if (!r.lay_down) return r;
   const int max_cycles = static_cast<int>(max_s / 0.02);
   int cycles = 0, upright_for = 0;
@@ -104,6 +135,10 @@ inline GetUpTrial get_up_trial(int type, bool front, Push push, double max_s = 1
   if (r.up) r.seconds = 0.02 * (cycles - upright_for);
   r.uprightness = robot.truth().uprightness;
   return r;
+}
+
+inline GetUpTrial get_up_trial(int type, bool front, Push push, double max_s = 10) {
+  return get_up_trial(type, front ? Lying::kFront : Lying::kBack, push, max_s);
 }
 
 }  // namespace ssl::behaviors::testing

@@ -102,6 +102,21 @@ void get_up_from(int type, bool front) {
 TEST_P(SkillsOnStandin, GetUpFromFront) { get_up_from(GetParam(), true); }
 TEST_P(SkillsOnStandin, GetUpFromBack) { get_up_from(GetParam(), false); }
 
+// From either side (the first push turned sideways): there is no side motion, so GetUp plays
+// the front or the back one by which way the torso faces more, and a robot it leaves lying
+// (from a side it usually does) is on its front or back for the next attempt. Up within 10 s.
+TEST_P(SkillsOnStandin, GetUpFromEitherSide) {
+  for (const auto side : {testing::Lying::kLeft, testing::Lying::kRight}) {
+    const testing::GetUpTrial g = testing::get_up_trial(GetParam(), side, testing::kPushes[0]);
+    const char* name = side == testing::Lying::kLeft ? "left" : "right";
+    std::printf("get-up type %d from the %s side: %.2f s, %d attempt(s), uprightness %.3f\n", GetParam(),
+                name, g.seconds, g.attempts, g.uprightness);
+    ASSERT_TRUE(g.lay_down) << "the push could not lie the robot on its " << name << " side";
+    EXPECT_TRUE(g.up) << "not up within 10 s from the " << name << " side";
+    EXPECT_GT(g.uprightness, 0.9) << "from the " << name << " side";
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(AllTypes, SkillsOnStandin, ::testing::Values(0, 1, 2, 3, 4));
 
 }  // namespace
