@@ -178,7 +178,7 @@
       <joint name="llj6" deg="-0.0"/>
     </frame>
   </motion>
-  <motion name="get_up_back" lie_first="true">
+  <motion name="get_up_back" lie_first="true" still_rad_s="0.6" still_cycles="3">
     <frame duration_s="0.614">
       <joint name="raj1" deg="-49.7"/>
       <joint name="raj2" deg="-26.7"/>
