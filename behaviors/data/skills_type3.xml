@@ -179,117 +179,117 @@
     </frame>
   </motion>
   <motion name="get_up_back" lie_first="true" still_rad_s="0.6" still_cycles="3">
-    <frame duration_s="0.614">
-      <joint name="raj1" deg="-49.7"/>
-      <joint name="raj2" deg="-26.7"/>
-      <joint name="raj3" deg="-77.9"/>
-      <joint name="raj4" deg="71.8"/>
-      <joint name="laj1" deg="-49.7"/>
-      <joint name="laj2" deg="26.7"/>
-      <joint name="laj3" deg="77.9"/>
-      <joint name="laj4" deg="-71.8"/>
-      <joint name="rlj1" deg="-44.0"/>
-      <joint name="rlj2" deg="0.9"/>
-      <joint name="rlj3" deg="21.4"/>
-      <joint name="rlj4" deg="-5.4"/>
-      <joint name="rlj5" deg="-11.7"/>
-      <joint name="rlj6" deg="28.8"/>
-      <joint name="llj1" deg="-44.0"/>
-      <joint name="llj2" deg="-0.9"/>
-      <joint name="llj3" deg="21.4"/>
-      <joint name="llj4" deg="-5.4"/>
-      <joint name="llj5" deg="-11.7"/>
-      <joint name="llj6" deg="-28.8"/>
+    <frame duration_s="0.595">
+      <joint name="raj1" deg="-44.1"/>
+      <joint name="raj2" deg="-24.5"/>
+      <joint name="raj3" deg="-96.2"/>
+      <joint name="raj4" deg="65.6"/>
+      <joint name="laj1" deg="-44.1"/>
+      <joint name="laj2" deg="24.5"/>
+      <joint name="laj3" deg="96.2"/>
+      <joint name="laj4" deg="-65.6"/>
+      <joint name="rlj1" deg="-44.3"/>
+      <joint name="rlj2" deg="-4.1"/>
+      <joint name="rlj3" deg="25.2"/>
+      <joint name="rlj4" deg="-13.7"/>
+      <joint name="rlj5" deg="-20.9"/>
+      <joint name="rlj6" deg="32.1"/>
+      <joint name="llj1" deg="-44.3"/>
+      <joint name="llj2" deg="4.1"/>
+      <joint name="llj3" deg="25.2"/>
+      <joint name="llj4" deg="-13.7"/>
+      <joint name="llj5" deg="-20.9"/>
+      <joint name="llj6" deg="-32.1"/>
     </frame>
-    <frame duration_s="0.060">
-      <joint name="raj1" deg="28.1"/>
-      <joint name="raj2" deg="-35.8"/>
-      <joint name="raj3" deg="-37.9"/>
-      <joint name="raj4" deg="5.9"/>
-      <joint name="laj1" deg="28.1"/>
-      <joint name="laj2" deg="35.8"/>
-      <joint name="laj3" deg="37.9"/>
-      <joint name="laj4" deg="-5.9"/>
-      <joint name="rlj1" deg="-71.0"/>
-      <joint name="rlj2" deg="5.9"/>
-      <joint name="rlj3" deg="98.0"/>
-      <joint name="rlj4" deg="-110.3"/>
-      <joint name="rlj5" deg="5.1"/>
-      <joint name="rlj6" deg="-14.1"/>
-      <joint name="llj1" deg="-71.0"/>
-      <joint name="llj2" deg="-5.9"/>
-      <joint name="llj3" deg="98.0"/>
-      <joint name="llj4" deg="-110.3"/>
-      <joint name="llj5" deg="5.1"/>
-      <joint name="llj6" deg="14.1"/>
+    <frame duration_s="0.104">
+      <joint name="raj1" deg="36.0"/>
+      <joint name="raj2" deg="-49.7"/>
+      <joint name="raj3" deg="-28.7"/>
+      <joint name="raj4" deg="8.2"/>
+      <joint name="laj1" deg="36.0"/>
+      <joint name="laj2" deg="49.7"/>
+      <joint name="laj3" deg="28.7"/>
+      <joint name="laj4" deg="-8.2"/>
+      <joint name="rlj1" deg="-74.3"/>
+      <joint name="rlj2" deg="2.8"/>
+      <joint name="rlj3" deg="93.9"/>
+      <joint name="rlj4" deg="-103.6"/>
+      <joint name="rlj5" deg="26.0"/>
+      <joint name="rlj6" deg="-9.6"/>
+      <joint name="llj1" deg="-74.3"/>
+      <joint name="llj2" deg="-2.8"/>
+      <joint name="llj3" deg="93.9"/>
+      <joint name="llj4" deg="-103.6"/>
+      <joint name="llj5" deg="26.0"/>
+      <joint name="llj6" deg="9.6"/>
     </frame>
-    <frame duration_s="0.173">
-      <joint name="raj1" deg="73.2"/>
-      <joint name="raj2" deg="-9.7"/>
-      <joint name="raj3" deg="10.0"/>
-      <joint name="raj4" deg="51.3"/>
-      <joint name="laj1" deg="73.2"/>
-      <joint name="laj2" deg="9.7"/>
-      <joint name="laj3" deg="-10.0"/>
-      <joint name="laj4" deg="-51.3"/>
-      <joint name="rlj1" deg="-73.4"/>
-      <joint name="rlj2" deg="-36.4"/>
-      <joint name="rlj3" deg="92.1"/>
-      <joint name="rlj4" deg="-92.9"/>
-      <joint name="rlj5" deg="5.0"/>
-      <joint name="rlj6" deg="-23.0"/>
-      <joint name="llj1" deg="-73.4"/>
-      <joint name="llj2" deg="36.4"/>
-      <joint name="llj3" deg="92.1"/>
-      <joint name="llj4" deg="-92.9"/>
-      <joint name="llj5" deg="5.0"/>
-      <joint name="llj6" deg="23.0"/>
-    </frame>
-    <frame duration_s="0.135">
-      <joint name="raj1" deg="118.0"/>
-      <joint name="raj2" deg="-53.3"/>
-      <joint name="raj3" deg="43.8"/>
-      <joint name="raj4" deg="4.4"/>
-      <joint name="laj1" deg="118.0"/>
-      <joint name="laj2" deg="53.3"/>
-      <joint name="laj3" deg="-43.8"/>
-      <joint name="laj4" deg="-4.4"/>
+    <frame duration_s="0.195">
+      <joint name="raj1" deg="70.1"/>
+      <joint name="raj2" deg="-10.4"/>
+      <joint name="raj3" deg="-7.4"/>
+      <joint name="raj4" deg="59.9"/>
+      <joint name="laj1" deg="70.1"/>
+      <joint name="laj2" deg="10.4"/>
+      <joint name="laj3" deg="7.4"/>
+      <joint name="laj4" deg="-59.9"/>
       <joint name="rlj1" deg="-88.0"/>
-      <joint name="rlj2" deg="-25.2"/>
-      <joint name="rlj3" deg="46.2"/>
-      <joint name="rlj4" deg="-101.9"/>
-      <joint name="rlj5" deg="48.1"/>
-      <joint name="rlj6" deg="24.4"/>
+      <joint name="rlj2" deg="-34.2"/>
+      <joint name="rlj3" deg="91.6"/>
+      <joint name="rlj4" deg="-94.1"/>
+      <joint name="rlj5" deg="9.1"/>
+      <joint name="rlj6" deg="-20.7"/>
       <joint name="llj1" deg="-88.0"/>
-      <joint name="llj2" deg="25.2"/>
-      <joint name="llj3" deg="46.2"/>
-      <joint name="llj4" deg="-101.9"/>
-      <joint name="llj5" deg="48.1"/>
-      <joint name="llj6" deg="-24.4"/>
+      <joint name="llj2" deg="34.2"/>
+      <joint name="llj3" deg="91.6"/>
+      <joint name="llj4" deg="-94.1"/>
+      <joint name="llj5" deg="9.1"/>
+      <joint name="llj6" deg="20.7"/>
     </frame>
-    <frame duration_s="0.181">
-      <joint name="raj1" deg="-76.3"/>
-      <joint name="raj2" deg="-68.3"/>
-      <joint name="raj3" deg="89.4"/>
-      <joint name="raj4" deg="10.5"/>
-      <joint name="laj1" deg="-76.3"/>
-      <joint name="laj2" deg="68.3"/>
-      <joint name="laj3" deg="-89.4"/>
-      <joint name="laj4" deg="-10.5"/>
-      <joint name="rlj1" deg="-52.3"/>
-      <joint name="rlj2" deg="-33.5"/>
-      <joint name="rlj3" deg="10.1"/>
-      <joint name="rlj4" deg="-49.3"/>
-      <joint name="rlj5" deg="37.1"/>
-      <joint name="rlj6" deg="34.2"/>
-      <joint name="llj1" deg="-52.3"/>
-      <joint name="llj2" deg="33.5"/>
-      <joint name="llj3" deg="10.1"/>
-      <joint name="llj4" deg="-49.3"/>
-      <joint name="llj5" deg="37.1"/>
-      <joint name="llj6" deg="-34.2"/>
+    <frame duration_s="0.122">
+      <joint name="raj1" deg="104.5"/>
+      <joint name="raj2" deg="-41.6"/>
+      <joint name="raj3" deg="59.0"/>
+      <joint name="raj4" deg="3.0"/>
+      <joint name="laj1" deg="104.5"/>
+      <joint name="laj2" deg="41.6"/>
+      <joint name="laj3" deg="-59.0"/>
+      <joint name="laj4" deg="-3.0"/>
+      <joint name="rlj1" deg="-83.6"/>
+      <joint name="rlj2" deg="-34.9"/>
+      <joint name="rlj3" deg="48.8"/>
+      <joint name="rlj4" deg="-116.3"/>
+      <joint name="rlj5" deg="29.2"/>
+      <joint name="rlj6" deg="12.2"/>
+      <joint name="llj1" deg="-83.6"/>
+      <joint name="llj2" deg="34.9"/>
+      <joint name="llj3" deg="48.8"/>
+      <joint name="llj4" deg="-116.3"/>
+      <joint name="llj5" deg="29.2"/>
+      <joint name="llj6" deg="-12.2"/>
     </frame>
-    <frame duration_s="0.600">
+    <frame duration_s="0.088">
+      <joint name="raj1" deg="-89.7"/>
+      <joint name="raj2" deg="-73.4"/>
+      <joint name="raj3" deg="68.1"/>
+      <joint name="raj4" deg="9.5"/>
+      <joint name="laj1" deg="-89.7"/>
+      <joint name="laj2" deg="73.4"/>
+      <joint name="laj3" deg="-68.1"/>
+      <joint name="laj4" deg="-9.5"/>
+      <joint name="rlj1" deg="-49.0"/>
+      <joint name="rlj2" deg="-35.8"/>
+      <joint name="rlj3" deg="-4.6"/>
+      <joint name="rlj4" deg="-43.1"/>
+      <joint name="rlj5" deg="47.5"/>
+      <joint name="rlj6" deg="22.1"/>
+      <joint name="llj1" deg="-49.0"/>
+      <joint name="llj2" deg="35.8"/>
+      <joint name="llj3" deg="-4.6"/>
+      <joint name="llj4" deg="-43.1"/>
+      <joint name="llj5" deg="47.5"/>
+      <joint name="llj6" deg="-22.1"/>
+    </frame>
+    <frame duration_s="0.566">
       <joint name="raj1" deg="-90.0"/>
       <joint name="raj2" deg="-10.0"/>
       <joint name="raj3" deg="0.0"/>
