@@ -3,6 +3,7 @@
 // ankle pitch drives the shanks forward or backward over flat feet, the hips bend with them.
 // Pushes of other speeds leave the robot lying otherwise (legs bent or straight, still rolling
 // or not), as falls in a game do; a get-up is judged from each.
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -22,62 +23,52 @@ inline constexpr Push kOtherPushes[] = {{1.5, 0.0}, {1.5, 1.0}, {2.5, 0.5}, {2.5
                                         {3.5, 0.0}, {3.5, 1.2}, {4.5, 0.5}, {4.5, 1.8},
                                         {5.5, 0.0}, {5.5, 1.2}, {7.0, 0.3}, {7.0, 1.5}};
 
+enum class Lying : std::uint8_t { kFront, kBack, kLeft, kRight };
+
 // Drives the robot over until it lies on the wanted side by its own fall state and tilt, then
 // returns whether the ground truth agrees. Once the fall state says lying the joints hold.
+// Onto the front or back the ankle pitches drive the shanks over flat feet and the hip pitches
+// bend with them; onto a side the ankle and hip rolls do the same.
 // The loop stops on what the agent perceives, not on the ground truth: the monitor's update may
 // be a step ahead of the percept or not (the server steps while the agent thinks), and a loop
 // stopped by it would not run alike from one run to the next.
-inline bool tip_over(SoloRobot& robot, bool front, Push push = {}, int max_cycles = 150) {
-  const auto lying = front ? agent::FallState::kFallenFront : agent::FallState::kFallenBack;
+inline bool tip_over(SoloRobot& robot, Lying side, Push push = {}, int max_cycles = 150) {
+  const bool sideways = side == Lying::kLeft || side == Lying::kRight;
+  const auto lying = side == Lying::kFront  ? agent::FallState::kFallenFront
+                     : side == Lying::kBack ? agent::FallState::kFallenBack
+                     : side == Lying::kLeft ? agent::FallState::kFallenLeft
+                                            : agent::FallState::kFallenRight;
+  const bool positive = side == Lying::kFront || side == Lying::kLeft;
+  const JointId ankles[] = {sideways ? JointId::kLAnkleRoll : JointId::kLAnklePitch,
+                            sideways ? JointId::kRAnkleRoll : JointId::kRAnklePitch};
+  const JointId hips[] = {sideways ? JointId::kLHipRoll : JointId::kLHipPitch,
+                          sideways ? JointId::kRHipRoll : JointId::kRHipPitch};
+  // On a side the shoulder props the torso up to about 70 degrees.
+  const double lying_up_z = sideways ? 0.45 : 0.2, lying_uprightness = sideways ? 0.45 : 0.4;
   for (int i = 0; i < max_cycles; ++i) {
     server_bridge::Action a;
     write_commands(JointCommands{}, robot.player().model(), a);
     const bool down = robot.player().world().self.fall == lying;
-    const double v = down ? 0.0 : front ? push.ankle_rad_s : -push.ankle_rad_s;
-    a.joint_velocity_rad_s[server_bridge::index_of(JointId::kLAnklePitch)] = v;
-    a.joint_velocity_rad_s[server_bridge::index_of(JointId::kRAnklePitch)] = v;
-    a.joint_velocity_rad_s[server_bridge::index_of(JointId::kLHipPitch)] = -push.hip_per_ankle * v;
-    a.joint_velocity_rad_s[server_bridge::index_of(JointId::kRHipPitch)] = -push.hip_per_ankle * v;
+    const double v = down ? 0.0 : positive ? push.ankle_rad_s : -push.ankle_rad_s;
+    for (const JointId j : ankles) a.joint_velocity_rad_s[server_bridge::index_of(j)] = v;
+    for (const JointId j : hips) a.joint_velocity_rad_s[server_bridge::index_of(j)] = -push.hip_per_ankle * v;
     robot.cycle(a);
     const auto& self = robot.player().world().self;
     if (std::getenv("SSL_DEBUG_FALL") && i % 10 == 0)
-      std::printf("tip %d: fall %d upright %.2f pitch %.2f\n", i, static_cast<int>(self.fall),
-                  robot.truth().uprightness, self.tilt.pitch_rad());
-    if (self.fall == lying && self.tilt.up.z() < 0.2) {
+      std::printf("tip %d: fall %d upright %.2f pitch %.2f roll %.2f\n", i, static_cast<int>(self.fall),
+                  robot.truth().uprightness, self.tilt.pitch_rad(), self.tilt.roll_rad());
+    if (self.fall == lying && self.tilt.up.z() < lying_up_z) {
       // The agent's tilt runs ahead of the fall in a fast one (the accelerometer feels the
       // fall as well as gravity): a tenth of a second more and the robot is down.
       for (int k = 0; k < 5; ++k) robot.cycle(a);
-      return robot.truth().uprightness < 0.4;
+      return robot.truth().uprightness < lying_uprightness;
     }
   }
   return false;
 }
 
-// The same sideways: the ankle rolls tip the shanks over the feet's outer edges toward `left`,
-// the hip rolls bend the other way, until the robot lies on that side by its own fall state.
-inline bool tip_over_sideways(SoloRobot& robot, bool left, Push push = {}, int max_cycles = 150) {
-  const auto lying = left ? agent::FallState::kFallenLeft : agent::FallState::kFallenRight;
-  for (int i = 0; i < max_cycles; ++i) {
-    server_bridge::Action a;
-    write_commands(JointCommands{}, robot.player().model(), a);
-    const auto& self = robot.player().world().self;
-    const bool down = self.fall == lying;
-    const double v = down ? 0.0 : left ? push.ankle_rad_s : -push.ankle_rad_s;
-    a.joint_velocity_rad_s[server_bridge::index_of(JointId::kLAnkleRoll)] = v;
-    a.joint_velocity_rad_s[server_bridge::index_of(JointId::kRAnkleRoll)] = v;
-    a.joint_velocity_rad_s[server_bridge::index_of(JointId::kLHipRoll)] = -push.hip_per_ankle * v;
-    a.joint_velocity_rad_s[server_bridge::index_of(JointId::kRHipRoll)] = -push.hip_per_ankle * v;
-    robot.cycle(a);
-    if (std::getenv("SSL_DEBUG_FALL") && i % 10 == 0)
-      std::printf("tip sideways %d: fall %d upright %.2f roll %.2f\n", i, static_cast<int>(self.fall),
-                  robot.truth().uprightness, self.tilt.roll_rad());
-    // On a side the shoulder props the torso up to about 70 degrees.
-    if (self.fall == lying && self.tilt.up.z() < 0.45) {
-      for (int k = 0; k < 5; ++k) robot.cycle(a);
-      return robot.truth().uprightness < 0.45;
-    }
-  }
-  return false;
+inline bool tip_over(SoloRobot& robot, bool front, Push push = {}, int max_cycles = 150) {
+  return tip_over(robot, front ? Lying::kFront : Lying::kBack, push, max_cycles);
 }
 
 struct GetUpTrial {
@@ -91,8 +82,6 @@ struct GetUpTrial {
   GetUp::Phases phases;
 };
 
-enum class Lying : std::uint8_t { kFront, kBack, kLeft, kRight };
-
 // A robot of `type` standing in PlayOn is pushed over and left to its skills: how long from
 // lying until the get-up is over and the robot stands (and stays so for a second).
 inline GetUpTrial get_up_trial(int type, Lying lying, Push push, double max_s = 10) {
@@ -101,9 +90,7 @@ inline GetUpTrial get_up_trial(int type, Lying lying, Push push, double max_s = 
   robot.place(-2, 0, 0);
   robot.run(25);
   GetUpTrial r;
-  r.lay_down = lying == Lying::kFront || lying == Lying::kBack
-                   ? tip_over(robot, lying == Lying::kFront, push)
-                   : tip_over_sideways(robot, lying == Lying::kLeft, push);
+  r.lay_down = tip_over(robot, lying, push);
   if (!r.lay_down) return r;
   const int max_cycles = static_cast<int>(max_s / 0.02);
   int cycles = 0, upright_for = 0;
