@@ -250,7 +250,8 @@ int main(int argc, char** argv) {
   std::printf(
       "\nget-up after %zu pushes each, from lying to standing (s): median, slowest; pushes that needed a\n"
       "second attempt, and that were not up within 10 s; the medians of the get-up's phases (s): lying\n"
-      "straight and still first, the motion, holding the stand until the torso is still\n",
+      "straight and still first, the motion, holding the stand until the torso is still; pushes that\n"
+      "did not leave the robot lying that way\n",
       pushes.size());
   std::printf("%-5s %-6s %8s %8s %8s %8s %8s %8s %8s %10s\n", "type", "from", "median", "slowest", "retried",
               "failed", "lying", "motion", "settle", "not lying");

@@ -1,6 +1,6 @@
 #pragma once
-// Pushes a standing robot over onto its front or back with its own ankles (no trainer help):
-// ankle pitch drives the shanks forward or backward over flat feet, the hips bend with them.
+// Pushes a standing robot over onto its front, back or a side with its own ankles (no trainer
+// help): ankle pitch (roll) drives the shanks over flat feet, the hips bend with them.
 // Pushes of other speeds leave the robot lying otherwise (legs bent or straight, still rolling
 // or not), as falls in a game do; a get-up is judged from each.
 #include <cstdint>
