@@ -25,139 +25,139 @@
     <foot duration_s="0.521" sway_m="0.0000" forward_m="0.0000" side_m="0.0000" lift_m="0.0000" pitch_deg="0.0" lean_deg="0.0"/>
   </kick>
   <motion name="get_up_front" lie_first="true" still_rad_s="0.6" still_cycles="3">
-    <frame duration_s="0.060">
-      <joint name="raj1" deg="108.6"/>
-      <joint name="raj2" deg="-4.9"/>
-      <joint name="raj3" deg="105.1"/>
-      <joint name="raj4" deg="72.8"/>
-      <joint name="laj1" deg="108.6"/>
-      <joint name="laj2" deg="4.9"/>
-      <joint name="laj3" deg="-105.1"/>
-      <joint name="laj4" deg="-72.8"/>
-      <joint name="rlj1" deg="-10.9"/>
-      <joint name="rlj2" deg="2.3"/>
-      <joint name="rlj3" deg="23.8"/>
-      <joint name="rlj4" deg="-14.5"/>
-      <joint name="rlj5" deg="61.7"/>
-      <joint name="rlj6" deg="33.6"/>
-      <joint name="llj1" deg="-10.9"/>
-      <joint name="llj2" deg="-2.3"/>
-      <joint name="llj3" deg="23.8"/>
-      <joint name="llj4" deg="-14.5"/>
-      <joint name="llj5" deg="61.7"/>
-      <joint name="llj6" deg="-33.6"/>
-    </frame>
-    <frame duration_s="0.167">
-      <joint name="raj1" deg="-3.9"/>
-      <joint name="raj2" deg="-27.1"/>
-      <joint name="raj3" deg="80.1"/>
-      <joint name="raj4" deg="1.0"/>
-      <joint name="laj1" deg="-3.9"/>
-      <joint name="laj2" deg="27.1"/>
-      <joint name="laj3" deg="-80.1"/>
-      <joint name="laj4" deg="-1.0"/>
-      <joint name="rlj1" deg="-58.8"/>
-      <joint name="rlj2" deg="-24.8"/>
-      <joint name="rlj3" deg="-1.8"/>
-      <joint name="rlj4" deg="-59.1"/>
-      <joint name="rlj5" deg="-37.8"/>
-      <joint name="rlj6" deg="-14.7"/>
-      <joint name="llj1" deg="-58.8"/>
-      <joint name="llj2" deg="24.8"/>
-      <joint name="llj3" deg="-1.8"/>
-      <joint name="llj4" deg="-59.1"/>
-      <joint name="llj5" deg="-37.8"/>
-      <joint name="llj6" deg="14.7"/>
-    </frame>
     <frame duration_s="0.134">
-      <joint name="raj1" deg="93.3"/>
-      <joint name="raj2" deg="-14.1"/>
-      <joint name="raj3" deg="-15.9"/>
-      <joint name="raj4" deg="11.7"/>
-      <joint name="laj1" deg="93.3"/>
-      <joint name="laj2" deg="14.1"/>
-      <joint name="laj3" deg="15.9"/>
-      <joint name="laj4" deg="-11.7"/>
-      <joint name="rlj1" deg="-56.1"/>
-      <joint name="rlj2" deg="-4.5"/>
-      <joint name="rlj3" deg="49.9"/>
-      <joint name="rlj4" deg="-102.9"/>
-      <joint name="rlj5" deg="17.2"/>
-      <joint name="rlj6" deg="15.1"/>
-      <joint name="llj1" deg="-56.1"/>
-      <joint name="llj2" deg="4.5"/>
-      <joint name="llj3" deg="49.9"/>
-      <joint name="llj4" deg="-102.9"/>
-      <joint name="llj5" deg="17.2"/>
-      <joint name="llj6" deg="-15.1"/>
+      <joint name="raj1" deg="91.2"/>
+      <joint name="raj2" deg="-3.9"/>
+      <joint name="raj3" deg="86.7"/>
+      <joint name="raj4" deg="64.3"/>
+      <joint name="laj1" deg="91.2"/>
+      <joint name="laj2" deg="3.9"/>
+      <joint name="laj3" deg="-86.7"/>
+      <joint name="laj4" deg="-64.3"/>
+      <joint name="rlj1" deg="-5.2"/>
+      <joint name="rlj2" deg="4.9"/>
+      <joint name="rlj3" deg="15.2"/>
+      <joint name="rlj4" deg="-1.5"/>
+      <joint name="rlj5" deg="63.1"/>
+      <joint name="rlj6" deg="34.8"/>
+      <joint name="llj1" deg="-5.2"/>
+      <joint name="llj2" deg="-4.9"/>
+      <joint name="llj3" deg="15.2"/>
+      <joint name="llj4" deg="-1.5"/>
+      <joint name="llj5" deg="63.1"/>
+      <joint name="llj6" deg="-34.8"/>
     </frame>
-    <frame duration_s="0.574">
-      <joint name="raj1" deg="13.3"/>
-      <joint name="raj2" deg="-23.6"/>
-      <joint name="raj3" deg="42.0"/>
-      <joint name="raj4" deg="84.8"/>
-      <joint name="laj1" deg="13.3"/>
-      <joint name="laj2" deg="23.6"/>
-      <joint name="laj3" deg="-42.0"/>
-      <joint name="laj4" deg="-84.8"/>
-      <joint name="rlj1" deg="-62.6"/>
-      <joint name="rlj2" deg="-23.1"/>
-      <joint name="rlj3" deg="98.0"/>
-      <joint name="rlj4" deg="-117.8"/>
-      <joint name="rlj5" deg="41.1"/>
-      <joint name="rlj6" deg="36.3"/>
-      <joint name="llj1" deg="-62.6"/>
-      <joint name="llj2" deg="23.1"/>
-      <joint name="llj3" deg="98.0"/>
-      <joint name="llj4" deg="-117.8"/>
-      <joint name="llj5" deg="41.1"/>
-      <joint name="llj6" deg="-36.3"/>
+    <frame duration_s="0.139">
+      <joint name="raj1" deg="10.9"/>
+      <joint name="raj2" deg="-20.2"/>
+      <joint name="raj3" deg="115.4"/>
+      <joint name="raj4" deg="1.0"/>
+      <joint name="laj1" deg="10.9"/>
+      <joint name="laj2" deg="20.2"/>
+      <joint name="laj3" deg="-115.4"/>
+      <joint name="laj4" deg="-1.0"/>
+      <joint name="rlj1" deg="-40.9"/>
+      <joint name="rlj2" deg="-8.6"/>
+      <joint name="rlj3" deg="2.5"/>
+      <joint name="rlj4" deg="-55.0"/>
+      <joint name="rlj5" deg="-40.4"/>
+      <joint name="rlj6" deg="-14.0"/>
+      <joint name="llj1" deg="-40.9"/>
+      <joint name="llj2" deg="8.6"/>
+      <joint name="llj3" deg="2.5"/>
+      <joint name="llj4" deg="-55.0"/>
+      <joint name="llj5" deg="-40.4"/>
+      <joint name="llj6" deg="14.0"/>
     </frame>
-    <frame duration_s="0.328">
-      <joint name="raj1" deg="-80.5"/>
-      <joint name="raj2" deg="-33.5"/>
-      <joint name="raj3" deg="84.2"/>
-      <joint name="raj4" deg="13.7"/>
-      <joint name="laj1" deg="-80.5"/>
-      <joint name="laj2" deg="33.5"/>
-      <joint name="laj3" deg="-84.2"/>
-      <joint name="laj4" deg="-13.7"/>
-      <joint name="rlj1" deg="-51.8"/>
-      <joint name="rlj2" deg="-34.3"/>
-      <joint name="rlj3" deg="92.2"/>
-      <joint name="rlj4" deg="-117.7"/>
-      <joint name="rlj5" deg="38.3"/>
-      <joint name="rlj6" deg="36.7"/>
-      <joint name="llj1" deg="-51.8"/>
-      <joint name="llj2" deg="34.3"/>
-      <joint name="llj3" deg="92.2"/>
-      <joint name="llj4" deg="-117.7"/>
-      <joint name="llj5" deg="38.3"/>
-      <joint name="llj6" deg="-36.7"/>
+    <frame duration_s="0.103">
+      <joint name="raj1" deg="80.5"/>
+      <joint name="raj2" deg="-18.4"/>
+      <joint name="raj3" deg="-6.0"/>
+      <joint name="raj4" deg="26.0"/>
+      <joint name="laj1" deg="80.5"/>
+      <joint name="laj2" deg="18.4"/>
+      <joint name="laj3" deg="6.0"/>
+      <joint name="laj4" deg="-26.0"/>
+      <joint name="rlj1" deg="-60.0"/>
+      <joint name="rlj2" deg="-1.3"/>
+      <joint name="rlj3" deg="36.4"/>
+      <joint name="rlj4" deg="-74.0"/>
+      <joint name="rlj5" deg="12.1"/>
+      <joint name="rlj6" deg="21.9"/>
+      <joint name="llj1" deg="-60.0"/>
+      <joint name="llj2" deg="1.3"/>
+      <joint name="llj3" deg="36.4"/>
+      <joint name="llj4" deg="-74.0"/>
+      <joint name="llj5" deg="12.1"/>
+      <joint name="llj6" deg="-21.9"/>
     </frame>
-    <frame duration_s="0.256">
-      <joint name="raj1" deg="13.2"/>
-      <joint name="raj2" deg="-40.7"/>
-      <joint name="raj3" deg="117.9"/>
-      <joint name="raj4" deg="50.4"/>
-      <joint name="laj1" deg="13.2"/>
-      <joint name="laj2" deg="40.7"/>
-      <joint name="laj3" deg="-117.9"/>
-      <joint name="laj4" deg="-50.4"/>
-      <joint name="rlj1" deg="-31.9"/>
-      <joint name="rlj2" deg="-6.7"/>
-      <joint name="rlj3" deg="47.6"/>
-      <joint name="rlj4" deg="-49.6"/>
-      <joint name="rlj5" deg="7.1"/>
-      <joint name="rlj6" deg="4.3"/>
-      <joint name="llj1" deg="-31.9"/>
-      <joint name="llj2" deg="6.7"/>
-      <joint name="llj3" deg="47.6"/>
-      <joint name="llj4" deg="-49.6"/>
-      <joint name="llj5" deg="7.1"/>
-      <joint name="llj6" deg="-4.3"/>
+    <frame duration_s="0.511">
+      <joint name="raj1" deg="-9.2"/>
+      <joint name="raj2" deg="-11.1"/>
+      <joint name="raj3" deg="41.6"/>
+      <joint name="raj4" deg="88.0"/>
+      <joint name="laj1" deg="-9.2"/>
+      <joint name="laj2" deg="11.1"/>
+      <joint name="laj3" deg="-41.6"/>
+      <joint name="laj4" deg="-88.0"/>
+      <joint name="rlj1" deg="-64.3"/>
+      <joint name="rlj2" deg="-27.1"/>
+      <joint name="rlj3" deg="95.0"/>
+      <joint name="rlj4" deg="-117.0"/>
+      <joint name="rlj5" deg="38.8"/>
+      <joint name="rlj6" deg="34.7"/>
+      <joint name="llj1" deg="-64.3"/>
+      <joint name="llj2" deg="27.1"/>
+      <joint name="llj3" deg="95.0"/>
+      <joint name="llj4" deg="-117.0"/>
+      <joint name="llj5" deg="38.8"/>
+      <joint name="llj6" deg="-34.7"/>
     </frame>
-    <frame duration_s="0.599">
+    <frame duration_s="0.329">
+      <joint name="raj1" deg="-99.8"/>
+      <joint name="raj2" deg="-21.9"/>
+      <joint name="raj3" deg="109.3"/>
+      <joint name="raj4" deg="7.3"/>
+      <joint name="laj1" deg="-99.8"/>
+      <joint name="laj2" deg="21.9"/>
+      <joint name="laj3" deg="-109.3"/>
+      <joint name="laj4" deg="-7.3"/>
+      <joint name="rlj1" deg="-46.3"/>
+      <joint name="rlj2" deg="-32.3"/>
+      <joint name="rlj3" deg="93.8"/>
+      <joint name="rlj4" deg="-102.8"/>
+      <joint name="rlj5" deg="31.2"/>
+      <joint name="rlj6" deg="31.8"/>
+      <joint name="llj1" deg="-46.3"/>
+      <joint name="llj2" deg="32.3"/>
+      <joint name="llj3" deg="93.8"/>
+      <joint name="llj4" deg="-102.8"/>
+      <joint name="llj5" deg="31.2"/>
+      <joint name="llj6" deg="-31.8"/>
+    </frame>
+    <frame duration_s="0.236">
+      <joint name="raj1" deg="26.4"/>
+      <joint name="raj2" deg="-34.5"/>
+      <joint name="raj3" deg="103.4"/>
+      <joint name="raj4" deg="47.1"/>
+      <joint name="laj1" deg="26.4"/>
+      <joint name="laj2" deg="34.5"/>
+      <joint name="laj3" deg="-103.4"/>
+      <joint name="laj4" deg="-47.1"/>
+      <joint name="rlj1" deg="-32.8"/>
+      <joint name="rlj2" deg="-8.2"/>
+      <joint name="rlj3" deg="48.3"/>
+      <joint name="rlj4" deg="-55.8"/>
+      <joint name="rlj5" deg="14.3"/>
+      <joint name="rlj6" deg="11.6"/>
+      <joint name="llj1" deg="-32.8"/>
+      <joint name="llj2" deg="8.2"/>
+      <joint name="llj3" deg="48.3"/>
+      <joint name="llj4" deg="-55.8"/>
+      <joint name="llj5" deg="14.3"/>
+      <joint name="llj6" deg="-11.6"/>
+    </frame>
+    <frame duration_s="0.653">
       <joint name="raj1" deg="-90.0"/>
       <joint name="raj2" deg="-10.0"/>
       <joint name="raj4" deg="30.0"/>
