@@ -179,117 +179,117 @@
     </frame>
   </motion>
   <motion name="get_up_back" lie_first="true">
-    <frame duration_s="0.476">
-      <joint name="raj1" deg="-41.3"/>
-      <joint name="raj2" deg="-35.7"/>
-      <joint name="raj3" deg="-77.9"/>
-      <joint name="raj4" deg="82.3"/>
-      <joint name="laj1" deg="-41.3"/>
-      <joint name="laj2" deg="35.7"/>
-      <joint name="laj3" deg="77.9"/>
-      <joint name="laj4" deg="-82.3"/>
-      <joint name="rlj1" deg="-27.2"/>
-      <joint name="rlj2" deg="1.8"/>
-      <joint name="rlj3" deg="41.1"/>
-      <joint name="rlj4" deg="-15.8"/>
-      <joint name="rlj5" deg="0.2"/>
-      <joint name="rlj6" deg="37.1"/>
-      <joint name="llj1" deg="-27.2"/>
-      <joint name="llj2" deg="-1.8"/>
-      <joint name="llj3" deg="41.1"/>
-      <joint name="llj4" deg="-15.8"/>
-      <joint name="llj5" deg="0.2"/>
-      <joint name="llj6" deg="-37.1"/>
+    <frame duration_s="0.522">
+      <joint name="raj1" deg="-38.7"/>
+      <joint name="raj2" deg="-29.9"/>
+      <joint name="raj3" deg="-85.4"/>
+      <joint name="raj4" deg="86.7"/>
+      <joint name="laj1" deg="-38.7"/>
+      <joint name="laj2" deg="29.9"/>
+      <joint name="laj3" deg="85.4"/>
+      <joint name="laj4" deg="-86.7"/>
+      <joint name="rlj1" deg="-33.6"/>
+      <joint name="rlj2" deg="-1.5"/>
+      <joint name="rlj3" deg="40.7"/>
+      <joint name="rlj4" deg="-23.7"/>
+      <joint name="rlj5" deg="8.7"/>
+      <joint name="rlj6" deg="40.8"/>
+      <joint name="llj1" deg="-33.6"/>
+      <joint name="llj2" deg="1.5"/>
+      <joint name="llj3" deg="40.7"/>
+      <joint name="llj4" deg="-23.7"/>
+      <joint name="llj5" deg="8.7"/>
+      <joint name="llj6" deg="-40.8"/>
     </frame>
-    <frame duration_s="0.125">
-      <joint name="raj1" deg="50.7"/>
-      <joint name="raj2" deg="-24.8"/>
-      <joint name="raj3" deg="14.9"/>
-      <joint name="raj4" deg="22.9"/>
-      <joint name="laj1" deg="50.7"/>
-      <joint name="laj2" deg="24.8"/>
-      <joint name="laj3" deg="-14.9"/>
-      <joint name="laj4" deg="-22.9"/>
-      <joint name="rlj1" deg="-53.0"/>
-      <joint name="rlj2" deg="12.6"/>
-      <joint name="rlj3" deg="84.4"/>
-      <joint name="rlj4" deg="-68.6"/>
-      <joint name="rlj5" deg="26.6"/>
-      <joint name="rlj6" deg="-2.6"/>
-      <joint name="llj1" deg="-53.0"/>
-      <joint name="llj2" deg="-12.6"/>
-      <joint name="llj3" deg="84.4"/>
-      <joint name="llj4" deg="-68.6"/>
-      <joint name="llj5" deg="26.6"/>
-      <joint name="llj6" deg="2.6"/>
+    <frame duration_s="0.075">
+      <joint name="raj1" deg="37.2"/>
+      <joint name="raj2" deg="-8.9"/>
+      <joint name="raj3" deg="21.8"/>
+      <joint name="raj4" deg="17.8"/>
+      <joint name="laj1" deg="37.2"/>
+      <joint name="laj2" deg="8.9"/>
+      <joint name="laj3" deg="-21.8"/>
+      <joint name="laj4" deg="-17.8"/>
+      <joint name="rlj1" deg="-58.5"/>
+      <joint name="rlj2" deg="5.5"/>
+      <joint name="rlj3" deg="84.2"/>
+      <joint name="rlj4" deg="-61.8"/>
+      <joint name="rlj5" deg="28.9"/>
+      <joint name="rlj6" deg="-0.0"/>
+      <joint name="llj1" deg="-58.5"/>
+      <joint name="llj2" deg="-5.5"/>
+      <joint name="llj3" deg="84.2"/>
+      <joint name="llj4" deg="-61.8"/>
+      <joint name="llj5" deg="28.9"/>
+      <joint name="llj6" deg="0.0"/>
     </frame>
     <frame duration_s="0.060">
-      <joint name="raj1" deg="105.6"/>
-      <joint name="raj2" deg="-19.6"/>
-      <joint name="raj3" deg="13.7"/>
-      <joint name="raj4" deg="47.7"/>
-      <joint name="laj1" deg="105.6"/>
-      <joint name="laj2" deg="19.6"/>
-      <joint name="laj3" deg="-13.7"/>
-      <joint name="laj4" deg="-47.7"/>
-      <joint name="rlj1" deg="-81.5"/>
-      <joint name="rlj2" deg="-39.0"/>
-      <joint name="rlj3" deg="91.8"/>
-      <joint name="rlj4" deg="-103.0"/>
-      <joint name="rlj5" deg="26.1"/>
-      <joint name="rlj6" deg="-9.3"/>
-      <joint name="llj1" deg="-81.5"/>
-      <joint name="llj2" deg="39.0"/>
-      <joint name="llj3" deg="91.8"/>
-      <joint name="llj4" deg="-103.0"/>
-      <joint name="llj5" deg="26.1"/>
-      <joint name="llj6" deg="9.3"/>
+      <joint name="raj1" deg="106.3"/>
+      <joint name="raj2" deg="-7.0"/>
+      <joint name="raj3" deg="7.3"/>
+      <joint name="raj4" deg="40.2"/>
+      <joint name="laj1" deg="106.3"/>
+      <joint name="laj2" deg="7.0"/>
+      <joint name="laj3" deg="-7.3"/>
+      <joint name="laj4" deg="-40.2"/>
+      <joint name="rlj1" deg="-86.8"/>
+      <joint name="rlj2" deg="-41.5"/>
+      <joint name="rlj3" deg="85.5"/>
+      <joint name="rlj4" deg="-103.2"/>
+      <joint name="rlj5" deg="32.7"/>
+      <joint name="rlj6" deg="-9.4"/>
+      <joint name="llj1" deg="-86.8"/>
+      <joint name="llj2" deg="41.5"/>
+      <joint name="llj3" deg="85.5"/>
+      <joint name="llj4" deg="-103.2"/>
+      <joint name="llj5" deg="32.7"/>
+      <joint name="llj6" deg="9.4"/>
     </frame>
-    <frame duration_s="0.067">
-      <joint name="raj1" deg="66.1"/>
-      <joint name="raj2" deg="-43.7"/>
-      <joint name="raj3" deg="118.0"/>
-      <joint name="raj4" deg="3.3"/>
-      <joint name="laj1" deg="66.1"/>
-      <joint name="laj2" deg="43.7"/>
-      <joint name="laj3" deg="-118.0"/>
-      <joint name="laj4" deg="-3.3"/>
-      <joint name="rlj1" deg="-85.0"/>
-      <joint name="rlj2" deg="-35.2"/>
-      <joint name="rlj3" deg="65.4"/>
-      <joint name="rlj4" deg="-122.1"/>
-      <joint name="rlj5" deg="24.4"/>
-      <joint name="rlj6" deg="35.7"/>
-      <joint name="llj1" deg="-85.0"/>
-      <joint name="llj2" deg="35.2"/>
-      <joint name="llj3" deg="65.4"/>
-      <joint name="llj4" deg="-122.1"/>
-      <joint name="llj5" deg="24.4"/>
-      <joint name="llj6" deg="-35.7"/>
+    <frame duration_s="0.099">
+      <joint name="raj1" deg="86.6"/>
+      <joint name="raj2" deg="-28.1"/>
+      <joint name="raj3" deg="70.3"/>
+      <joint name="raj4" deg="10.2"/>
+      <joint name="laj1" deg="86.6"/>
+      <joint name="laj2" deg="28.1"/>
+      <joint name="laj3" deg="-70.3"/>
+      <joint name="laj4" deg="-10.2"/>
+      <joint name="rlj1" deg="-84.8"/>
+      <joint name="rlj2" deg="-37.4"/>
+      <joint name="rlj3" deg="71.8"/>
+      <joint name="rlj4" deg="-115.3"/>
+      <joint name="rlj5" deg="26.4"/>
+      <joint name="rlj6" deg="28.4"/>
+      <joint name="llj1" deg="-84.8"/>
+      <joint name="llj2" deg="37.4"/>
+      <joint name="llj3" deg="71.8"/>
+      <joint name="llj4" deg="-115.3"/>
+      <joint name="llj5" deg="26.4"/>
+      <joint name="llj6" deg="-28.4"/>
     </frame>
-    <frame duration_s="0.091">
-      <joint name="raj1" deg="-61.7"/>
-      <joint name="raj2" deg="-87.2"/>
-      <joint name="raj3" deg="94.6"/>
-      <joint name="raj4" deg="47.5"/>
-      <joint name="laj1" deg="-61.7"/>
-      <joint name="laj2" deg="87.2"/>
-      <joint name="laj3" deg="-94.6"/>
-      <joint name="laj4" deg="-47.5"/>
-      <joint name="rlj1" deg="-70.4"/>
-      <joint name="rlj2" deg="-27.3"/>
-      <joint name="rlj3" deg="31.8"/>
-      <joint name="rlj4" deg="-74.4"/>
-      <joint name="rlj5" deg="43.1"/>
-      <joint name="rlj6" deg="33.7"/>
-      <joint name="llj1" deg="-70.4"/>
-      <joint name="llj2" deg="27.3"/>
-      <joint name="llj3" deg="31.8"/>
-      <joint name="llj4" deg="-74.4"/>
-      <joint name="llj5" deg="43.1"/>
-      <joint name="llj6" deg="-33.7"/>
+    <frame duration_s="0.148">
+      <joint name="raj1" deg="-23.1"/>
+      <joint name="raj2" deg="-87.6"/>
+      <joint name="raj3" deg="101.8"/>
+      <joint name="raj4" deg="38.2"/>
+      <joint name="laj1" deg="-23.1"/>
+      <joint name="laj2" deg="87.6"/>
+      <joint name="laj3" deg="-101.8"/>
+      <joint name="laj4" deg="-38.2"/>
+      <joint name="rlj1" deg="-65.1"/>
+      <joint name="rlj2" deg="-34.7"/>
+      <joint name="rlj3" deg="34.0"/>
+      <joint name="rlj4" deg="-87.7"/>
+      <joint name="rlj5" deg="26.6"/>
+      <joint name="rlj6" deg="27.8"/>
+      <joint name="llj1" deg="-65.1"/>
+      <joint name="llj2" deg="34.7"/>
+      <joint name="llj3" deg="34.0"/>
+      <joint name="llj4" deg="-87.7"/>
+      <joint name="llj5" deg="26.6"/>
+      <joint name="llj6" deg="-27.8"/>
     </frame>
-    <frame duration_s="0.600">
+    <frame duration_s="0.461">
       <joint name="raj1" deg="-90.0"/>
       <joint name="raj2" deg="-10.0"/>
       <joint name="raj3" deg="0.0"/>
