@@ -25,139 +25,139 @@
     <foot duration_s="0.409" sway_m="0.0000" forward_m="0.0000" side_m="0.0000" lift_m="0.0000" pitch_deg="0.0" lean_deg="0.0"/>
   </kick>
   <motion name="get_up_front" lie_first="true" still_rad_s="0.6" still_cycles="3">
-    <frame duration_s="0.060">
-      <joint name="raj1" deg="61.9"/>
-      <joint name="raj2" deg="-1.0"/>
-      <joint name="raj3" deg="2.5"/>
-      <joint name="raj4" deg="70.5"/>
-      <joint name="laj1" deg="61.9"/>
-      <joint name="laj2" deg="1.0"/>
-      <joint name="laj3" deg="-2.5"/>
-      <joint name="laj4" deg="-70.5"/>
-      <joint name="rlj1" deg="-19.0"/>
-      <joint name="rlj2" deg="-9.5"/>
-      <joint name="rlj3" deg="17.2"/>
-      <joint name="rlj4" deg="-13.1"/>
-      <joint name="rlj5" deg="21.4"/>
-      <joint name="rlj6" deg="34.7"/>
-      <joint name="llj1" deg="-19.0"/>
-      <joint name="llj2" deg="9.5"/>
-      <joint name="llj3" deg="17.2"/>
-      <joint name="llj4" deg="-13.1"/>
-      <joint name="llj5" deg="21.4"/>
-      <joint name="llj6" deg="-34.7"/>
+    <frame duration_s="0.061">
+      <joint name="raj1" deg="95.7"/>
+      <joint name="raj2" deg="-8.2"/>
+      <joint name="raj3" deg="-15.0"/>
+      <joint name="raj4" deg="73.8"/>
+      <joint name="laj1" deg="95.7"/>
+      <joint name="laj2" deg="8.2"/>
+      <joint name="laj3" deg="15.0"/>
+      <joint name="laj4" deg="-73.8"/>
+      <joint name="rlj1" deg="-15.9"/>
+      <joint name="rlj2" deg="-16.3"/>
+      <joint name="rlj3" deg="20.8"/>
+      <joint name="rlj4" deg="-12.8"/>
+      <joint name="rlj5" deg="33.2"/>
+      <joint name="rlj6" deg="43.0"/>
+      <joint name="llj1" deg="-15.9"/>
+      <joint name="llj2" deg="16.3"/>
+      <joint name="llj3" deg="20.8"/>
+      <joint name="llj4" deg="-12.8"/>
+      <joint name="llj5" deg="33.2"/>
+      <joint name="llj6" deg="-43.0"/>
     </frame>
-    <frame duration_s="0.429">
-      <joint name="raj1" deg="80.8"/>
-      <joint name="raj2" deg="-10.8"/>
-      <joint name="raj3" deg="75.2"/>
-      <joint name="raj4" deg="6.4"/>
-      <joint name="laj1" deg="80.8"/>
-      <joint name="laj2" deg="10.8"/>
-      <joint name="laj3" deg="-75.2"/>
-      <joint name="laj4" deg="-6.4"/>
-      <joint name="rlj1" deg="-49.8"/>
-      <joint name="rlj2" deg="-33.5"/>
-      <joint name="rlj3" deg="37.4"/>
-      <joint name="rlj4" deg="-105.9"/>
-      <joint name="rlj5" deg="-20.3"/>
-      <joint name="rlj6" deg="5.1"/>
-      <joint name="llj1" deg="-49.8"/>
-      <joint name="llj2" deg="33.5"/>
-      <joint name="llj3" deg="37.4"/>
-      <joint name="llj4" deg="-105.9"/>
-      <joint name="llj5" deg="-20.3"/>
-      <joint name="llj6" deg="-5.1"/>
+    <frame duration_s="0.362">
+      <joint name="raj1" deg="96.0"/>
+      <joint name="raj2" deg="-9.3"/>
+      <joint name="raj3" deg="104.9"/>
+      <joint name="raj4" deg="7.2"/>
+      <joint name="laj1" deg="96.0"/>
+      <joint name="laj2" deg="9.3"/>
+      <joint name="laj3" deg="-104.9"/>
+      <joint name="laj4" deg="-7.2"/>
+      <joint name="rlj1" deg="-42.6"/>
+      <joint name="rlj2" deg="-30.1"/>
+      <joint name="rlj3" deg="32.6"/>
+      <joint name="rlj4" deg="-107.4"/>
+      <joint name="rlj5" deg="-19.0"/>
+      <joint name="rlj6" deg="2.5"/>
+      <joint name="llj1" deg="-42.6"/>
+      <joint name="llj2" deg="30.1"/>
+      <joint name="llj3" deg="32.6"/>
+      <joint name="llj4" deg="-107.4"/>
+      <joint name="llj5" deg="-19.0"/>
+      <joint name="llj6" deg="-2.5"/>
     </frame>
-    <frame duration_s="0.256">
-      <joint name="raj1" deg="65.9"/>
-      <joint name="raj2" deg="-22.1"/>
-      <joint name="raj3" deg="0.3"/>
-      <joint name="raj4" deg="1.0"/>
-      <joint name="laj1" deg="65.9"/>
-      <joint name="laj2" deg="22.1"/>
-      <joint name="laj3" deg="-0.3"/>
-      <joint name="laj4" deg="-1.0"/>
-      <joint name="rlj1" deg="-86.5"/>
+    <frame duration_s="0.110">
+      <joint name="raj1" deg="58.9"/>
+      <joint name="raj2" deg="-22.0"/>
+      <joint name="raj3" deg="12.4"/>
+      <joint name="raj4" deg="11.8"/>
+      <joint name="laj1" deg="58.9"/>
+      <joint name="laj2" deg="22.0"/>
+      <joint name="laj3" deg="-12.4"/>
+      <joint name="laj4" deg="-11.8"/>
+      <joint name="rlj1" deg="-80.8"/>
       <joint name="rlj2" deg="-43.0"/>
-      <joint name="rlj3" deg="77.4"/>
-      <joint name="rlj4" deg="-93.9"/>
-      <joint name="rlj5" deg="-0.7"/>
+      <joint name="rlj3" deg="89.8"/>
+      <joint name="rlj4" deg="-77.8"/>
+      <joint name="rlj5" deg="-13.2"/>
       <joint name="rlj6" deg="-16.6"/>
-      <joint name="llj1" deg="-86.5"/>
+      <joint name="llj1" deg="-80.8"/>
       <joint name="llj2" deg="43.0"/>
-      <joint name="llj3" deg="77.4"/>
-      <joint name="llj4" deg="-93.9"/>
-      <joint name="llj5" deg="-0.7"/>
+      <joint name="llj3" deg="89.8"/>
+      <joint name="llj4" deg="-77.8"/>
+      <joint name="llj5" deg="-13.2"/>
       <joint name="llj6" deg="16.6"/>
     </frame>
-    <frame duration_s="0.485">
-      <joint name="raj1" deg="-38.4"/>
-      <joint name="raj2" deg="-6.3"/>
-      <joint name="raj3" deg="-84.2"/>
-      <joint name="raj4" deg="48.1"/>
-      <joint name="laj1" deg="-38.4"/>
-      <joint name="laj2" deg="6.3"/>
-      <joint name="laj3" deg="84.2"/>
-      <joint name="laj4" deg="-48.1"/>
-      <joint name="rlj1" deg="-85.4"/>
-      <joint name="rlj2" deg="-36.6"/>
-      <joint name="rlj3" deg="78.4"/>
-      <joint name="rlj4" deg="-120.5"/>
-      <joint name="rlj5" deg="66.0"/>
-      <joint name="rlj6" deg="2.6"/>
-      <joint name="llj1" deg="-85.4"/>
-      <joint name="llj2" deg="36.6"/>
-      <joint name="llj3" deg="78.4"/>
-      <joint name="llj4" deg="-120.5"/>
-      <joint name="llj5" deg="66.0"/>
-      <joint name="llj6" deg="-2.6"/>
+    <frame duration_s="0.574">
+      <joint name="raj1" deg="-29.8"/>
+      <joint name="raj2" deg="-1.2"/>
+      <joint name="raj3" deg="-72.5"/>
+      <joint name="raj4" deg="44.4"/>
+      <joint name="laj1" deg="-29.8"/>
+      <joint name="laj2" deg="1.2"/>
+      <joint name="laj3" deg="72.5"/>
+      <joint name="laj4" deg="-44.4"/>
+      <joint name="rlj1" deg="-85.3"/>
+      <joint name="rlj2" deg="-32.8"/>
+      <joint name="rlj3" deg="90.1"/>
+      <joint name="rlj4" deg="-128.0"/>
+      <joint name="rlj5" deg="73.0"/>
+      <joint name="rlj6" deg="-1.1"/>
+      <joint name="llj1" deg="-85.3"/>
+      <joint name="llj2" deg="32.8"/>
+      <joint name="llj3" deg="90.1"/>
+      <joint name="llj4" deg="-128.0"/>
+      <joint name="llj5" deg="73.0"/>
+      <joint name="llj6" deg="1.1"/>
     </frame>
-    <frame duration_s="0.135">
-      <joint name="raj1" deg="2.5"/>
-      <joint name="raj2" deg="-35.4"/>
-      <joint name="raj3" deg="91.5"/>
-      <joint name="raj4" deg="11.9"/>
-      <joint name="laj1" deg="2.5"/>
-      <joint name="laj2" deg="35.4"/>
-      <joint name="laj3" deg="-91.5"/>
-      <joint name="laj4" deg="-11.9"/>
-      <joint name="rlj1" deg="-22.4"/>
-      <joint name="rlj2" deg="-38.8"/>
-      <joint name="rlj3" deg="96.2"/>
-      <joint name="rlj4" deg="-62.6"/>
-      <joint name="rlj5" deg="7.2"/>
-      <joint name="rlj6" deg="26.7"/>
-      <joint name="llj1" deg="-22.4"/>
-      <joint name="llj2" deg="38.8"/>
-      <joint name="llj3" deg="96.2"/>
-      <joint name="llj4" deg="-62.6"/>
-      <joint name="llj5" deg="7.2"/>
-      <joint name="llj6" deg="-26.7"/>
+    <frame duration_s="0.157">
+      <joint name="raj1" deg="10.2"/>
+      <joint name="raj2" deg="-44.7"/>
+      <joint name="raj3" deg="105.2"/>
+      <joint name="raj4" deg="10.5"/>
+      <joint name="laj1" deg="10.2"/>
+      <joint name="laj2" deg="44.7"/>
+      <joint name="laj3" deg="-105.2"/>
+      <joint name="laj4" deg="-10.5"/>
+      <joint name="rlj1" deg="-16.3"/>
+      <joint name="rlj2" deg="-36.0"/>
+      <joint name="rlj3" deg="95.0"/>
+      <joint name="rlj4" deg="-67.9"/>
+      <joint name="rlj5" deg="16.6"/>
+      <joint name="rlj6" deg="19.9"/>
+      <joint name="llj1" deg="-16.3"/>
+      <joint name="llj2" deg="36.0"/>
+      <joint name="llj3" deg="95.0"/>
+      <joint name="llj4" deg="-67.9"/>
+      <joint name="llj5" deg="16.6"/>
+      <joint name="llj6" deg="-19.9"/>
     </frame>
-    <frame duration_s="0.377">
-      <joint name="raj1" deg="-99.6"/>
-      <joint name="raj2" deg="-10.4"/>
-      <joint name="raj3" deg="29.5"/>
-      <joint name="raj4" deg="74.4"/>
-      <joint name="laj1" deg="-99.6"/>
-      <joint name="laj2" deg="10.4"/>
-      <joint name="laj3" deg="-29.5"/>
-      <joint name="laj4" deg="-74.4"/>
-      <joint name="rlj1" deg="-15.3"/>
-      <joint name="rlj2" deg="0.3"/>
-      <joint name="rlj3" deg="33.3"/>
-      <joint name="rlj4" deg="-55.3"/>
-      <joint name="rlj5" deg="22.9"/>
-      <joint name="rlj6" deg="18.0"/>
-      <joint name="llj1" deg="-15.3"/>
-      <joint name="llj2" deg="-0.3"/>
-      <joint name="llj3" deg="33.3"/>
-      <joint name="llj4" deg="-55.3"/>
-      <joint name="llj5" deg="22.9"/>
-      <joint name="llj6" deg="-18.0"/>
+    <frame duration_s="0.427">
+      <joint name="raj1" deg="-105.9"/>
+      <joint name="raj2" deg="-1.0"/>
+      <joint name="raj3" deg="32.9"/>
+      <joint name="raj4" deg="71.5"/>
+      <joint name="laj1" deg="-105.9"/>
+      <joint name="laj2" deg="1.0"/>
+      <joint name="laj3" deg="-32.9"/>
+      <joint name="laj4" deg="-71.5"/>
+      <joint name="rlj1" deg="-20.9"/>
+      <joint name="rlj2" deg="5.5"/>
+      <joint name="rlj3" deg="28.3"/>
+      <joint name="rlj4" deg="-67.0"/>
+      <joint name="rlj5" deg="37.0"/>
+      <joint name="rlj6" deg="21.4"/>
+      <joint name="llj1" deg="-20.9"/>
+      <joint name="llj2" deg="-5.5"/>
+      <joint name="llj3" deg="28.3"/>
+      <joint name="llj4" deg="-67.0"/>
+      <joint name="llj5" deg="37.0"/>
+      <joint name="llj6" deg="-21.4"/>
     </frame>
-    <frame duration_s="0.621">
+    <frame duration_s="0.587">
       <joint name="raj1" deg="-90.0"/>
       <joint name="raj2" deg="-10.0"/>
       <joint name="raj4" deg="30.0"/>
