@@ -142,6 +142,7 @@ struct Outcome {
   double score = -10;
   double distance_m = 0, side_m = 0;
   bool fell = false;
+  double reach = 0;  // the distance, or its closeness to --target
   double fall_cost = 0;
 };
 
@@ -165,9 +166,8 @@ double aimed_score(const std::vector<Outcome>& os) {
   const double angle = angles > 0 ? angle_sum / angles : 0.0;
   double sum = 0;
   for (const auto& o : os) {
-    const double reach = g_target_m > 0 ? -std::abs(o.distance_m - g_target_m) : o.distance_m;
     const double scatter = std::abs(o.side_m - o.distance_m * std::tan(angle));
-    sum += reach - 0.5 * scatter - 0.5 * std::max(0.0, std::abs(angle) - kFreeAngleRad) * o.distance_m -
+    sum += o.reach - 0.5 * scatter - 0.5 * std::max(0.0, std::abs(angle) - kFreeAngleRad) * o.distance_m -
            o.fall_cost;
   }
   return sum / static_cast<double>(os.size());
@@ -247,9 +247,9 @@ Outcome attempt(SoloRobot& robot, const behaviors::SkillParams& params, const Ki
   o.side_m = (last.y() - placed.y()) * (left ? -1 : 1);  // toward the support foot's side
   // A fall costs more than any distance earns, and less the longer the robot stayed up, so
   // the search has a slope toward kicks it survives.
-  const double reach = g_target_m > 0 ? -std::abs(o.distance_m - g_target_m) : o.distance_m;
+  o.reach = g_target_m > 0 ? -std::abs(o.distance_m - g_target_m) : o.distance_m;
   o.fall_cost = o.fell ? 4.0 + 4.0 * (0.6 - std::max(lowest, -1.0)) : 0.0;
-  o.score = reach - 0.5 * std::abs(o.side_m) - o.fall_cost;
+  o.score = o.reach - 0.5 * std::abs(o.side_m) - o.fall_cost;
   return o;
 }
 
