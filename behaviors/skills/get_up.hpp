@@ -88,7 +88,6 @@ class SettlePhase {
 
 class GetUp final : public Behaviour {
  public:
-
   explicit GetUp(WalkEngine& engine) : engine_(&engine) {}
   std::string_view name() const override { return "get_up"; }
   void start(const SkillContext& ctx, const agent::Decision& d) override;
