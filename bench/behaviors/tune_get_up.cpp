@@ -35,6 +35,7 @@
 #include "fall_helpers.hpp"
 #include "skills_file_patch.hpp"
 #include "solo_robot.hpp"
+#include "tool_args.hpp"
 
 namespace {
 
@@ -393,8 +394,15 @@ int main(int argc, char** argv) {
                  "on|off] [--duration-weight W]\n");
     return 2;
   }
-  const int type = std::atoi(argv[1]);
-  const bool front = std::string_view(argv[2]) == "front";
+  const auto parsed_type = bench::parse_type(argv[1]);
+  const std::string_view side = argv[2];
+  if (!parsed_type || (side != "front" && side != "back")) {
+    std::fprintf(stderr, "TYPE must be 0-4 and the side front or back, not '%s %s'\n", argv[1], argv[2]);
+    return 2;
+  }
+  if (!bench::options_paired(argc, argv, 3)) return 2;
+  const int type = *parsed_type;
+  const bool front = side == "front";
   int generations = 60, frames = 4, trials = 1;
   std::string out;
   unsigned seed = 1;
@@ -439,8 +447,8 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
-  if (type < 0 || type > 4 || frames < 1 || frames > 8) {
-    std::fprintf(stderr, "TYPE must be 0-4, --frames 1-8\n");
+  if (frames < 1 || frames > 8) {
+    std::fprintf(stderr, "--frames must be 1-8\n");
     return 2;
   }
   const auto& params = SoloRobot::params_for(type);

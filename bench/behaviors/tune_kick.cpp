@@ -5,7 +5,7 @@
 // frames (both legs' pitch and roll joints and each frame's duration).
 //
 //   tune_kick TYPE NAME [--generations N] [--seed K] [--sigma S] [--trials T] [--target D] [--aim free]
-//             [--out FILE]
+//             [--out FILE] [--probe DX [--probe-side DY] [--foot left]]
 //
 // Keyframe kicks keep their first frame (the stance the kick starts from) and their last one
 // (the stand it ends in) as they are in the file; the recovery before it is tuned, so the kick
@@ -18,6 +18,7 @@
 #include <cstdlib>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -28,6 +29,7 @@
 #include "cma_es.hpp"
 #include "skills_file_patch.hpp"
 #include "solo_robot.hpp"
+#include "tool_args.hpp"
 
 namespace {
 
@@ -301,13 +303,19 @@ int main(int argc, char** argv) {
                  "D] [--aim free] [--foot left] [--out FILE]\n");
     return 2;
   }
-  const int type = std::atoi(argv[1]);
+  const auto parsed_type = bench::parse_type(argv[1]);
+  if (!parsed_type) {
+    std::fprintf(stderr, "TYPE must be 0-4, not '%s'\n", argv[1]);
+    return 2;
+  }
+  if (!bench::options_paired(argc, argv, 3)) return 2;
+  const int type = *parsed_type;
   const std::string name = argv[2];
   int generations = 60, trials = 1;
   unsigned seed = 1;
   double sigma = 0.15;
   std::string out;
-  double probe = 0;  // --probe DX: one attempt with the ball DX further ahead, then exit
+  std::optional<double> probe;  // --probe DX: one attempt with the ball DX further ahead, then exit
   double probe_side = 0;  // --probe-side DY: and DY toward the body's centre line
   bool left = false;  // --foot left: the probe kicks with the left foot
   for (int i = 3; i + 1 < argc; i += 2) {
@@ -329,10 +337,6 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
-  if (type < 0 || type > 4) {
-    std::fprintf(stderr, "TYPE must be 0-4\n");
-    return 2;
-  }
   const auto& params = SoloRobot::params_for(type);
   const KickParams* base = nullptr;
   for (const auto& k : params.kicks)
@@ -344,9 +348,9 @@ int main(int argc, char** argv) {
   }
   SoloRobot robot(type, [](const agent::WorldState&) { return agent::Decision::stand(); });
   robot.trainer(server_bridge::trainer::play_mode(server_bridge::PlayMode::kPlayOn));
-  if (probe != 0) {
-    const Outcome o = attempt(robot, params, *base, {probe, probe_side}, left);
-    std::printf("probe %.3f: ball %.2f m ahead, %.2f m to the side%s\n", probe, o.distance_m, o.side_m,
+  if (probe) {
+    const Outcome o = attempt(robot, params, *base, {*probe, probe_side}, left);
+    std::printf("probe %.3f: ball %.2f m ahead, %.2f m to the side%s\n", *probe, o.distance_m, o.side_m,
                 o.fell ? ", fell" : "");
     return 0;
   }

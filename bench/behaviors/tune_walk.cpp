@@ -38,6 +38,7 @@
 #include "cma_es.hpp"
 #include "skills_file_patch.hpp"
 #include "solo_robot.hpp"
+#include "tool_args.hpp"
 
 namespace {
 
@@ -293,7 +294,13 @@ int main(int argc, char** argv) {
                  "[--control fixed] [--check N] [--game-runs N] [--game-seed S]\n");
     return 2;
   }
-  const int type = std::atoi(argv[1]);
+  const auto parsed_type = bench::parse_type(argv[1]);
+  if (!parsed_type) {
+    std::fprintf(stderr, "TYPE must be 0-4, not '%s'\n", argv[1]);
+    return 2;
+  }
+  if (!bench::options_paired(argc, argv, 2)) return 2;
+  const int type = *parsed_type;
   int generations = 40;
   double seconds = 6;
   unsigned seed = 1;
@@ -322,10 +329,6 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "unknown option %s\n", argv[i]);
       return 2;
     }
-  }
-  if (type < 0 || type > 4) {
-    std::fprintf(stderr, "TYPE must be 0-4\n");
-    return 2;
   }
   for (const auto& k : all_knobs())
     if (tune_control || std::string_view(k.element) != "walk_control") g_knobs.push_back(k);
