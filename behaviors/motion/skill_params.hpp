@@ -83,6 +83,9 @@ struct KickParams {
   double ball_forward_m = 0.17;  // ball ahead of the torso centre when the kick starts
   double ball_side_m = 0.06;     // right of the centre, for the right foot (mirrored for the left)
   double angle_rad = 0;          // the ball leaves this far toward the support foot's side of the heading
+  // How the kick's targets are tracked: the type's <control> unless the kick gives its own
+  // gain_per_s / lead_s; a swing tracked closer reaches the ball faster.
+  ControlGains control;
   // A right-leg kick: foot-space frames when there are any, else joint keyframes.
   KeyframeSequence motion;
   std::vector<FootFrame> foot_frames;

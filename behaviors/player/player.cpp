@@ -33,8 +33,10 @@ server_bridge::Action Player::think(const server_bridge::Percept& percept) {
   const SkillContext ctx{w, *params_, 0.02};
   SkillOutput out = registry_.step(decision_, ctx);
   server_bridge::Action action;
-  sent_ = p_control(out.targets, w.self.joints, *model_,
-                    out.walking ? params_->walk_control : params_->control, &previous);
+  const ControlGains& gains = out.control   ? *out.control
+                              : out.walking ? params_->walk_control
+                                            : params_->control;
+  sent_ = p_control(out.targets, w.self.joints, *model_, gains, &previous);
   write_commands(sent_, *model_, action);
   if (out.beam) {
     action.beam = out.beam;

@@ -30,6 +30,8 @@ struct SkillOutput {
   // The targets are the walk engine's gait, tracked with the walk's own controller
   // (SkillParams::walk_control): they move every cycle, unlike a keyframe's.
   bool walking = false;
+  // Set: the targets are tracked with these gains instead (a kick's own, KickParams::control).
+  std::optional<ControlGains> control;
 };
 
 class Behaviour {

@@ -174,6 +174,7 @@ Status KickTo::step_phase(const SkillContext& ctx, SkillOutput& out) {
     }
     case Phase::kKick: {
       ++phase_cycles_.kick;
+      out.control = ctx.params.kicks[kick_].control;
       const auto& frames = ctx.params.kicks[kick_].foot_frames;
       bool done = false;
       if (frames.empty()) {

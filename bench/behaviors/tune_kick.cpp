@@ -5,8 +5,10 @@
 // frames (both legs' pitch and roll joints and each frame's duration).
 //
 //   tune_kick TYPE NAME [--generations N] [--seed K] [--sigma S] [--trials T] [--target D] [--aim free]
-//             [--out FILE] [--probe DX [--probe-side DY] [--foot left]]
+//             [--control tune] [--out FILE] [--probe DX [--probe-side DY] [--foot left]]
 //
+// --control tune searches a foot-space kick's own controller gain and lead (the <kick>'s
+// gain_per_s and lead_s) with its frames: how closely the swing follows its path.
 // Keyframe kicks keep their first frame (the stance the kick starts from) and their last one
 // (the stand it ends in) as they are in the file; the recovery before it is tuned, so the kick
 // ends standing. It starts from $SSL_SKILLS_DIR/skills_typeN.xml when that is set.
@@ -78,6 +80,10 @@ const FootRange kFootRanges[] = {
 };
 constexpr int kFootFields = static_cast<int>(std::size(kFootRanges));
 
+// --control tune: the kick's own controller gain and lead are searched with its frames.
+bool g_tune_control = false;
+constexpr double kGainLo = 10, kGainHi = 80, kLeadLo = 0, kLeadHi = 0.03;
+
 // The last frame is the stand the kick ends in: only its duration is tuned, so the walk takes
 // over from a kick that ended where the walk's stand is.
 int tuned_fields(int frame, int frames) { return frame == frames - 1 ? 1 : kFootFields; }
@@ -91,18 +97,27 @@ KickParams decode_foot(const Eigen::VectorXd& x, const KickParams& base) {
           from_unit(x[f * kFootFields + i], kFootRanges[i].lo, kFootRanges[i].hi);
   k.ball_forward_m = from_unit(x[n * kFootFields], kForwardLo, kForwardHi);
   k.ball_side_m = from_unit(x[n * kFootFields + 1], kSideLo, kSideHi);
+  if (g_tune_control) {
+    k.control.gain_per_s = from_unit(x[n * kFootFields + 2], kGainLo, kGainHi);
+    k.control.lead_s = from_unit(x[n * kFootFields + 3], kLeadLo, kLeadHi);
+  }
   return k;
 }
 
 Eigen::VectorXd encode_foot(const KickParams& k) {
   const int n = static_cast<int>(k.foot_frames.size());
-  Eigen::VectorXd x = Eigen::VectorXd::Constant(n * kFootFields + 2, 0.5);  // untuned slots stay put
+  // Untuned slots stay put.
+  Eigen::VectorXd x = Eigen::VectorXd::Constant(n * kFootFields + (g_tune_control ? 4 : 2), 0.5);
   for (int f = 0; f < n; ++f)
     for (int i = 0; i < tuned_fields(f, n); ++i)
       x[f * kFootFields + i] = unit(k.foot_frames[static_cast<std::size_t>(f)].*kFootRanges[i].field,
                                     kFootRanges[i].lo, kFootRanges[i].hi);
   x[n * kFootFields] = unit(k.ball_forward_m, kForwardLo, kForwardHi);
   x[n * kFootFields + 1] = unit(k.ball_side_m, kSideLo, kSideHi);
+  if (g_tune_control) {
+    x[n * kFootFields + 2] = unit(k.control.gain_per_s, kGainLo, kGainHi);
+    x[n * kFootFields + 3] = unit(k.control.lead_s, kLeadLo, kLeadHi);
+  }
   return x;
 }
 
@@ -185,14 +200,18 @@ Outcome attempt(SoloRobot& robot, const behaviors::SkillParams& params, const Ki
   const auto& model = robot.player().model();
   const agent::ForwardKinematics fk(model);
   behaviors::WalkEngine engine(fk, params);
-  // The targets are made after the player has perceived the cycle, as the skills make them.
+  // The targets are made after the player has perceived the cycle, as the skills make them,
+  // and tracked with the gains the agent uses: the walk's while it stands aligned at the ball,
+  // the kick's own in the kick, the shared ones in the stand after it.
+  behaviors::JointCommands sent;
+  const behaviors::ControlGains* gains = &params.walk_control;
   auto act = [&](auto&& make_targets) {
     robot.cycle_with([&] {
       JointTargets t = make_targets();
       behaviors::KickTo::hold_head(params, t);  // as the skill holds it
       server_bridge::Action a;
-      behaviors::write_commands(behaviors::p_control(t, robot.player().world().self.joints, model, params.control),
-                                model, a);
+      sent = behaviors::p_control(t, robot.player().world().self.joints, model, *gains, &sent);
+      behaviors::write_commands(sent, model, a);
       return a;
     });
   };
@@ -217,6 +236,7 @@ Outcome attempt(SoloRobot& robot, const behaviors::SkillParams& params, const Ki
     for (double a : robot.player().world().self.joints) std::printf(" %.1f", a * 57.3);
     std::printf("\n");
   }
+  gains = &k.control;
   if (k.foot_frames.empty()) {
     behaviors::KeyframePlayer player;
     player.start(k.motion, robot.player().world().self.joints);
@@ -230,6 +250,7 @@ Outcome attempt(SoloRobot& robot, const behaviors::SkillParams& params, const Ki
       });
   }
   if (g_trace) std::printf("  settled uprightness %.2f; after the kick %.2f\n", t0.uprightness, robot.truth().uprightness);
+  gains = &params.control;
   Outcome o;
   Eigen::Vector3d last(placed.x(), placed.y(), 0);
   double lowest = robot.truth().uprightness;
@@ -263,6 +284,13 @@ std::string kick_xml(const KickParams& k, const std::string& original) {
   bench::set_attribute(open, "kick", "ball_side_m", k.ball_side_m);
   if (open.find(" angle_deg=\"") == std::string::npos) open.insert(open.size() - 1, " angle_deg=\"0\"");
   bench::set_attribute(open, "kick", "angle_deg", k.angle_rad * kDeg);
+  if (g_tune_control) {
+    for (const char* a : {"gain_per_s", "lead_s"})
+      if (open.find(std::string(" ") + a + "=\"") == std::string::npos)
+        open.insert(open.size() - 1, std::string(" ") + a + "=\"0\"");
+    bench::set_attribute(open, "kick", "gain_per_s", k.control.gain_per_s);
+    bench::set_attribute(open, "kick", "lead_s", k.control.lead_s);
+  }
   std::string x = "  " + open + "\n";
   char buf[200];
   for (const auto& f : k.foot_frames) {
@@ -300,7 +328,7 @@ int main(int argc, char** argv) {
   if (argc < 3) {
     std::fprintf(stderr,
                  "usage: tune_kick TYPE NAME [--generations N] [--seed K] [--sigma S] [--trials T] [--target "
-                 "D] [--aim free] [--foot left] [--out FILE]\n");
+                 "D] [--aim free] [--control tune] [--foot left] [--out FILE]\n");
     return 2;
   }
   const auto parsed_type = bench::parse_type(argv[1]);
@@ -332,6 +360,8 @@ int main(int argc, char** argv) {
     else if (a == "--foot") left = std::string_view(argv[i + 1]) == "left";
     else if (a == "--aim")
       g_aim_free = std::string_view(argv[i + 1]) == "free";
+    else if (a == "--control")
+      g_tune_control = std::string_view(argv[i + 1]) == "tune";
     else {
       std::fprintf(stderr, "unknown option %s\n", argv[i]);
       return 2;

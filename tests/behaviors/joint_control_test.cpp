@@ -68,5 +68,26 @@ TEST(JointControl, WalkControlDefaultsToTheSharedControl) {
       std::exception);
 }
 
+TEST(JointControl, AKickTracksWithItsOwnGainsOrTheSharedOnes) {
+  const std::string frame = R"(<frame duration_s="0.2"><joint name="rlj3" deg="1"/></frame>)";
+  const std::string kicks =
+      R"(<kick name="near" min_distance_m="0" max_distance_m="5" ball_forward_m="0.2" ball_side_m="0.07">)" +
+      frame +
+      R"(</kick><kick name="far" min_distance_m="5" max_distance_m="40" ball_forward_m="0.2" ball_side_m="0.07" )"
+      R"(gain_per_s="45" lead_s="0.012">)" +
+      frame + "</kick>";
+  const auto p = parse_skill_params(testing::skills_xml(kicks), "kicks.xml");
+  ASSERT_EQ(p.kicks.size(), 2u);
+  EXPECT_EQ(p.kicks[0].control.gain_per_s, p.control.gain_per_s);
+  EXPECT_EQ(p.kicks[0].control.lead_s, 0);
+  EXPECT_EQ(p.kicks[1].control.gain_per_s, 45);
+  EXPECT_EQ(p.kicks[1].control.lead_s, 0.012);
+  EXPECT_EQ(p.kicks[1].control.max_speed_rad_s, p.control.max_speed_rad_s);
+  const std::string bad = R"(<kick name="k" min_distance_m="0" max_distance_m="5" ball_forward_m="0.2" )"
+                          R"(ball_side_m="0.07" lead_s="0.5">)" +
+                          frame + "</kick>";
+  EXPECT_THROW(parse_skill_params(testing::skills_xml(bad), "bad.xml"), std::exception);
+}
+
 }  // namespace
 }  // namespace ssl::behaviors
