@@ -6,6 +6,9 @@
 //   tune_walk TYPE [--generations N] [--seconds S] [--seed K] [--sigma S] [--out FILE] [--report on]
 //            [--control fixed] [--check N] [--game-runs N] [--game-seed S]
 //
+// --report on walks the start parameters at a range of commands from a stand, then turns on
+// the spot after walks of several speeds and lengths, and prints what each realized.
+//
 // --check N walks the start parameters N times 10 s straight ahead from the spawn posture, N
 // times a 10 s curve and N times 10 s of changing commands (seeds from 1000, which the tuning's
 // --game-seed 1-900 and --game-runs up to 99 never reach), each with the head at another point
@@ -126,6 +129,10 @@ struct WalkOptions {
   // turn on the spot, a slow oblique approach, backing off while turning, a stop), drawn from
   // this seed: the changes between them are what the fixed-command runs never see.
   unsigned changes_seed = 0;
+  // Walked for `before_s` (then a stop until the engine is at rest) before the measured walk
+  // starts: the feet as a walk leaves them, not as the stand has them.
+  behaviors::WalkCommand before{};
+  double before_s = 0;
 };
 
 behaviors::WalkCommand game_like_command(std::mt19937& rng, const behaviors::WalkEngine& engine) {
@@ -197,6 +204,14 @@ Trial walk(SoloRobot& robot, const SkillParams& p, const behaviors::WalkCommand&
       r.fell = true;
       return r;
     }
+  }
+  for (int i = 0; i < static_cast<int>(o.before_s / 0.02); ++i)
+    act([&] { return with_head(engine.step(o.before, 0.02, robot.player().world().self.tilt)); });
+  for (int i = 0; i < 150 && (i < 5 || !engine.at_rest()); ++i)
+    act([&] { return with_head(engine.step({}, 0.02, robot.player().world().self.tilt)); });
+  if (robot.truth().uprightness < 0.6) {
+    r.fell = true;
+    return r;
   }
   const auto start = robot.truth();
   double heading = start.heading_rad, turned = 0;
@@ -359,6 +374,22 @@ int main(int argc, char** argv) {
                   cmd.forward_m_s, cmd.left_m_s, cmd.turn_rad_s * kDeg,
                   t.forward_m / std::max(t.seconds, 0.02), t.left_m / std::max(t.seconds, 0.02),
                   t.turn_rad / std::max(t.seconds, 0.02) * kDeg, t.fell ? ", FELL" : "");
+    }
+    // The same turns on the spot after a walk and a stop, as the approach to a kick turns at
+    // the ball: the lateral rocking a walk leaves can lock the turn's steps out of phase, and
+    // the turn then realizes a fraction of its rate.
+    for (const double sign : {1.0, -1.0}) {
+      std::printf("%-16s", sign > 0 ? "walk, turn left" : "walk, turn right");
+      int slow = 0;
+      for (const double speed : {0.05, 0.15, 0.3, 0.6})
+        for (const double before_s : {0.6, 1.5, 3.0}) {
+          const Trial t = walk(robot, base, {0, 0, sign * max.turn_rad_s}, 5,
+                               {.from_spawn = true, .before = {speed, 0, 0}, .before_s = before_s});
+          const double rate = t.turn_rad / std::max(t.seconds, 0.02) * kDeg;
+          slow += t.fell || std::abs(rate) < 20;
+          std::printf(" %.0f%s", rate, t.fell ? "(FELL)" : "");
+        }
+      std::printf(" deg/s after walks of 0.05-0.6 m/s for 0.6-3 s; %d of 12 under 20 deg/s or fell\n", slow);
     }
     return 0;
   }
