@@ -309,6 +309,10 @@ void Simulation::advance() {
     c->pending.clear();
   }
   world_.step();
+  for (const int robot : world_.robots_restored_last_step())
+    log()->warn(
+        "robot {}: the physics solver failed at {:.2f} s; robot put back where the step found it, at rest",
+        robot, time_s_);
   time_s_ += kStepS;
   const RefereeActions actions = referee_.step(referee_view());
   apply(actions);

@@ -259,6 +259,76 @@ void PhysicsWorld::translate_robot(int robot, const Eigen::Vector3d& torso_m) {
   }
 }
 
+namespace {
+// Far beyond anything a robot does (a falling torso moves a few m/s, a joint turns under 10
+// rad/s), far below where ODE's integration overflows.
+constexpr double kRunawaySpeedM_S = 50, kRunawaySpinRad_S = 1000;
+
+bool finite(const dReal* v, int n) {
+  for (int i = 0; i < n; ++i)
+    if (!std::isfinite(v[i])) return false;
+  return true;
+}
+
+bool runaway(dBodyID b) {
+  const dReal* v = dBodyGetLinearVel(b);
+  const dReal* w = dBodyGetAngularVel(b);
+  if (!finite(v, 3) || !finite(w, 3) || !finite(dBodyGetPosition(b), 3) || !finite(dBodyGetQuaternion(b), 4))
+    return true;
+  return to_eigen(v).norm() > kRunawaySpeedM_S || to_eigen(w).norm() > kRunawaySpinRad_S;
+}
+}  // namespace
+
+void PhysicsWorld::save_poses() {
+  before_step_.resize(robots_.size());
+  for (std::size_t i = 0; i < robots_.size(); ++i) {
+    if (!robots_[i]) continue;
+    auto& saved = before_step_[i];
+    saved.resize(robots_[i]->bodies.size());
+    for (std::size_t k = 0; k < saved.size(); ++k) {
+      const dReal* p = dBodyGetPosition(robots_[i]->bodies[k]);
+      const dReal* q = dBodyGetQuaternion(robots_[i]->bodies[k]);
+      saved[k] = {{p[0], p[1], p[2]}, {q[0], q[1], q[2], q[3]}};
+    }
+  }
+}
+
+void PhysicsWorld::restore_runaway_robots() {
+  restored_.clear();
+  for (std::size_t i = 0; i < robots_.size(); ++i) {
+    if (!robots_[i]) continue;
+    auto& bodies = robots_[i]->bodies;
+    if (std::none_of(bodies.begin(), bodies.end(), runaway)) continue;
+    for (std::size_t k = 0; k < bodies.size(); ++k) {
+      const SavedPose& s = before_step_[i][k];
+      dBodySetPosition(bodies[k], s.position[0], s.position[1], s.position[2]);
+      const dQuaternion q = {s.quaternion[0], s.quaternion[1], s.quaternion[2], s.quaternion[3]};
+      dBodySetQuaternion(bodies[k], q);
+      dBodySetLinearVel(bodies[k], 0, 0, 0);
+      dBodySetAngularVel(bodies[k], 0, 0, 0);
+    }
+    robots_[i]->previous_torso_velocity.setZero();
+    restored_.push_back(static_cast<int>(i));
+  }
+  if (runaway(ball_)) {
+    dBodySetLinearVel(ball_, 0, 0, 0);
+    dBodySetAngularVel(ball_, 0, 0, 0);
+    if (!finite(dBodyGetPosition(ball_), 3) || !finite(dBodyGetQuaternion(ball_), 4)) {
+      dBodySetPosition(ball_, 0, 0, kBallRadiusM);
+      const dQuaternion q = {1, 0, 0, 0};
+      dBodySetQuaternion(ball_, q);
+    }
+  }
+}
+
+void PhysicsWorld::set_body_velocity(int robot, int body, const Eigen::Vector3d& linear_m_s,
+                                     const Eigen::Vector3d& angular_rad_s) {
+  const dBodyID b = robots_.at(static_cast<std::size_t>(robot))->bodies.at(static_cast<std::size_t>(body));
+  dBodySetLinearVel(b, linear_m_s.x(), linear_m_s.y(), linear_m_s.z());
+  dBodySetAngularVel(b, angular_rad_s.x(), angular_rad_s.y(), angular_rad_s.z());
+  dBodyEnable(b);
+}
+
 BodyPose PhysicsWorld::body_pose(int robot, int body) const {
   const RobotBody& r = *robots_.at(static_cast<std::size_t>(robot));
   const dBodyID b = r.bodies.at(static_cast<std::size_t>(body));
@@ -427,7 +497,9 @@ void PhysicsWorld::step() {
   robot_contacts_.clear();
   ball_in_goal_box_ = {false, false};
   dSpaceCollide(space_, this, &PhysicsWorld::near_callback);
+  save_poses();
   dWorldStep(world_, kStepS);
+  restore_runaway_robots();
   time_s_ += kStepS;
 
   // FRP (13.6): total force on the foot and the force-weighted contact centre, in the foot frame.

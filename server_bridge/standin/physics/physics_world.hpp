@@ -51,6 +51,14 @@ class PhysicsWorld {
 
   // One cycle: drag, accelerometer, collision, dWorldStep(0.02), sensor read-out.
   void step();
+  // Robots whose bodies the last step left moving impossibly fast or not finite: ODE's LCP
+  // solver can fail on two robots tangled into each other ("LCP internal error") and return
+  // forces that grow without bound over the next steps until a quaternion overflows and ODE
+  // aborts the process. Such a robot is put back where the step found it, at rest.
+  const std::vector<int>& robots_restored_last_step() const { return restored_; }
+  // Sets one body's velocities, as a push would leave them (the hinges are not moved).
+  void set_body_velocity(int robot, int body, const Eigen::Vector3d& linear_m_s,
+                         const Eigen::Vector3d& angular_rad_s);
 
   // The hinge effector (protocol.md 13.5): clamp to the joint's max speed, write the velocity
   // only while the angle is strictly inside its stops (else the old one stays), and wake the
@@ -122,6 +130,14 @@ class PhysicsWorld {
   std::size_t contacts_last_step_ = 0;
   std::vector<RobotContactPoint> robot_contacts_;
   std::array<bool, 2> ball_in_goal_box_{false, false};
+  struct SavedPose {
+    std::array<double, 3> position;
+    std::array<double, 4> quaternion;
+  };
+  std::vector<std::vector<SavedPose>> before_step_;  // per robot, per body
+  std::vector<int> restored_;
+  void save_poses();
+  void restore_runaway_robots();
 };
 
 }  // namespace ssl::standin
