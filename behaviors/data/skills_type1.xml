@@ -2,10 +2,10 @@
 <!-- Skill parameters of NAO hetero type 1, tuned on the stand-in's physics (bench/behaviors). -->
 <skills type="1">
   <control gain_per_s="20" max_speed_rad_s="6.0"/>
-  <walk_control gain_per_s="22.02" max_speed_rad_s="6.0" lead_s="0.005845"/>
+  <walk_control gain_per_s="23.86" max_speed_rad_s="6.0" lead_s="0.001506"/>
   <posture foot_height_m="0.385" foot_forward_m="-0.01" foot_spread_m="0.01" torso_lean_deg="0" arm_pitch_deg="-90" arm_roll_deg="-10" elbow_deg="30"/>
-  <walk step_period_s="0.28" double_support="0.3" lift_m="0.02" sway_m="0.02" max_forward_m="0.05" max_backward_m="0.02" max_side_m="0.02" max_turn_deg="8" turn_in_place_deg="25" step_change_m="0.015" balance_gain="0.0"/>
-  <fast_walk step_period_s="0.1258" double_support="0.195" lift_m="0.05421" sway_m="0.005975" max_forward_m="0.1286" step_change_m="0.02625" balance_gain="0.1451" foot_height_m="0.3536" foot_forward_m="-0.03987" foot_spread_m="0.002472" torso_lean_deg="4.901" blend_per_step="0.3537"/>
+  <walk step_period_s="0.28" double_support="0.3" lift_m="0.02" sway_m="0.025" max_forward_m="0.05" max_backward_m="0.02" max_side_m="0.02" max_turn_deg="8" turn_in_place_deg="25" step_change_m="0.015" balance_gain="0.0"/>
+  <fast_walk step_period_s="0.1675" double_support="0.02808" lift_m="0.03793" sway_m="0.0068" max_forward_m="0.1719" step_change_m="0.05365" balance_gain="0.1142" foot_height_m="0.3415" foot_forward_m="-0.01496" foot_spread_m="-0.008281" torso_lean_deg="1.428" blend_per_step="0.4672"/>
   <head scan_amplitude_deg="100" scan_period_s="4" pitch_deg="-20"/>
   <approach position_tolerance_m="0.15" heading_tolerance_deg="12" slow_down_m="0.4" slow_down_speed_m_s="0.4" turn_gain="1.2" kick_tolerance_m="0.03"/>
   <kick name="short" min_distance_m="0" max_distance_m="5" ball_forward_m="0.1602" ball_side_m="0.04604" angle_deg="-0.9">
