@@ -25,139 +25,139 @@
     <foot duration_s="0.409" sway_m="0.0000" forward_m="0.0000" side_m="0.0000" lift_m="0.0000" pitch_deg="0.0" lean_deg="0.0"/>
   </kick>
   <motion name="get_up_front" lie_first="true" still_rad_s="0.6" still_cycles="3">
-    <frame duration_s="0.106">
-      <joint name="raj1" deg="41.4"/>
-      <joint name="raj2" deg="-12.8"/>
-      <joint name="raj3" deg="-80.0"/>
-      <joint name="raj4" deg="80.0"/>
-      <joint name="laj1" deg="41.4"/>
-      <joint name="laj2" deg="12.8"/>
-      <joint name="laj3" deg="80.0"/>
-      <joint name="laj4" deg="-80.0"/>
-      <joint name="rlj1" deg="-23.8"/>
-      <joint name="rlj2" deg="-2.5"/>
-      <joint name="rlj3" deg="13.1"/>
-      <joint name="rlj4" deg="-4.5"/>
-      <joint name="rlj5" deg="23.0"/>
+    <frame duration_s="0.136">
+      <joint name="raj1" deg="33.5"/>
+      <joint name="raj2" deg="-12.6"/>
+      <joint name="raj3" deg="-65.4"/>
+      <joint name="raj4" deg="70.5"/>
+      <joint name="laj1" deg="33.5"/>
+      <joint name="laj2" deg="12.6"/>
+      <joint name="laj3" deg="65.4"/>
+      <joint name="laj4" deg="-70.5"/>
+      <joint name="rlj1" deg="-37.6"/>
+      <joint name="rlj2" deg="-4.3"/>
+      <joint name="rlj3" deg="4.7"/>
+      <joint name="rlj4" deg="-29.0"/>
+      <joint name="rlj5" deg="30.2"/>
+      <joint name="rlj6" deg="33.1"/>
+      <joint name="llj1" deg="-37.6"/>
+      <joint name="llj2" deg="4.3"/>
+      <joint name="llj3" deg="4.7"/>
+      <joint name="llj4" deg="-29.0"/>
+      <joint name="llj5" deg="30.2"/>
+      <joint name="llj6" deg="-33.1"/>
+    </frame>
+    <frame duration_s="0.214">
+      <joint name="raj1" deg="87.4"/>
+      <joint name="raj2" deg="-35.5"/>
+      <joint name="raj3" deg="8.8"/>
+      <joint name="raj4" deg="17.2"/>
+      <joint name="laj1" deg="87.4"/>
+      <joint name="laj2" deg="35.5"/>
+      <joint name="laj3" deg="-8.8"/>
+      <joint name="laj4" deg="-17.2"/>
+      <joint name="rlj1" deg="-50.3"/>
+      <joint name="rlj2" deg="-34.5"/>
+      <joint name="rlj3" deg="36.8"/>
+      <joint name="rlj4" deg="-106.5"/>
+      <joint name="rlj5" deg="-18.2"/>
+      <joint name="rlj6" deg="14.8"/>
+      <joint name="llj1" deg="-50.3"/>
+      <joint name="llj2" deg="34.5"/>
+      <joint name="llj3" deg="36.8"/>
+      <joint name="llj4" deg="-106.5"/>
+      <joint name="llj5" deg="-18.2"/>
+      <joint name="llj6" deg="-14.8"/>
+    </frame>
+    <frame duration_s="0.114">
+      <joint name="raj1" deg="74.3"/>
+      <joint name="raj2" deg="-31.4"/>
+      <joint name="raj3" deg="-91.4"/>
+      <joint name="raj4" deg="20.7"/>
+      <joint name="laj1" deg="74.3"/>
+      <joint name="laj2" deg="31.4"/>
+      <joint name="laj3" deg="91.4"/>
+      <joint name="laj4" deg="-20.7"/>
+      <joint name="rlj1" deg="-85.1"/>
+      <joint name="rlj2" deg="-38.2"/>
+      <joint name="rlj3" deg="65.7"/>
+      <joint name="rlj4" deg="-59.3"/>
+      <joint name="rlj5" deg="3.2"/>
+      <joint name="rlj6" deg="-11.8"/>
+      <joint name="llj1" deg="-85.1"/>
+      <joint name="llj2" deg="38.2"/>
+      <joint name="llj3" deg="65.7"/>
+      <joint name="llj4" deg="-59.3"/>
+      <joint name="llj5" deg="3.2"/>
+      <joint name="llj6" deg="11.8"/>
+    </frame>
+    <frame duration_s="0.493">
+      <joint name="raj1" deg="-1.7"/>
+      <joint name="raj2" deg="-6.1"/>
+      <joint name="raj3" deg="-20.8"/>
+      <joint name="raj4" deg="54.5"/>
+      <joint name="laj1" deg="-1.7"/>
+      <joint name="laj2" deg="6.1"/>
+      <joint name="laj3" deg="20.8"/>
+      <joint name="laj4" deg="-54.5"/>
+      <joint name="rlj1" deg="-86.1"/>
+      <joint name="rlj2" deg="-34.9"/>
+      <joint name="rlj3" deg="87.2"/>
+      <joint name="rlj4" deg="-113.8"/>
+      <joint name="rlj5" deg="44.9"/>
+      <joint name="rlj6" deg="10.1"/>
+      <joint name="llj1" deg="-86.1"/>
+      <joint name="llj2" deg="34.9"/>
+      <joint name="llj3" deg="87.2"/>
+      <joint name="llj4" deg="-113.8"/>
+      <joint name="llj5" deg="44.9"/>
+      <joint name="llj6" deg="-10.1"/>
+    </frame>
+    <frame duration_s="0.128">
+      <joint name="raj1" deg="-44.5"/>
+      <joint name="raj2" deg="-50.7"/>
+      <joint name="raj3" deg="46.9"/>
+      <joint name="raj4" deg="12.1"/>
+      <joint name="laj1" deg="-44.5"/>
+      <joint name="laj2" deg="50.7"/>
+      <joint name="laj3" deg="-46.9"/>
+      <joint name="laj4" deg="-12.1"/>
+      <joint name="rlj1" deg="-17.3"/>
+      <joint name="rlj2" deg="-31.7"/>
+      <joint name="rlj3" deg="96.5"/>
+      <joint name="rlj4" deg="-75.7"/>
+      <joint name="rlj5" deg="0.8"/>
       <joint name="rlj6" deg="29.7"/>
-      <joint name="llj1" deg="-23.8"/>
-      <joint name="llj2" deg="2.5"/>
-      <joint name="llj3" deg="13.1"/>
-      <joint name="llj4" deg="-4.5"/>
-      <joint name="llj5" deg="23.0"/>
+      <joint name="llj1" deg="-17.3"/>
+      <joint name="llj2" deg="31.7"/>
+      <joint name="llj3" deg="96.5"/>
+      <joint name="llj4" deg="-75.7"/>
+      <joint name="llj5" deg="0.8"/>
       <joint name="llj6" deg="-29.7"/>
     </frame>
-    <frame duration_s="0.354">
-      <joint name="raj1" deg="116.4"/>
-      <joint name="raj2" deg="-14.6"/>
-      <joint name="raj3" deg="13.5"/>
-      <joint name="raj4" deg="9.9"/>
-      <joint name="laj1" deg="116.4"/>
-      <joint name="laj2" deg="14.6"/>
-      <joint name="laj3" deg="-13.5"/>
-      <joint name="laj4" deg="-9.9"/>
-      <joint name="rlj1" deg="-45.3"/>
-      <joint name="rlj2" deg="-34.4"/>
-      <joint name="rlj3" deg="32.4"/>
-      <joint name="rlj4" deg="-102.7"/>
-      <joint name="rlj5" deg="-20.0"/>
-      <joint name="rlj6" deg="16.3"/>
-      <joint name="llj1" deg="-45.3"/>
-      <joint name="llj2" deg="34.4"/>
-      <joint name="llj3" deg="32.4"/>
-      <joint name="llj4" deg="-102.7"/>
-      <joint name="llj5" deg="-20.0"/>
-      <joint name="llj6" deg="-16.3"/>
+    <frame duration_s="0.474">
+      <joint name="raj1" deg="-95.1"/>
+      <joint name="raj2" deg="-6.1"/>
+      <joint name="raj3" deg="-20.8"/>
+      <joint name="raj4" deg="83.7"/>
+      <joint name="laj1" deg="-95.1"/>
+      <joint name="laj2" deg="6.1"/>
+      <joint name="laj3" deg="20.8"/>
+      <joint name="laj4" deg="-83.7"/>
+      <joint name="rlj1" deg="-19.6"/>
+      <joint name="rlj2" deg="-9.3"/>
+      <joint name="rlj3" deg="32.9"/>
+      <joint name="rlj4" deg="-89.6"/>
+      <joint name="rlj5" deg="47.8"/>
+      <joint name="rlj6" deg="-3.9"/>
+      <joint name="llj1" deg="-19.6"/>
+      <joint name="llj2" deg="9.3"/>
+      <joint name="llj3" deg="32.9"/>
+      <joint name="llj4" deg="-89.6"/>
+      <joint name="llj5" deg="47.8"/>
+      <joint name="llj6" deg="3.9"/>
     </frame>
-    <frame duration_s="0.060">
-      <joint name="raj1" deg="66.1"/>
-      <joint name="raj2" deg="-38.1"/>
-      <joint name="raj3" deg="-83.1"/>
-      <joint name="raj4" deg="16.2"/>
-      <joint name="laj1" deg="66.1"/>
-      <joint name="laj2" deg="38.1"/>
-      <joint name="laj3" deg="83.1"/>
-      <joint name="laj4" deg="-16.2"/>
-      <joint name="rlj1" deg="-81.4"/>
-      <joint name="rlj2" deg="-28.4"/>
-      <joint name="rlj3" deg="60.5"/>
-      <joint name="rlj4" deg="-61.0"/>
-      <joint name="rlj5" deg="-11.9"/>
-      <joint name="rlj6" deg="-11.9"/>
-      <joint name="llj1" deg="-81.4"/>
-      <joint name="llj2" deg="28.4"/>
-      <joint name="llj3" deg="60.5"/>
-      <joint name="llj4" deg="-61.0"/>
-      <joint name="llj5" deg="-11.9"/>
-      <joint name="llj6" deg="11.9"/>
-    </frame>
-    <frame duration_s="0.522">
-      <joint name="raj1" deg="-5.8"/>
-      <joint name="raj2" deg="-10.4"/>
-      <joint name="raj3" deg="-52.9"/>
-      <joint name="raj4" deg="42.8"/>
-      <joint name="laj1" deg="-5.8"/>
-      <joint name="laj2" deg="10.4"/>
-      <joint name="laj3" deg="52.9"/>
-      <joint name="laj4" deg="-42.8"/>
-      <joint name="rlj1" deg="-88.0"/>
-      <joint name="rlj2" deg="-34.9"/>
-      <joint name="rlj3" deg="73.1"/>
-      <joint name="rlj4" deg="-101.7"/>
-      <joint name="rlj5" deg="50.5"/>
-      <joint name="rlj6" deg="-5.6"/>
-      <joint name="llj1" deg="-88.0"/>
-      <joint name="llj2" deg="34.9"/>
-      <joint name="llj3" deg="73.1"/>
-      <joint name="llj4" deg="-101.7"/>
-      <joint name="llj5" deg="50.5"/>
-      <joint name="llj6" deg="5.6"/>
-    </frame>
-    <frame duration_s="0.094">
-      <joint name="raj1" deg="-33.3"/>
-      <joint name="raj2" deg="-53.8"/>
-      <joint name="raj3" deg="56.8"/>
-      <joint name="raj4" deg="10.0"/>
-      <joint name="laj1" deg="-33.3"/>
-      <joint name="laj2" deg="53.8"/>
-      <joint name="laj3" deg="-56.8"/>
-      <joint name="laj4" deg="-10.0"/>
-      <joint name="rlj1" deg="-8.8"/>
-      <joint name="rlj2" deg="-31.7"/>
-      <joint name="rlj3" deg="92.6"/>
-      <joint name="rlj4" deg="-54.9"/>
-      <joint name="rlj5" deg="0.0"/>
-      <joint name="rlj6" deg="27.4"/>
-      <joint name="llj1" deg="-8.8"/>
-      <joint name="llj2" deg="31.7"/>
-      <joint name="llj3" deg="92.6"/>
-      <joint name="llj4" deg="-54.9"/>
-      <joint name="llj5" deg="0.0"/>
-      <joint name="llj6" deg="-27.4"/>
-    </frame>
-    <frame duration_s="0.565">
-      <joint name="raj1" deg="-114.1"/>
-      <joint name="raj2" deg="-12.9"/>
-      <joint name="raj3" deg="31.1"/>
-      <joint name="raj4" deg="85.1"/>
-      <joint name="laj1" deg="-114.1"/>
-      <joint name="laj2" deg="12.9"/>
-      <joint name="laj3" deg="-31.1"/>
-      <joint name="laj4" deg="-85.1"/>
-      <joint name="rlj1" deg="-22.5"/>
-      <joint name="rlj2" deg="-7.4"/>
-      <joint name="rlj3" deg="34.3"/>
-      <joint name="rlj4" deg="-86.1"/>
-      <joint name="rlj5" deg="39.6"/>
-      <joint name="rlj6" deg="8.7"/>
-      <joint name="llj1" deg="-22.5"/>
-      <joint name="llj2" deg="7.4"/>
-      <joint name="llj3" deg="34.3"/>
-      <joint name="llj4" deg="-86.1"/>
-      <joint name="llj5" deg="39.6"/>
-      <joint name="llj6" deg="-8.7"/>
-    </frame>
-    <frame duration_s="0.282">
+    <frame duration_s="0.263">
       <joint name="raj1" deg="-90.0"/>
       <joint name="raj2" deg="-10.0"/>
       <joint name="raj4" deg="30.0"/>
