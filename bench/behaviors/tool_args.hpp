@@ -7,10 +7,13 @@
 
 namespace ssl::bench {
 
-// A hetero type given as exactly one digit 0-4 ("--help" or "7" is not one).
-inline std::optional<int> parse_type(std::string_view s) {
-  if (s.size() != 1 || s[0] < '0' || s[0] > '4') return std::nullopt;
-  return s[0] - '0';
+// A hetero type given as exactly one digit 0-4 ("--help" or "7" is not one); none, with a
+// message, otherwise.
+inline std::optional<int> parse_type(const char* arg) {
+  const std::string_view s = arg;
+  if (s.size() == 1 && s[0] >= '0' && s[0] <= '4') return s[0] - '0';
+  std::fprintf(stderr, "TYPE must be 0-4, not '%s'\n", arg);
+  return std::nullopt;
 }
 
 // Options from argv[first] on come in pairs (--name value); false, with a message, when the

@@ -310,11 +310,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   const auto parsed_type = bench::parse_type(argv[1]);
-  if (!parsed_type) {
-    std::fprintf(stderr, "TYPE must be 0-4, not '%s'\n", argv[1]);
-    return 2;
-  }
-  if (!bench::options_paired(argc, argv, 2)) return 2;
+  if (!parsed_type || !bench::options_paired(argc, argv, 2)) return 2;
   const int type = *parsed_type;
   int generations = 40;
   double seconds = 6;
