@@ -395,10 +395,13 @@ int main(int argc, char** argv) {
     return 2;
   }
   const auto parsed_type = bench::parse_type(argv[1]);
+  if (!parsed_type) return 2;
   const std::string_view side = argv[2];
-  if (parsed_type && side != "front" && side != "back")
+  if (side != "front" && side != "back") {
     std::fprintf(stderr, "the side must be front or back, not '%s'\n", argv[2]);
-  if (!parsed_type || (side != "front" && side != "back") || !bench::options_paired(argc, argv, 3)) return 2;
+    return 2;
+  }
+  if (!bench::options_paired(argc, argv, 3)) return 2;
   const int type = *parsed_type;
   const bool front = side == "front";
   int generations = 60, frames = 4, trials = 1;
