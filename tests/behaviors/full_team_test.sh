@@ -15,7 +15,20 @@ cleanup() {
   rm -rf "$work"
 }
 trap cleanup EXIT
-fail() { echo "FAIL: $*" >&2; tail -20 "$work/server.log" >&2 || true; exit 1; }
+# A failure shows the server's last lines and what any player logged as an error or its end
+# (a sanitizer report included), since the work directory goes with the cleanup.
+fail() {
+  echo "FAIL: $*" >&2
+  tail -20 "$work/server.log" >&2 || true
+  for log in "$work"/logs/*.log; do
+    [[ -f $log ]] || continue
+    grep -hE "critical|error|Sanitizer|runtime error|ended:" "$log" | tail -5 | sed "s|^|$(basename "$log"): |" >&2 || true
+  done
+  for report in "$work"/logs/sanitizer.*; do
+    [[ -f $report ]] && head -30 "$report" >&2
+  done
+  exit 1
+}
 
 "$standin" --sync --agent-port 0 --server-port 0 2> "$work/server.log" &
 server_pid=$!
@@ -25,6 +38,11 @@ ports=$(sed -n 's/.*agents \([0-9]*\), monitors \([0-9]*\).*/\1 \2/p' "$work/ser
 agent_port=${ports% *}
 monitor_port=${ports#* }
 
+# start.sh sends the players' own output to /dev/null, as a competition wants; a sanitizer
+# build's reports go to files here instead.
+mkdir -p "$work/logs"
+export ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}log_path=$work/logs/sanitizer"
+export UBSAN_OPTIONS="${UBSAN_OPTIONS:+$UBSAN_OPTIONS:}log_path=$work/logs/sanitizer"
 SSL_AGENT=$agent SSL_PID_FILE="$work/agents.pid" SSL_LOG_DIR="$work/logs" SSL_AGENT_FLAGS="--sync" \
   bash "$root/agent/start.sh" 127.0.0.1 "$agent_port" Team
 mapfile -t pids < "$work/agents.pid"
