@@ -19,6 +19,7 @@ FootFrame mix(const FootFrame& a, const FootFrame& b, double w) {
   f.lift_m = m(a.lift_m, b.lift_m);
   f.pitch_rad = m(a.pitch_rad, b.pitch_rad);
   f.lean_rad = m(a.lean_rad, b.lean_rad);
+  f.surge_m = m(a.surge_m, b.surge_m);
   return f;
 }
 
@@ -49,12 +50,14 @@ FootKickPose foot_kick_pose(const std::vector<FootFrame>& frames, double t, Leg 
     p.right_lift_m = now.lift_m;
     p.right_pitch_rad = now.pitch_rad;
     p.sway_m = now.sway_m;
+    p.left_forward_m = -now.surge_m;
   } else {
     p.left_forward_m = now.forward_m;
     p.left_left_m = now.side_m;
     p.left_lift_m = now.lift_m;
     p.left_pitch_rad = now.pitch_rad;
     p.sway_m = -now.sway_m;
+    p.right_forward_m = -now.surge_m;
   }
   return p;
 }

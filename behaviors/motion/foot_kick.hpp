@@ -21,6 +21,9 @@ struct FootFrame {
   double lift_m = 0;      // kicking foot above the ground
   double pitch_rad = 0;   // kicking foot's toe up (+) or down
   double lean_rad = 0;    // torso leaned forward beyond the stand posture
+  // Torso moved forward over the support foot (the kicking foot's place moves with it): a
+  // lunge that adds the body's own speed to the swing.
+  double surge_m = 0;
 };
 
 // Where each foot and the torso are at one instant of a foot kick.

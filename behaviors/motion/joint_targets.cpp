@@ -1,6 +1,7 @@
 #include "behaviors/motion/joint_targets.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace ssl::behaviors {
 
@@ -17,7 +18,7 @@ void JointTargets::overlay(const JointTargets& other) {
 
 JointCommands p_control(const JointTargets& targets, const agent::JointAngles& current,
                         const server_bridge::RobotModel& model, const ControlGains& gains,
-                        const JointCommands* previous) {
+                        const JointCommands* previous, const JointTargets* previous_targets) {
   JointCommands out;
   for (std::size_t i = 0; i < kJointCount; ++i) {
     const auto* joint = model.joint(static_cast<JointId>(i));
@@ -29,11 +30,18 @@ JointCommands p_control(const JointTargets& targets, const agent::JointAngles& c
     // A joint that reaches its stop ignores every later command until something external moves
     // it off (protocol.md 6.2, the 0.7.2+ quirk), so targets stay a margin inside the range.
     const double margin = std::min(kStopMarginRad, 0.25 * (joint->max_rad - joint->min_rad));
-    const double target = std::clamp(*targets.angle_rad[i], joint->min_rad + margin, joint->max_rad - margin);
+    const double lo = joint->min_rad + margin, hi = joint->max_rad - margin;
+    const double target = std::clamp(*targets.angle_rad[i], lo, hi);
     const double limit = std::min(gains.max_speed_rad_s, joint->max_speed_rad_s);
     double now = current[i];
     if (previous && gains.lead_s > 0) now += previous->velocity_rad_s[i].value_or(0.0) * gains.lead_s;
-    out.velocity_rad_s[i] = std::clamp(gains.gain_per_s * (target - now), -limit, limit);
+    double rate = 0;
+    if (previous_targets && gains.feedforward > 0 && previous_targets->angle_rad[i]) {
+      rate = (target - std::clamp(*previous_targets->angle_rad[i], lo, hi)) / kControlCycleS;
+      if (std::abs(rate) > limit) rate = 0;
+    }
+    out.velocity_rad_s[i] =
+        std::clamp(gains.feedforward * rate + gains.gain_per_s * (target - now), -limit, limit);
   }
   return out;
 }

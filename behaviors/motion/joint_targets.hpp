@@ -39,14 +39,23 @@ struct ControlGains {
   // predicted that far ahead by the last command, which lets a higher gain track without
   // overshooting; 0 is the plain P controller.
   double lead_s = 0;
+  // A P controller lags a moving target by its rate over the gain, so a fast swing falls short
+  // of its path. With feedforward > 0 that fraction of the target's own rate (from this cycle's
+  // and the last cycle's targets) is added to the command; a target that jumped faster than
+  // the joint can follow (a new behaviour's first pose) gets none. 0 is the plain controller.
+  double feedforward = 0;
 };
+
+inline constexpr double kControlCycleS = 0.02;  // one server cycle: the targets' time step
 
 // Targets are clamped 1 degree inside the model's joint range first, so the controller never
 // drives a joint onto its stop (where the server ignores commands). Joints the type lacks are skipped.
-// `previous` is the last cycle's commands (used when gains.lead_s > 0).
+// `previous` is the last cycle's commands (used when gains.lead_s > 0), `previous_targets` the
+// last cycle's targets (used when gains.feedforward > 0).
 JointCommands p_control(const JointTargets& targets, const agent::JointAngles& current,
                         const server_bridge::RobotModel& model, const ControlGains& gains,
-                        const JointCommands* previous = nullptr);
+                        const JointCommands* previous = nullptr,
+                        const JointTargets* previous_targets = nullptr);
 
 // Copies the commands into an Action's joint slots (velocity 0 for untargeted joints the type has).
 void write_commands(const JointCommands& commands, const server_bridge::RobotModel& model,

@@ -49,11 +49,13 @@ SkillParams read(const core::XmlDocument& doc) {
   const auto c = root.child("control");
   p.control.gain_per_s = c.get_in<double>("gain_per_s", 0.0, 200.0);
   p.control.max_speed_rad_s = c.get_in<double>("max_speed_rad_s", 0.0, 10.0);
+  p.control.feedforward = c.get_in_or<double>("feedforward", 0.0, 1.5, 0.0);
   p.walk_control = p.control;
   for (const auto& wc : root.children("walk_control")) {
     p.walk_control.gain_per_s = wc.get_in<double>("gain_per_s", 0.0, 200.0);
     p.walk_control.max_speed_rad_s = wc.get_in<double>("max_speed_rad_s", 0.0, 10.0);
     p.walk_control.lead_s = wc.get_in<double>("lead_s", 0.0, 0.1);
+    p.walk_control.feedforward = wc.get_in_or<double>("feedforward", 0.0, 1.5, 0.0);
   }
   const auto po = root.child("posture");
   p.posture.foot_height_m = po.get_in<double>("foot_height_m", 0.1, 0.6);
@@ -116,6 +118,7 @@ SkillParams read(const core::XmlDocument& doc) {
     kp.control = p.control;
     kp.control.gain_per_s = k.get_in_or<double>("gain_per_s", 0.0, 200.0, kp.control.gain_per_s);
     kp.control.lead_s = k.get_in_or<double>("lead_s", 0.0, 0.1, kp.control.lead_s);
+    kp.control.feedforward = k.get_in_or<double>("feedforward", 0.0, 1.5, kp.control.feedforward);
     kp.motion.name = kp.name;
     kp.motion.frames = read_frames(k);
     for (const auto& f : k.children("foot")) {
@@ -127,6 +130,7 @@ SkillParams read(const core::XmlDocument& doc) {
       ff.lift_m = f.get_in<double>("lift_m", 0.0, 0.3);
       ff.pitch_rad = f.get_in<double>("pitch_deg", -90.0, 90.0) * std::numbers::pi / 180.0;
       ff.lean_rad = f.get_in<double>("lean_deg", -60.0, 60.0) * std::numbers::pi / 180.0;
+      ff.surge_m = f.get_in_or<double>("surge_m", -0.15, 0.15, 0.0);
       kp.foot_frames.push_back(ff);
     }
     p.kicks.push_back(std::move(kp));

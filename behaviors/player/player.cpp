@@ -28,6 +28,7 @@ server_bridge::Action Player::think(const server_bridge::Percept& percept) {
   // Zero until this cycle's commands are made: a cycle that throws sends safe_action() (all
   // zero), and the next cycle's lead must start from what was really sent.
   const JointCommands previous = std::exchange(sent_, JointCommands{});
+  const JointTargets previous_targets = std::exchange(targets_, JointTargets{});
   const agent::WorldState& w = world_.update(percept);
   if (registry_.decision_point() && decide_) decision_ = decide_(w);
   const SkillContext ctx{w, *params_, 0.02};
@@ -36,7 +37,8 @@ server_bridge::Action Player::think(const server_bridge::Percept& percept) {
   const ControlGains& gains = out.control   ? *out.control
                               : out.walking ? params_->walk_control
                                             : params_->control;
-  sent_ = p_control(out.targets, w.self.joints, *model_, gains, &previous);
+  sent_ = p_control(out.targets, w.self.joints, *model_, gains, &previous, &previous_targets);
+  targets_ = out.targets;
   write_commands(sent_, *model_, action);
   if (out.beam) {
     action.beam = out.beam;

@@ -49,6 +49,7 @@ class Player {
   agent::CommLayout comm_;
   agent::Decision decision_;
   JointCommands sent_;  // the last cycle's, which the server applies before this cycle's (lead_s)
+  JointTargets targets_;  // the last cycle's, whose change is the targets' rate (feedforward)
 };
 
 }  // namespace ssl::behaviors

@@ -26,17 +26,21 @@ inline std::string skills_file(int type) {
   return std::string(dir ? dir : SSL_SHIPPED_SKILLS_DIR) + "/skills_type" + std::to_string(type) + ".xml";
 }
 
-// Sets attribute `attr` of the first <element ...> to `value`.
+// Sets attribute `attr` of the first <element ...> to `value`, adding it if the element has none.
 inline void set_attribute(std::string& xml, const std::string& element, const std::string& attr, double value) {
   const auto open = xml.find("<" + element + " ");
   if (open == std::string::npos) throw std::runtime_error("no <" + element + "> in the skills file");
   const auto close = xml.find('>', open);
-  const auto at = xml.find(" " + attr + "=\"", open);
-  if (at == std::string::npos || at > close) throw std::runtime_error("no " + element + "@" + attr);
-  const auto begin = at + attr.size() + 3;
-  const auto end = xml.find('"', begin);
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.4g", value);
+  const auto at = xml.find(" " + attr + "=\"", open);
+  if (at == std::string::npos || at > close) {  // an optional attribute the file leaves out
+    const auto before = xml[close - 1] == '/' ? close - 1 : close;
+    xml.insert(before, " " + attr + "=\"" + buf + "\"");
+    return;
+  }
+  const auto begin = at + attr.size() + 3;
+  const auto end = xml.find('"', begin);
   xml.replace(begin, end - begin, buf);
 }
 

@@ -221,13 +221,19 @@ Outcome attempt(SoloRobot& robot, const behaviors::SkillParams& params, const Ke
   }
   const agent::ForwardKinematics fk(model);
   behaviors::WalkEngine engine(fk, params);
-  // The targets are made after the player has perceived the cycle, as the skills make them.
+  // The targets are made after the player has perceived the cycle, as the skills make them, and
+  // tracked as the player tracks them (the last commands for a lead, the last targets for a
+  // feedforward).
+  behaviors::JointCommands sent;
+  JointTargets last_targets;
   auto act = [&](auto&& make_targets) {
     robot.cycle_with([&] {
       const JointTargets t = make_targets();
       server_bridge::Action a;
-      behaviors::write_commands(
-          behaviors::p_control(t, robot.player().world().self.joints, model, params.control), model, a);
+      sent = behaviors::p_control(t, robot.player().world().self.joints, model, params.control, &sent,
+                                  &last_targets);
+      last_targets = t;
+      behaviors::write_commands(sent, model, a);
       return a;
     });
   };

@@ -7,8 +7,9 @@
 //   tune_kick TYPE NAME [--generations N] [--seed K] [--sigma S] [--trials T] [--target D] [--aim free]
 //             [--control tune] [--out FILE] [--probe DX [--probe-side DY] [--foot left]]
 //
-// --control tune searches a foot-space kick's own controller gain and lead (the <kick>'s
-// gain_per_s and lead_s) with its frames: how closely the swing follows its path.
+// --control tune searches a foot-space kick's own controller gain, lead and feedforward (the
+// <kick>'s gain_per_s, lead_s and feedforward) with its frames: how closely the swing follows
+// its path.
 // Keyframe kicks keep their first frame (the stance the kick starts from) and their last one
 // (the stand it ends in) as they are in the file; the recovery before it is tuned, so the kick
 // ends standing. It starts from $SSL_SKILLS_DIR/skills_typeN.xml when that is set.
@@ -76,13 +77,13 @@ const FootRange kFootRanges[] = {
     {&behaviors::FootFrame::duration_s, 0.04, 0.8}, {&behaviors::FootFrame::sway_m, -0.02, 0.11},
     {&behaviors::FootFrame::forward_m, -0.2, 0.32}, {&behaviors::FootFrame::side_m, -0.05, 0.12},
     {&behaviors::FootFrame::lift_m, 0.0, 0.12},     {&behaviors::FootFrame::pitch_rad, -0.7, 0.7},
-    {&behaviors::FootFrame::lean_rad, -0.35, 0.5},
+    {&behaviors::FootFrame::lean_rad, -0.35, 0.5},  {&behaviors::FootFrame::surge_m, -0.05, 0.12},
 };
 constexpr int kFootFields = static_cast<int>(std::size(kFootRanges));
 
 // --control tune: the kick's own controller gain and lead are searched with its frames.
 bool g_tune_control = false;
-constexpr double kGainLo = 10, kGainHi = 80, kLeadLo = 0, kLeadHi = 0.03;
+constexpr double kGainLo = 10, kGainHi = 80, kLeadLo = 0, kLeadHi = 0.03, kFeedLo = 0, kFeedHi = 1.2;
 
 // The last frame is the stand the kick ends in: only its duration is tuned, so the walk takes
 // over from a kick that ended where the walk's stand is.
@@ -100,6 +101,7 @@ KickParams decode_foot(const Eigen::VectorXd& x, const KickParams& base) {
   if (g_tune_control) {
     k.control.gain_per_s = from_unit(x[n * kFootFields + 2], kGainLo, kGainHi);
     k.control.lead_s = from_unit(x[n * kFootFields + 3], kLeadLo, kLeadHi);
+    k.control.feedforward = from_unit(x[n * kFootFields + 4], kFeedLo, kFeedHi);
   }
   return k;
 }
@@ -107,7 +109,7 @@ KickParams decode_foot(const Eigen::VectorXd& x, const KickParams& base) {
 Eigen::VectorXd encode_foot(const KickParams& k) {
   const int n = static_cast<int>(k.foot_frames.size());
   // Untuned slots stay put.
-  Eigen::VectorXd x = Eigen::VectorXd::Constant(n * kFootFields + (g_tune_control ? 4 : 2), 0.5);
+  Eigen::VectorXd x = Eigen::VectorXd::Constant(n * kFootFields + (g_tune_control ? 5 : 2), 0.5);
   for (int f = 0; f < n; ++f)
     for (int i = 0; i < tuned_fields(f, n); ++i)
       x[f * kFootFields + i] = unit(k.foot_frames[static_cast<std::size_t>(f)].*kFootRanges[i].field,
@@ -117,6 +119,7 @@ Eigen::VectorXd encode_foot(const KickParams& k) {
   if (g_tune_control) {
     x[n * kFootFields + 2] = unit(k.control.gain_per_s, kGainLo, kGainHi);
     x[n * kFootFields + 3] = unit(k.control.lead_s, kLeadLo, kLeadHi);
+    x[n * kFootFields + 4] = unit(k.control.feedforward, kFeedLo, kFeedHi);
   }
   return x;
 }
@@ -204,13 +207,15 @@ Outcome attempt(SoloRobot& robot, const behaviors::SkillParams& params, const Ki
   // and tracked with the gains the agent uses: the walk's while it stands aligned at the ball,
   // the kick's own in the kick, the shared ones in the stand after it.
   behaviors::JointCommands sent;
+  JointTargets last_targets;
   const behaviors::ControlGains* gains = &params.walk_control;
   auto act = [&](auto&& make_targets) {
     robot.cycle_with([&] {
       JointTargets t = make_targets();
       behaviors::KickTo::hold_head(params, t);  // as the skill holds it
       server_bridge::Action a;
-      sent = behaviors::p_control(t, robot.player().world().self.joints, model, *gains, &sent);
+      sent = behaviors::p_control(t, robot.player().world().self.joints, model, *gains, &sent, &last_targets);
+      last_targets = t;
       behaviors::write_commands(sent, model, a);
       return a;
     });
@@ -282,22 +287,21 @@ std::string kick_xml(const KickParams& k, const std::string& original) {
   open = open.substr(0, open.find('>') + 1);
   bench::set_attribute(open, "kick", "ball_forward_m", k.ball_forward_m);
   bench::set_attribute(open, "kick", "ball_side_m", k.ball_side_m);
-  if (open.find(" angle_deg=\"") == std::string::npos) open.insert(open.size() - 1, " angle_deg=\"0\"");
   bench::set_attribute(open, "kick", "angle_deg", k.angle_rad * kDeg);
   if (g_tune_control) {
-    for (const char* a : {"gain_per_s", "lead_s"})
-      if (open.find(std::string(" ") + a + "=\"") == std::string::npos)
-        open.insert(open.size() - 1, std::string(" ") + a + "=\"0\"");
     bench::set_attribute(open, "kick", "gain_per_s", k.control.gain_per_s);
     bench::set_attribute(open, "kick", "lead_s", k.control.lead_s);
+    bench::set_attribute(open, "kick", "feedforward", k.control.feedforward);
   }
   std::string x = "  " + open + "\n";
-  char buf[200];
+  char buf[256];
   for (const auto& f : k.foot_frames) {
-    std::snprintf(buf, sizeof buf,
-                  "    <foot duration_s=\"%.3f\" sway_m=\"%.4f\" forward_m=\"%.4f\" side_m=\"%.4f\" lift_m=\"%.4f\" "
-                  "pitch_deg=\"%.1f\" lean_deg=\"%.1f\"/>\n",
-                  f.duration_s, f.sway_m, f.forward_m, f.side_m, f.lift_m, f.pitch_rad * kDeg, f.lean_rad * kDeg);
+    std::snprintf(
+        buf, sizeof buf,
+        "    <foot duration_s=\"%.3f\" sway_m=\"%.4f\" forward_m=\"%.4f\" side_m=\"%.4f\" lift_m=\"%.4f\" "
+        "pitch_deg=\"%.1f\" lean_deg=\"%.1f\" surge_m=\"%.4f\"/>\n",
+        f.duration_s, f.sway_m, f.forward_m, f.side_m, f.lift_m, f.pitch_rad * kDeg, f.lean_rad * kDeg,
+        f.surge_m);
     x += buf;
   }
   for (const auto& f : k.motion.frames) {

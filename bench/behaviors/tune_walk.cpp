@@ -76,6 +76,7 @@ const std::vector<Knob>& all_knobs() {
       SSL_KNOB("fast_walk", "blend_per_step", 0.05, 0.5, 1, p.fast_walk.blend_per_step),
       SSL_KNOB("walk_control", "gain_per_s", 10, 60, 1, p.walk_control.gain_per_s),
       SSL_KNOB("walk_control", "lead_s", 0, 0.03, 1, p.walk_control.lead_s),
+      SSL_KNOB("walk_control", "feedforward", 0, 1.2, 1, p.walk_control.feedforward),
   };
   return k;
 }
@@ -160,12 +161,14 @@ Trial walk(SoloRobot& robot, const SkillParams& p, const behaviors::WalkCommand&
   robot.place(-8, 0, 0);
   // The targets are made after the player has perceived the cycle, as the skills make them.
   behaviors::JointCommands sent;
+  behaviors::JointTargets last_targets;
   auto act = [&](auto&& make_targets) {
     robot.cycle_with([&] {
       const behaviors::JointTargets t = make_targets();
       server_bridge::Action a;
       sent = behaviors::p_control(t, robot.player().world().self.joints, robot.player().model(),
-                                  p.walk_control, &sent);
+                                  p.walk_control, &sent, &last_targets);
+      last_targets = t;
       behaviors::write_commands(sent, robot.player().model(), a);
       return a;
     });

@@ -25,6 +25,7 @@ std::vector<FootFrame> two_frames() {
   swing.lift_m = 0.04;
   swing.pitch_rad = 0.1;
   swing.lean_rad = 0.05;
+  swing.surge_m = 0.03;
   return {shift, swing};
 }
 
@@ -52,7 +53,8 @@ TEST(FootKick, StartsFromTheStandAndEasesIntoEachFrame) {
   EXPECT_NEAR(end.right_left_m, -0.02, 1e-12) << "outward for the right foot is to the right";
   EXPECT_NEAR(end.right_pitch_rad, 0.1, 1e-12);
   EXPECT_NEAR(end.lean_rad, 0.05, 1e-12);
-  EXPECT_DOUBLE_EQ(end.left_forward_m, 0);
+  EXPECT_NEAR(end.left_forward_m, -0.03, 1e-12) << "a surge moves the torso ahead of the support foot";
+  EXPECT_NEAR(mid.left_forward_m, -0.015, 1e-12);
   EXPECT_DOUBLE_EQ(end.left_lift_m, 0);
 }
 
@@ -67,6 +69,7 @@ TEST(FootKick, TheLeftFootKickMirrorsTheRightOne) {
     EXPECT_DOUBLE_EQ(l.left_pitch_rad, r.right_pitch_rad);
     EXPECT_DOUBLE_EQ(l.sway_m, -r.sway_m) << "the torso goes over the other foot";
     EXPECT_DOUBLE_EQ(l.lean_rad, r.lean_rad);
+    EXPECT_DOUBLE_EQ(l.right_forward_m, r.left_forward_m) << "the surge over the other foot";
     EXPECT_DOUBLE_EQ(l.right_lift_m, 0);
   }
 }
@@ -103,6 +106,14 @@ TEST(FootKick, WalkEngineFootPosePlacesTheKickingFoot) {
     // The support foot moved right under the torso by the sway, and stays flat.
     EXPECT_NEAR(l.translation().x() - stand_l.translation().x(), 0.04, 2e-3) << "type " << type;
     EXPECT_LT(Eigen::AngleAxisd(l.linear() * stand_l.linear().transpose()).angle(), 1e-2) << "type " << type;
+
+    // A surge carries the torso, and the kicking foot's place with it, ahead of the support foot.
+    f.surge_m = 0.03;
+    p = foot_kick_pose({f}, 1.0, Leg::kRight);
+    for (int i = 0; i < 10; ++i) t = engine.foot_pose(p, level);
+    const auto [sl, sr] = feet(t);
+    EXPECT_NEAR(sl.translation().y() - l.translation().y(), -0.03, 2e-3) << "type " << type;
+    EXPECT_NEAR(sr.translation().y() - r.translation().y(), 0, 2e-3) << "type " << type;
   }
 }
 
@@ -112,7 +123,7 @@ TEST(FootKick, SkillsFilesCarryFootFramesAndRefuseBadOnes) {
   const std::string good = skills_xml(
       R"(<kick name="k" min_distance_m="0" max_distance_m="5" ball_forward_m="0.2" ball_side_m="0.07">
 <foot duration_s="0.5" sway_m="0.06" forward_m="0" side_m="0" lift_m="0" pitch_deg="0" lean_deg="0"/>
-<foot duration_s="0.1" sway_m="0.06" forward_m="0.15" side_m="0.01" lift_m="0.04" pitch_deg="10" lean_deg="-5"/>
+<foot duration_s="0.1" sway_m="0.06" forward_m="0.15" side_m="0.01" lift_m="0.04" pitch_deg="10" lean_deg="-5" surge_m="0.02"/>
 </kick>)");
   const SkillParams p = parse_skill_params(good, "good.xml");
   ASSERT_EQ(p.kicks.size(), 1u);
@@ -121,6 +132,8 @@ TEST(FootKick, SkillsFilesCarryFootFramesAndRefuseBadOnes) {
   EXPECT_DOUBLE_EQ(p.kicks[0].foot_frames[1].forward_m, 0.15);
   EXPECT_NEAR(p.kicks[0].foot_frames[1].pitch_rad, 10 * std::numbers::pi / 180, 1e-12);
   EXPECT_NEAR(p.kicks[0].foot_frames[1].lean_rad, -5 * std::numbers::pi / 180, 1e-12);
+  EXPECT_DOUBLE_EQ(p.kicks[0].foot_frames[1].surge_m, 0.02);
+  EXPECT_DOUBLE_EQ(p.kicks[0].foot_frames[0].surge_m, 0) << "no surge unless a frame gives one";
 
   const std::string too_far = skills_xml(
       R"(<kick name="k" min_distance_m="0" max_distance_m="5" ball_forward_m="0.2" ball_side_m="0.07">

@@ -2,6 +2,8 @@
 // lead that accounts for the command the server has still to apply.
 #include <gtest/gtest.h>
 
+#include <optional>
+
 #include "behaviors/motion/joint_targets.hpp"
 #include "behaviors/motion/skill_params.hpp"
 #include "server_bridge/robot/robot_model.hpp"
@@ -74,7 +76,7 @@ TEST(JointControl, AKickTracksWithItsOwnGainsOrTheSharedOnes) {
       R"(<kick name="near" min_distance_m="0" max_distance_m="5" ball_forward_m="0.2" ball_side_m="0.07">)" +
       frame +
       R"(</kick><kick name="far" min_distance_m="5" max_distance_m="40" ball_forward_m="0.2" ball_side_m="0.07" )"
-      R"(gain_per_s="45" lead_s="0.012">)" +
+      R"(gain_per_s="45" lead_s="0.012" feedforward="0.8">)" +
       frame + "</kick>";
   const auto p = parse_skill_params(testing::skills_xml(kicks), "kicks.xml");
   ASSERT_EQ(p.kicks.size(), 2u);
@@ -82,11 +84,50 @@ TEST(JointControl, AKickTracksWithItsOwnGainsOrTheSharedOnes) {
   EXPECT_EQ(p.kicks[0].control.lead_s, 0);
   EXPECT_EQ(p.kicks[1].control.gain_per_s, 45);
   EXPECT_EQ(p.kicks[1].control.lead_s, 0.012);
+  EXPECT_EQ(p.kicks[1].control.feedforward, 0.8);
+  EXPECT_EQ(p.kicks[0].control.feedforward, 0);
   EXPECT_EQ(p.kicks[1].control.max_speed_rad_s, p.control.max_speed_rad_s);
   const std::string bad = R"(<kick name="k" min_distance_m="0" max_distance_m="5" ball_forward_m="0.2" )"
                           R"(ball_side_m="0.07" lead_s="0.5">)" +
                           frame + "</kick>";
   EXPECT_THROW(parse_skill_params(testing::skills_xml(bad), "bad.xml"), std::exception);
+}
+
+double knee_with_targets(const ControlGains& gains, std::optional<double> previous_target) {
+  const KneeCase k(0.0);
+  JointTargets previous;
+  previous[JointId::kRKnee] = previous_target;
+  return *p_control(k.targets, k.now, server_bridge::nao_model(0), gains, &k.previous, &previous)
+              .velocity_rad_s[index_of(JointId::kRKnee)];
+}
+
+TEST(JointControl, FeedforwardAddsTheTargetsOwnRate) {
+  // The target moved from -0.45 to -0.5 rad in one cycle: -2.5 rad/s of its own.
+  EXPECT_NEAR(knee_with_targets({20, 6, 0, 1.0}, -0.45), -2.5 + 20 * -0.1, 1e-12);
+  EXPECT_NEAR(knee_with_targets({20, 6, 0, 0.5}, -0.45), -1.25 + 20 * -0.1, 1e-12);
+  // Off by default; and nothing to take a rate from without a last target.
+  EXPECT_NEAR(knee_with_targets({20, 6, 0}, -0.45), 20 * -0.1, 1e-12);
+  EXPECT_NEAR(knee_with_targets({20, 6, 0, 1.0}, std::nullopt), 20 * -0.1, 1e-12);
+  // A jump the joint cannot follow (1 rad in a cycle: a new behaviour's first pose) adds nothing.
+  EXPECT_NEAR(knee_with_targets({20, 6, 0, 1.0}, 0.5), 20 * -0.1, 1e-12);
+  // The sum is still clamped to the speed limit.
+  EXPECT_NEAR(knee_with_targets({50, 6, 0, 1.0}, -0.45), -6.0, 1e-12);
+}
+
+TEST(JointControl, FeedforwardIsReadFromEveryController) {
+  const std::string kick =
+      R"(<kick name="k" min_distance_m="0" max_distance_m="5" ball_forward_m="0.2" ball_side_m="0.07"><frame duration_s="0.2"><joint name="rlj3" deg="1"/></frame></kick>)";
+  const auto p = parse_skill_params(
+      testing::skills_xml(
+          kick, R"(<walk_control gain_per_s="31" max_speed_rad_s="5.5" lead_s="0.015" feedforward="0.6"/>)"),
+      "ff.xml");
+  EXPECT_EQ(p.walk_control.feedforward, 0.6);
+  EXPECT_EQ(p.control.feedforward, 0);
+  EXPECT_THROW(
+      parse_skill_params(testing::skills_xml(kick, R"(<walk_control gain_per_s="31" max_speed_rad_s="5.5" )"
+                                                   R"(lead_s="0.015" feedforward="3"/>)"),
+                         "ff_far.xml"),
+      std::exception);
 }
 
 }  // namespace
