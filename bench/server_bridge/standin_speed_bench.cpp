@@ -12,6 +12,10 @@
 // Where the time goes: a moving robot's cycle is almost all ODE's dWorldStep, whose LCP solve
 // (LDLT factorization and the Dantzig pivots) is about 87% of it in a profile; standing robots
 // are put to sleep by auto-disable, and then message writing and vision are what is left.
+// ODE's own threading (its built-in thread pool serving dWorldStep's islands and stages, 2
+// threads), measured with this program: 4 robots moving 20.4x -> 25.0x real time in process,
+// 22 moving 3.2x -> 4.9x, but 1 moving 82.9x -> 51.6x and 4 standing 576x -> 205x, since the
+// stage threading costs more than it saves on one island; not used.
 #include <algorithm>
 #include <atomic>
 #include <chrono>
