@@ -3,7 +3,8 @@
 // a random target TARGET metres from the ball in any direction. Prints every trial and a summary:
 // the share of good kicks (kicked, not fallen, the ball > 2/3 of the target distance within 0.3 rad
 // of its direction), the time from the decision to the kick motion's end, and where that time
-// went (walking, aligning close to the ball, stopped, the motion).
+// went (walking, aligning close to the ball, stopped, the motion), and how far the ball really
+// lay from where the robot believed it when each kick started.
 //
 //   bench_kick_approach [--type T] [--trials N] [--seed K] [--target D]
 //
@@ -85,6 +86,7 @@ int main(int argc, char** argv) {
   std::vector<double> times;
   int good = 0, fell = 0, kicked = 0;
   behaviors::KickTo::PhaseCycles sum;
+  std::vector<Eigen::Vector2d> belief_error;  // truth - belief of the ball's place at each kick
   std::printf("%-5s %7s %8s %8s %7s %8s %8s  %s\n", "trial", "start m", "bearing", "target", "time s",
               "ball m", "dir deg", "walk(turn)/align/stop/kick s");
   const int only = std::getenv("SSL_KICK_TRIAL") ? std::atoi(std::getenv("SSL_KICK_TRIAL")) : -1;
@@ -94,10 +96,17 @@ int main(int argc, char** argv) {
     const Trial trial = kick_from(type, d, bearing, heading, target, target_m);
     const auto& r = trial.kick;
     constexpr double kDeg = 180 / std::numbers::pi;
-    std::printf("%-5d %7.2f %8.0f %8.0f %7.2f %8.2f %8.1f  %.2f(%.2f)/%.2f/%.2f/%.2f%s%s%s\n", t, d,
+    char placed[96] = "";
+    if (r.placed_truth && r.placed_belief) {
+      const Eigen::Vector2d e = *r.placed_truth - *r.placed_belief;
+      std::snprintf(placed, sizeof placed, "  placed %+.3f %+.3f (belief off %+.3f %+.3f)",
+                    r.placed_truth->x(), r.placed_truth->y(), e.x(), e.y());
+      belief_error.push_back(e);
+    }
+    std::printf("%-5d %7.2f %8.0f %8.0f %7.2f %8.2f %8.1f  %.2f(%.2f)/%.2f/%.2f/%.2f%s%s%s%s\n", t, d,
                 bearing * kDeg, target * kDeg, r.time_s, r.distance_m, r.direction_rad * kDeg,
                 0.02 * r.phases.walk, 0.02 * r.phases.turn, 0.02 * r.phases.align, 0.02 * r.phases.stop,
-                0.02 * r.phases.kick, r.kicked ? "" : "  not kicked", r.fell ? "  fell" : "",
+                0.02 * r.phases.kick, placed, r.kicked ? "" : "  not kicked", r.fell ? "  fell" : "",
                 trial.good ? "" : "  <- not good");
     good += trial.good;
     fell += r.fell;
@@ -122,4 +131,18 @@ int main(int argc, char** argv) {
       type, trials, target_m, good, 100.0 * good / trials, kicked, fell, median(times), mean,
       0.02 * sum.walk / n, 0.02 * sum.turn / n, 0.02 * sum.align / n, 0.02 * sum.stop / n,
       0.02 * sum.kick / n);
+  if (!belief_error.empty()) {
+    // How far the ball really lay from where the robot judged its placement: what the kick's
+    // tuner (which places the ball by ground truth) must allow for.
+    Eigen::Vector2d mean_e = Eigen::Vector2d::Zero();
+    for (const auto& e : belief_error) mean_e += e / static_cast<double>(belief_error.size());
+    Eigen::Vector2d sd = Eigen::Vector2d::Zero();
+    for (const auto& e : belief_error)
+      sd += (e - mean_e).cwiseAbs2() / static_cast<double>(belief_error.size());
+    sd = sd.cwiseSqrt();
+    std::printf(
+        "ball at the kick's start, truth - belief (forward, left): mean %+.3f %+.3f m, sd %.3f %.3f m (%zu "
+        "kicks)\n",
+        mean_e.x(), mean_e.y(), sd.x(), sd.y(), belief_error.size());
+  }
 }

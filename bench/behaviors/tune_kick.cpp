@@ -5,7 +5,7 @@
 // frames (both legs' pitch and roll joints and each frame's duration).
 //
 //   tune_kick TYPE NAME [--generations N] [--seed K] [--sigma S] [--trials T] [--target D] [--aim free]
-//             [--control tune] [--out FILE] [--probe DX [--probe-side DY] [--foot left]]
+//             [--control tune] [--inward M] [--out FILE] [--probe DX [--probe-side DY] [--foot left]]
 //
 // --control tune searches a foot-space kick's own controller gain, lead and feedforward (the
 // <kick>'s gain_per_s, lead_s and feedforward) with its frames: how closely the swing follows
@@ -332,7 +332,7 @@ int main(int argc, char** argv) {
   if (argc < 3) {
     std::fprintf(stderr,
                  "usage: tune_kick TYPE NAME [--generations N] [--seed K] [--sigma S] [--trials T] [--target "
-                 "D] [--aim free] [--control tune] [--foot left] [--out FILE]\n");
+                 "D] [--aim free] [--control tune] [--inward M] [--foot left] [--out FILE]\n");
     return 2;
   }
   const auto parsed_type = bench::parse_type(argv[1]);
@@ -345,6 +345,7 @@ int main(int argc, char** argv) {
   std::string out;
   std::optional<double> probe;  // --probe DX: one attempt with the ball DX further ahead, then exit
   double probe_side = 0;  // --probe-side DY: and DY toward the body's centre line
+  double inward = 0;      // --inward M: every trial's ball M further toward the centre line
   bool left = false;  // --foot left: the probe kicks with the left foot
   for (int i = 3; i + 1 < argc; i += 2) {
     const std::string_view a = argv[i];
@@ -354,6 +355,8 @@ int main(int argc, char** argv) {
     else if (a == "--trials") trials = std::max(1, std::atoi(argv[i + 1]));
     else if (a == "--out") out = argv[i + 1];
     else if (a == "--trace") g_trace = std::string_view(argv[i + 1]) == "on";
+    else if (a == "--inward")
+      inward = std::atof(argv[i + 1]);
     else if (a == "--probe") probe = std::atof(argv[i + 1]);
     else if (a == "--probe-side") probe_side = std::atof(argv[i + 1]);
     else if (a == "--target") g_target_m = std::atof(argv[i + 1]);
@@ -386,8 +389,12 @@ int main(int argc, char** argv) {
   }
   // Placement errors the approach leaves (kick_tolerance_m): each trial uses the next one, and
   // foot-space kicks alternate the feet (KickTo kicks with either).
+  // --inward M shifts them all M toward the body's centre line: KickTo stops as soon as the ball
+  // is inside its tolerance, so the ball lies short of a placement far out to the side
+  // (bench_kick_approach prints where it really lay).
   const double tol = params.approach.kick_tolerance_m;
-  const std::vector<Eigen::Vector2d> offsets = {{0, 0}, {tol * 0.6, 0}, {0, tol * 0.6}, {-tol * 0.6, -tol * 0.6}};
+  std::vector<Eigen::Vector2d> offsets = {{0, 0}, {tol * 0.6, 0}, {0, tol * 0.6}, {-tol * 0.6, -tol * 0.6}};
+  for (auto& o : offsets) o.y() += inward;
   auto evaluate = [&](const KickParams& k, Outcome* first = nullptr) {
     double sum = 0;
     std::vector<Outcome> os;

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <optional>
 #include <string>
 
 #include "behaviors/skills/kick_to.hpp"
@@ -21,6 +22,9 @@ struct KickTrial {
   double time_s = 0;         // from the decision to the kick's end (or the time limit)
   bool kicked = false, fell = false;
   KickTo::PhaseCycles phases;
+  // Where the ball lay when the kick motion started, relative to the torso (forward, left): by
+  // ground truth, and as the robot believed it, which the kick's placement was judged on.
+  std::optional<Eigen::Vector2d> placed_truth, placed_belief;
 };
 
 inline KickTrial kick_trial(int type, const Eigen::Vector2d& start, double heading_rad, double target_m,
@@ -52,6 +56,17 @@ inline KickTrial kick_trial(int type, const Eigen::Vector2d& start, double headi
           static_cast<int>(w.self.fall));
     }
     if (agent::is_fallen(w.self.fall)) r.fell = true;
+    if (!r.placed_truth) {
+      const auto* kick = dynamic_cast<const KickTo*>(reg.find(agent::BehaviourId::kKickTo));
+      if (kick && kick->kicks_started() > 0) {
+        const auto t = robot.truth();
+        if (const auto b = robot.ball_truth()) {
+          const Eigen::Vector3d rel = t.torso_rotation.transpose() * (*b - t.torso_m);  // x right, y forward
+          r.placed_truth = Eigen::Vector2d(rel.y(), -rel.x());
+          r.placed_belief = w.ball.relative;
+        }
+      }
+    }
     if (reg.current() == agent::BehaviourId::kKickTo && reg.status() == Status::kDone) {
       r.kicked = true;
       break;
