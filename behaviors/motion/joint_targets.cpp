@@ -46,6 +46,14 @@ JointCommands p_control(const JointTargets& targets, const agent::JointAngles& c
   return out;
 }
 
+JointCommands track(const JointTargets& targets, const agent::JointAngles& current,
+                    const server_bridge::RobotModel& model, const ControlGains& gains,
+                    ControlHistory& history) {
+  history.sent = p_control(targets, current, model, gains, &history.sent, &history.targets);
+  history.targets = targets;
+  return history.sent;
+}
+
 void write_commands(const JointCommands& commands, const server_bridge::RobotModel& model,
                     server_bridge::Action& action) {
   for (std::size_t i = 0; i < kJointCount; ++i) {

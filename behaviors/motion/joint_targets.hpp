@@ -57,6 +57,18 @@ JointCommands p_control(const JointTargets& targets, const agent::JointAngles& c
                         const JointCommands* previous = nullptr,
                         const JointTargets* previous_targets = nullptr);
 
+// What a controller carries from one cycle to the next: the commands it sent (for the lead) and
+// the targets they aimed at (for the feedforward).
+struct ControlHistory {
+  JointCommands sent;
+  JointTargets targets;
+};
+
+// p_control from the history, which then holds this cycle's commands and targets.
+JointCommands track(const JointTargets& targets, const agent::JointAngles& current,
+                    const server_bridge::RobotModel& model, const ControlGains& gains,
+                    ControlHistory& history);
+
 // Copies the commands into an Action's joint slots (velocity 0 for untargeted joints the type has).
 void write_commands(const JointCommands& commands, const server_bridge::RobotModel& model,
                     server_bridge::Action& action);

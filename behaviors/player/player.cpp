@@ -25,10 +25,10 @@ Player::Player(int type, std::string team, const SkillParams& params, Decider de
       comm_(comm) {}
 
 server_bridge::Action Player::think(const server_bridge::Percept& percept) {
-  // Zero until this cycle's commands are made: a cycle that throws sends safe_action() (all
-  // zero), and the next cycle's lead must start from what was really sent.
-  const JointCommands previous = std::exchange(sent_, JointCommands{});
-  const JointTargets previous_targets = std::exchange(targets_, JointTargets{});
+  // Empty until this cycle's commands are made: a cycle that throws sends safe_action() (all
+  // zero), and the next cycle's lead must start from what was really sent (and its feedforward
+  // from no target).
+  ControlHistory control = std::exchange(control_, ControlHistory{});
   const agent::WorldState& w = world_.update(percept);
   if (registry_.decision_point() && decide_) decision_ = decide_(w);
   const SkillContext ctx{w, *params_, 0.02};
@@ -37,9 +37,8 @@ server_bridge::Action Player::think(const server_bridge::Percept& percept) {
   const ControlGains& gains = out.control   ? *out.control
                               : out.walking ? params_->walk_control
                                             : params_->control;
-  sent_ = p_control(out.targets, w.self.joints, *model_, gains, &previous, &previous_targets);
-  targets_ = out.targets;
-  write_commands(sent_, *model_, action);
+  write_commands(track(out.targets, w.self.joints, *model_, gains, control), *model_, action);
+  control_ = control;
   if (out.beam) {
     action.beam = out.beam;
     world_.notify_beam({{out.beam->x_m, out.beam->y_m}, out.beam->rotation_rad});

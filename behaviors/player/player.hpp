@@ -48,8 +48,8 @@ class Player {
   Decider decide_;
   agent::CommLayout comm_;
   agent::Decision decision_;
-  JointCommands sent_;  // the last cycle's, which the server applies before this cycle's (lead_s)
-  JointTargets targets_;  // the last cycle's, whose change is the targets' rate (feedforward)
+  ControlHistory
+      control_;  // the last cycle's commands (which the server applies before this cycle's) and targets
 };
 
 }  // namespace ssl::behaviors

@@ -68,19 +68,16 @@ WalkRun walk(int type, const behaviors::WalkCommand& cmd, double seconds, Locali
   bool down = false;
   double heading = start.heading_rad, turned = 0;
   const int cycles = static_cast<int>(seconds / 0.02);
-  behaviors::JointCommands sent;
-  behaviors::JointTargets last;
+  behaviors::ControlHistory control;
   for (int i = 0; i < cycles; ++i) {
     // The action is made after the player has perceived the cycle, as the skills make it, with
     // the walk's controller, as the player uses it for the walk.
     robot.cycle_with([&] {
       const auto& w = robot.player().world();
       server_bridge::Action a;
-      const behaviors::JointTargets t = engine.step(cmd, 0.02, w.self.tilt);
-      sent =
-          behaviors::p_control(t, w.self.joints, robot.player().model(), params.walk_control, &sent, &last);
-      last = t;
-      behaviors::write_commands(sent, robot.player().model(), a);
+      behaviors::write_commands(behaviors::track(engine.step(cmd, 0.02, w.self.tilt), w.self.joints,
+                                                 robot.player().model(), params.walk_control, control),
+                                robot.player().model(), a);
       return a;
     });
     if (i % 10 == 0) {
@@ -105,10 +102,9 @@ WalkRun walk(int type, const behaviors::WalkCommand& cmd, double seconds, Locali
           robot.cycle_with([&] {
             const auto& now = robot.player().world();
             server_bridge::Action a;
-            last = engine.stand_pose(now.self.tilt);
-            sent = behaviors::p_control(last, now.self.joints, robot.player().model(), params.control, &sent,
-                                        &last);
-            behaviors::write_commands(sent, robot.player().model(), a);
+            behaviors::write_commands(behaviors::track(engine.stand_pose(now.self.tilt), now.self.joints,
+                                                       robot.player().model(), params.control, control),
+                                      robot.player().model(), a);
             return a;
           });
         }

@@ -224,16 +224,13 @@ Outcome attempt(SoloRobot& robot, const behaviors::SkillParams& params, const Ke
   // The targets are made after the player has perceived the cycle, as the skills make them, and
   // tracked as the player tracks them (the last commands for a lead, the last targets for a
   // feedforward).
-  behaviors::JointCommands sent;
-  JointTargets last_targets;
+  behaviors::ControlHistory control;
   auto act = [&](auto&& make_targets) {
     robot.cycle_with([&] {
       const JointTargets t = make_targets();
       server_bridge::Action a;
-      sent = behaviors::p_control(t, robot.player().world().self.joints, model, params.control, &sent,
-                                  &last_targets);
-      last_targets = t;
-      behaviors::write_commands(sent, model, a);
+      behaviors::write_commands(
+          behaviors::track(t, robot.player().world().self.joints, model, params.control, control), model, a);
       return a;
     });
   };

@@ -206,17 +206,15 @@ Outcome attempt(SoloRobot& robot, const behaviors::SkillParams& params, const Ki
   // The targets are made after the player has perceived the cycle, as the skills make them,
   // and tracked with the gains the agent uses: the walk's while it stands aligned at the ball,
   // the kick's own in the kick, the shared ones in the stand after it.
-  behaviors::JointCommands sent;
-  JointTargets last_targets;
+  behaviors::ControlHistory control;
   const behaviors::ControlGains* gains = &params.walk_control;
   auto act = [&](auto&& make_targets) {
     robot.cycle_with([&] {
       JointTargets t = make_targets();
       behaviors::KickTo::hold_head(params, t);  // as the skill holds it
       server_bridge::Action a;
-      sent = behaviors::p_control(t, robot.player().world().self.joints, model, *gains, &sent, &last_targets);
-      last_targets = t;
-      behaviors::write_commands(sent, model, a);
+      behaviors::write_commands(
+          behaviors::track(t, robot.player().world().self.joints, model, *gains, control), model, a);
       return a;
     });
   };

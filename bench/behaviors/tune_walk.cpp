@@ -160,16 +160,14 @@ Trial walk(SoloRobot& robot, const SkillParams& p, const behaviors::WalkCommand&
   behaviors::WalkEngine engine(fk, p);
   robot.place(-8, 0, 0);
   // The targets are made after the player has perceived the cycle, as the skills make them.
-  behaviors::JointCommands sent;
-  behaviors::JointTargets last_targets;
+  behaviors::ControlHistory control;
   auto act = [&](auto&& make_targets) {
     robot.cycle_with([&] {
       const behaviors::JointTargets t = make_targets();
       server_bridge::Action a;
-      sent = behaviors::p_control(t, robot.player().world().self.joints, robot.player().model(),
-                                  p.walk_control, &sent, &last_targets);
-      last_targets = t;
-      behaviors::write_commands(sent, robot.player().model(), a);
+      behaviors::write_commands(behaviors::track(t, robot.player().world().self.joints,
+                                                 robot.player().model(), p.walk_control, control),
+                                robot.player().model(), a);
       return a;
     });
   };

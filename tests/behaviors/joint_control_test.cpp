@@ -114,6 +114,26 @@ TEST(JointControl, FeedforwardAddsTheTargetsOwnRate) {
   EXPECT_NEAR(knee_with_targets({50, 6, 0, 1.0}, -0.45), -6.0, 1e-12);
 }
 
+TEST(JointControl, TrackCarriesTheCommandsAndTargetsToTheNextCycle) {
+  const ControlGains gains{20, 6, 0.02, 1.0};
+  ControlHistory history;
+  JointTargets targets;
+  agent::JointAngles now{};
+  const std::size_t knee = index_of(JointId::kRKnee);
+  targets[JointId::kRKnee] = -0.5;
+  now[knee] = -0.4;
+  // Nothing sent and nothing aimed at yet: the plain controller.
+  EXPECT_NEAR(*track(targets, now, server_bridge::nao_model(0), gains, history).velocity_rad_s[knee], -2.0,
+              1e-12);
+  EXPECT_NEAR(*history.sent.velocity_rad_s[knee], -2.0, 1e-12);
+  EXPECT_NEAR(*history.targets[JointId::kRKnee], -0.5, 1e-12);
+  // The next cycle leads by the -2 rad/s sent (to -0.46) and adds the target's -2.5 rad/s.
+  targets[JointId::kRKnee] = -0.55;
+  now[knee] = -0.42;
+  EXPECT_NEAR(*track(targets, now, server_bridge::nao_model(0), gains, history).velocity_rad_s[knee],
+              -2.5 + 20 * (-0.55 + 0.46), 1e-12);
+}
+
 TEST(JointControl, FeedforwardIsReadFromEveryController) {
   const std::string kick =
       R"(<kick name="k" min_distance_m="0" max_distance_m="5" ball_forward_m="0.2" ball_side_m="0.07"><frame duration_s="0.2"><joint name="rlj3" deg="1"/></frame></kick>)";
