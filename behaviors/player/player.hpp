@@ -48,8 +48,8 @@ class Player {
   Decider decide_;
   agent::CommLayout comm_;
   agent::Decision decision_;
-  ControlHistory
-      control_;  // the last cycle's commands (which the server applies before this cycle's) and targets
+  // The last cycle's commands (which the server applies before this cycle's) and targets.
+  ControlHistory control_;
 };
 
 }  // namespace ssl::behaviors
