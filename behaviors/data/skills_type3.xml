@@ -157,7 +157,7 @@
       <joint name="llj5" deg="14.3"/>
       <joint name="llj6" deg="-11.6"/>
     </frame>
-    <frame duration_s="0.653">
+    <frame duration_s="0.327">
       <joint name="raj1" deg="-90.0"/>
       <joint name="raj2" deg="-10.0"/>
       <joint name="raj4" deg="30.0"/>
