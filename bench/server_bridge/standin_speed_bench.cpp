@@ -16,6 +16,13 @@
 // threads), measured with this program: 4 robots moving 20.4x -> 25.0x real time in process,
 // 22 moving 3.2x -> 4.9x, but 1 moving 82.9x -> 51.6x and 4 standing 576x -> 205x, since the
 // stage threading costs more than it saves on one island; not used.
+// Two more levers measured and not used: dWorldQuickStep (20-100 iterations) instead of
+// dWorldStep breaks the conformance traces (joints swing 180-300 degrees off, the forward fall
+// 28-40 cycles late) and at 100 iterations is no faster; and each hinge's motor moved to an
+// angular motor of its own (the hinge then has only unbounded rows, which ODE factors as one
+// block) changes nothing measurable (1 moving 78-79x against 81x in process, 4 moving 21-22x
+// against 20x), since ODE's LCP already moves every unbounded row to the front: what is left
+// is the factorization of the joints' rows and the pivoting of the motor and contact rows.
 #include <algorithm>
 #include <atomic>
 #include <chrono>
