@@ -58,6 +58,11 @@ void zero_velocity(dBodyID b) {
 PhysicsWorld::PhysicsWorld() {
   ensure_ode_initialised();
   world_ = dWorldCreate();
+  // A step machinery of the world's own: without one, every world steps through ODE's single
+  // default one, which is not thread-safe, and two stand-ins stepping at once on different
+  // threads of one process corrupt it and abort.
+  threading_ = dThreadingAllocateSelfThreadedImplementation();
+  dWorldSetStepThreadingImplementation(world_, dThreadingImplementationGetFunctions(threading_), threading_);
   dWorldSetGravity(world_, kGravity.x(), kGravity.y(), kGravity.z());
   dWorldSetCFM(world_, 1e-5);
   // ERP is never set by the real server: ODE's default 0.2 applies.
@@ -111,6 +116,7 @@ PhysicsWorld::~PhysicsWorld() {
   dJointGroupDestroy(contacts_);
   dSpaceDestroy(space_);  // destroys the geoms and sub-spaces it holds (cleanup is on by default)
   dWorldDestroy(world_);  // and with it every body and joint
+  dThreadingFreeImplementation(threading_);
 }
 
 void PhysicsWorld::make_static_box(const Eigen::Vector3d& centre, const Eigen::Vector3d& size) {

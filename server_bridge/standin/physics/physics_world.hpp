@@ -111,6 +111,7 @@ class PhysicsWorld {
   GeomInfo* info(dGeomID g) const;
 
   dWorldID world_ = nullptr;
+  dThreadingImplementationID threading_ = nullptr;
   dSpaceID space_ = nullptr;
   dJointGroupID contacts_ = nullptr;
   dBodyID ball_ = nullptr;

@@ -27,6 +27,10 @@ ssl_add_test(standin_physics_guard_tests
   SOURCES physics_guard_test.cpp
   LIBS ssl_server_bridge_standin)
 
+ssl_add_test(standin_concurrent_worlds_tests
+  SOURCES concurrent_worlds_test.cpp
+  LIBS ssl_server_bridge_standin)
+
 ssl_add_test(standin_monitor_time_tests
   SOURCES monitor_time_test.cpp
   LIBS ssl_server_bridge_standin)
