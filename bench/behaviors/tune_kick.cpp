@@ -5,11 +5,12 @@
 // frames (both legs' pitch and roll joints and each frame's duration).
 //
 //   tune_kick TYPE NAME [--generations N] [--seed K] [--sigma S] [--trials T] [--target D] [--aim free]
-//             [--control tune] [--inward M] [--out FILE] [--probe DX [--probe-side DY] [--foot left]]
+//             [--control tune] [--inward M] [--ahead M] [--through approach] [--out FILE]
+//             [--probe DX [--probe-side DY] [--foot left]]
 //
 // --control tune searches a foot-space kick's own controller gain, lead and feedforward (the
 // <kick>'s gain_per_s, lead_s and feedforward) with its frames: how closely the swing follows
-// its path.
+// its path. --through approach plays every trial through KickTo's own approach (below).
 // Keyframe kicks keep their first frame (the stance the kick starts from) and their last one
 // (the stand it ends in) as they are in the file; the recovery before it is tuned, so the kick
 // ends standing. It starts from $SSL_SKILLS_DIR/skills_typeN.xml when that is set.
@@ -22,6 +23,7 @@
 #include <limits>
 #include <numbers>
 #include <optional>
+#include <random>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -30,6 +32,7 @@
 #include "behaviors/motion/walk_engine.hpp"
 #include "behaviors/skills/kick_to.hpp"
 #include "cma_es.hpp"
+#include "kick_trial.hpp"
 #include "skills_file_patch.hpp"
 #include "solo_robot.hpp"
 #include "tool_args.hpp"
@@ -279,6 +282,44 @@ Outcome attempt(SoloRobot& robot, const behaviors::SkillParams& params, const Ki
   return o;
 }
 
+// --through approach: the kick played by the agent's own KickTo after an approach from a start
+// round the ball (0.6-1.5 m away, any bearing, roughly facing it) toward a target 12 m away in
+// any direction, trial t always from the same start (as bench_kick_approach draws them, from a
+// seed of its own): the kick then starts from the stance, posture and placement the walk and
+// the stop really leave, which a robot placed in the stand does not reproduce (a kick tuned
+// that way to 8 m went 5 m through the approach), and a kick whose placement the approach
+// cannot reach in 20 s scores nothing.
+constexpr double kApproachTargetM = 12;
+constexpr int kApproachCycles = 1000;
+
+Outcome attempt_through_approach(int type, const behaviors::SkillParams& params, const KickParams& k,
+                                 int trial) {
+  behaviors::SkillParams live = params;
+  for (auto& kp : live.kicks)
+    if (kp.name == k.name) kp = k;
+  std::mt19937 rng(1000u + static_cast<unsigned>(trial));
+  std::uniform_real_distribution<double> dist(0.6, 1.5), angle(-std::numbers::pi, std::numbers::pi),
+      off(-0.5, 0.5);
+  const double d = dist(rng), bearing = angle(rng), heading = off(rng), target = angle(rng);
+  const Eigen::Vector2d ball0(-3.0, 0.0);
+  const Eigen::Vector2d start = ball0 + d * Eigen::Vector2d(std::cos(bearing), std::sin(bearing));
+  const double facing = std::atan2(ball0.y() - start.y(), ball0.x() - start.x()) + heading;
+  // Scored by --target's rule, but always kicked at a 12 m target, well inside the long kick's range.
+  const auto t =
+      behaviors::testing::kick_trial(type, start, facing, kApproachTargetM, target, kApproachCycles, &live);
+  Outcome o;
+  o.fell = t.fell;
+  o.distance_m = t.kicked ? t.distance_m * std::cos(t.direction_rad) : 0.0;
+  // Toward the support foot's side, as attempt() measures it: KickTo already aimed off by the
+  // kick's angle, so this is what is left of it.
+  const bool left_foot = t.placed_truth && t.placed_truth->y() > 0;
+  o.side_m = t.distance_m * std::sin(t.direction_rad) * (left_foot ? -1 : 1);
+  o.reach = g_target_m > 0 ? -std::abs(o.distance_m - g_target_m) : o.distance_m;
+  o.fall_cost = o.fell ? 4.0 : 0.0;
+  o.score = o.reach - 0.5 * std::abs(o.side_m) - o.fall_cost;
+  return o;
+}
+
 std::string kick_xml(const KickParams& k, const std::string& original) {
   // The original opening tag with the new placement, then the frames.
   std::string open = original.substr(original.find("<kick name=\"" + k.name + "\""));
@@ -330,7 +371,8 @@ int main(int argc, char** argv) {
   if (argc < 3) {
     std::fprintf(stderr,
                  "usage: tune_kick TYPE NAME [--generations N] [--seed K] [--sigma S] [--trials T] [--target "
-                 "D] [--aim free] [--control tune] [--inward M] [--foot left] [--out FILE]\n");
+                 "D] [--aim free] [--control tune] [--inward M] [--ahead M] [--through approach] [--foot "
+                 "left] [--out FILE]\n");
     return 2;
   }
   const auto parsed_type = bench::parse_type(argv[1]);
@@ -344,6 +386,8 @@ int main(int argc, char** argv) {
   std::optional<double> probe;  // --probe DX: one attempt with the ball DX further ahead, then exit
   double probe_side = 0;  // --probe-side DY: and DY toward the body's centre line
   double inward = 0;      // --inward M: every trial's ball M further toward the centre line
+  double ahead = 0;       // --ahead M: and M further ahead
+  bool through = false;   // --through approach: every trial through KickTo's approach
   bool left = false;  // --foot left: the probe kicks with the left foot
   for (int i = 3; i + 1 < argc; i += 2) {
     const std::string_view a = argv[i];
@@ -355,7 +399,16 @@ int main(int argc, char** argv) {
     else if (a == "--trace") g_trace = std::string_view(argv[i + 1]) == "on";
     else if (a == "--inward")
       inward = std::atof(argv[i + 1]);
-    else if (a == "--probe") probe = std::atof(argv[i + 1]);
+    else if (a == "--ahead")
+      ahead = std::atof(argv[i + 1]);
+    else if (a == "--through") {
+      through = std::string_view(argv[i + 1]) == "approach";
+      if (!through) {
+        std::fprintf(stderr, "--through takes 'approach'\n");
+        return 2;
+      }
+    } else if (a == "--probe")
+      probe = std::atof(argv[i + 1]);
     else if (a == "--probe-side") probe_side = std::atof(argv[i + 1]);
     else if (a == "--target") g_target_m = std::atof(argv[i + 1]);
     else if (a == "--foot") left = std::string_view(argv[i + 1]) == "left";
@@ -377,10 +430,15 @@ int main(int argc, char** argv) {
                  type);
     return 2;
   }
-  SoloRobot robot(type, [](const agent::WorldState&) { return agent::Decision::stand(); });
-  robot.trainer(server_bridge::trainer::play_mode(server_bridge::PlayMode::kPlayOn));
+  // The robot placed in the stand for every attempt; through the approach each trial has its own.
+  std::optional<SoloRobot> placed;
+  if (!through || probe) {
+    placed.emplace(type, [](const agent::WorldState&) { return agent::Decision::stand(); });
+    placed->trainer(server_bridge::trainer::play_mode(server_bridge::PlayMode::kPlayOn));
+  }
+  auto robot = [&]() -> SoloRobot& { return *placed; };
   if (probe) {
-    const Outcome o = attempt(robot, params, *base, {*probe, probe_side}, left);
+    const Outcome o = attempt(robot(), params, *base, {*probe, probe_side}, left);
     std::printf("probe %.3f: ball %.2f m ahead, %.2f m to the side%s\n", *probe, o.distance_m, o.side_m,
                 o.fell ? ", fell" : "");
     return 0;
@@ -389,15 +447,17 @@ int main(int argc, char** argv) {
   // foot-space kicks alternate the feet (KickTo kicks with either).
   // --inward M shifts them all M toward the body's centre line: KickTo stops as soon as the ball
   // is inside its tolerance, so the ball lies short of a placement far out to the side
-  // (bench_kick_approach prints where it really lay).
+  // (bench_kick_approach prints where it really lay); --ahead M shifts them M further ahead.
   const double tol = params.approach.kick_tolerance_m;
   std::vector<Eigen::Vector2d> offsets = {{0, 0}, {tol * 0.6, 0}, {0, tol * 0.6}, {-tol * 0.6, -tol * 0.6}};
-  for (auto& o : offsets) o.y() += inward;
+  for (auto& o : offsets) o += Eigen::Vector2d(ahead, inward);
   auto evaluate = [&](const KickParams& k, Outcome* first = nullptr) {
     double sum = 0;
     std::vector<Outcome> os;
     for (int t = 0; t < trials; ++t) {
-      const Outcome o = attempt(robot, params, k, offsets[static_cast<std::size_t>(t) % offsets.size()], t % 2 == 1);
+      const Outcome o = through ? attempt_through_approach(type, params, k, t)
+                                : attempt(robot(), params, k,
+                                          offsets[static_cast<std::size_t>(t) % offsets.size()], t % 2 == 1);
       if (first && t == 0) *first = o;
       sum += o.score;
       os.push_back(o);
@@ -434,17 +494,23 @@ int main(int argc, char** argv) {
   // The mean direction of the repeats becomes the kick's angle_deg, which KickTo aims off by.
   double angle_sum = 0;
   int angles = 0;
-  for (std::size_t i = 0; i < offsets.size(); ++i) {
-    const auto& off = offsets[i];
-    const Outcome o = attempt(robot, params, k, off, i % 2 == 1);
-    std::printf("  offset (%.3f, %.3f): ball %.2f m ahead, %.2f m to the side%s\n", off.x(), off.y(), o.distance_m,
-                o.side_m, o.fell ? ", fell" : "");
+  const std::size_t repeats = through ? 8 : offsets.size();
+  for (std::size_t i = 0; i < repeats; ++i) {
+    const Outcome o = through ? attempt_through_approach(type, params, k, static_cast<int>(i))
+                              : attempt(robot(), params, k, offsets[i], i % 2 == 1);
+    if (through)
+      std::printf("  approach %zu: ball %.2f m ahead, %.2f m to the side%s\n", i, o.distance_m, o.side_m,
+                  o.fell ? ", fell" : (o.distance_m > 0 ? "" : ", not kicked"));
+    else
+      std::printf("  offset (%.3f, %.3f): ball %.2f m ahead, %.2f m to the side%s\n", offsets[i].x(),
+                  offsets[i].y(), o.distance_m, o.side_m, o.fell ? ", fell" : "");
     if (!o.fell && o.distance_m > 0.5) {
       angle_sum += std::atan2(o.side_m, o.distance_m);
       ++angles;
     }
   }
-  if (angles > 0) k.angle_rad = angle_sum / angles;
+  // Through the approach the direction left over is on top of the angle KickTo already aimed off by.
+  if (angles > 0) k.angle_rad = (through ? k.angle_rad : 0.0) + angle_sum / angles;
   std::printf("angle toward the support foot's side: %.1f deg\n", k.angle_rad * kDeg);
   std::printf("%s\n", kick_xml(k, bench::read_text(bench::skills_file(type))).c_str());
   if (!out.empty()) {

@@ -1,7 +1,8 @@
 #pragma once
 // One kick on the in-process stand-in, judged by ground truth (tests and benchmarks): the robot
 // stands at `start` facing `heading_rad` and looks for two seconds, then kicks toward a target
-// `target_m` from the ball at (-3, 0) in the direction `target_rad`, for at most `max_cycles`.
+// `target_m` from the ball at (-3, 0) in the direction `target_rad`, for at most `max_cycles`,
+// with the shipped skills (or SSL_SKILLS_DIR's) unless `params` is given.
 // SSL_DEBUG_KICK=1 prints what the robot believes, and the truth, every half second.
 #include <Eigen/Core>
 
@@ -28,12 +29,12 @@ struct KickTrial {
 };
 
 inline KickTrial kick_trial(int type, const Eigen::Vector2d& start, double heading_rad, double target_m,
-                            double target_rad, int max_cycles) {
+                            double target_rad, int max_cycles, const SkillParams* params = nullptr) {
   const Eigen::Vector2d ball0(-3.0, 0.0);
   const Eigen::Vector2d target =
       ball0 + target_m * Eigen::Vector2d(std::cos(target_rad), std::sin(target_rad));
   auto decide = [](agent::Decision d) { return [d](const agent::WorldState&) { return d; }; };
-  SoloRobot robot(type, decide(agent::Decision::stand()));
+  SoloRobot robot(type, decide(agent::Decision::stand()), quiet_sim(), {}, params);
   robot.trainer(server_bridge::trainer::play_mode(server_bridge::PlayMode::kPlayOn));
   robot.place(start.x(), start.y(), heading_rad);
   robot.trainer(server_bridge::trainer::ball_position({ball0.x(), ball0.y(), 0.042}));

@@ -60,8 +60,12 @@ class SoloRobot {
     if (!p) p = load_skill_params(std::string(dir) + "/skills_type" + std::to_string(type) + ".xml");
     return *p;
   }
-  SoloRobot(int type, Decider decide, standin::SimulationOptions sim = quiet_sim(), agent::CommLayout comm = {})
-      : server_(sim), type_(type), player_(type, "Solo", params_for(type), std::move(decide), comm) {
+  // `params`, when given, is what the player plays by instead (it must outlive the robot).
+  SoloRobot(int type, Decider decide, standin::SimulationOptions sim = quiet_sim(),
+            agent::CommLayout comm = {}, const SkillParams* params = nullptr)
+      : server_(sim),
+        type_(type),
+        player_(type, "Solo", params ? *params : params_for(type), std::move(decide), comm) {
     server_bridge::AgentOptions o;
     o.connect.port = server_.agent_port();
     o.sync_mode = true;
