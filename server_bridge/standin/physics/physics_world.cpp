@@ -57,11 +57,12 @@ void zero_velocity(dBodyID b) {
 
 PhysicsWorld::PhysicsWorld() {
   ensure_ode_initialised();
-  world_ = dWorldCreate();
   // A step machinery of the world's own: without one, every world steps through ODE's single
   // default one, which is not thread-safe, and two stand-ins stepping at once on different
   // threads of one process corrupt it and abort.
   threading_ = dThreadingAllocateSelfThreadedImplementation();
+  if (!threading_) throw std::runtime_error("ODE could not allocate a threading implementation for a world");
+  world_ = dWorldCreate();
   dWorldSetStepThreadingImplementation(world_, dThreadingImplementationGetFunctions(threading_), threading_);
   dWorldSetGravity(world_, kGravity.x(), kGravity.y(), kGravity.z());
   dWorldSetCFM(world_, 1e-5);

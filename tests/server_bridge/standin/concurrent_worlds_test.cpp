@@ -15,7 +15,7 @@ namespace {
 
 using server_bridge::JointId;
 
-// A robot swinging its arms and legs for `steps` cycles; the final pose of every body.
+// A robot swinging its arms and legs for `steps` cycles; where its torso and three joints end.
 std::vector<double> swing(int type, int steps) {
   PhysicsWorld world;
   const int r = world.add_robot(server_bridge::nao_model(type), {0, 0, 0.4});
