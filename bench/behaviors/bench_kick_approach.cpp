@@ -35,11 +35,9 @@ struct Trial {
 
 Trial kick_from(int type, double distance_m, double bearing_rad, double heading_offset_rad, double target_rad,
                 double target_m) {
-  const Eigen::Vector2d ball0(-3.0, 0.0);
-  const Eigen::Vector2d start =
-      ball0 + distance_m * Eigen::Vector2d(std::cos(bearing_rad), std::sin(bearing_rad));
-  const double facing = std::atan2(ball0.y() - start.y(), ball0.x() - start.x()) + heading_offset_rad;
-  Trial r{behaviors::testing::kick_trial(type, start, facing, target_m, target_rad, 1000), false};
+  Trial r{behaviors::testing::kick_trial_round_the_ball(type, distance_m, bearing_rad, heading_offset_rad,
+                                                        target_m, target_rad, 1000),
+          false};
   const auto& k = r.kick;
   r.good = k.kicked && !k.fell && k.distance_m > target_m * 2.0 / 3.0 && std::abs(k.direction_rad) < 0.3;
   return r;

@@ -301,12 +301,9 @@ Outcome attempt_through_approach(int type, const behaviors::SkillParams& params,
   std::uniform_real_distribution<double> dist(0.6, 1.5), angle(-std::numbers::pi, std::numbers::pi),
       off(-0.5, 0.5);
   const double d = dist(rng), bearing = angle(rng), heading = off(rng), target = angle(rng);
-  const Eigen::Vector2d ball0(-3.0, 0.0);
-  const Eigen::Vector2d start = ball0 + d * Eigen::Vector2d(std::cos(bearing), std::sin(bearing));
-  const double facing = std::atan2(ball0.y() - start.y(), ball0.x() - start.x()) + heading;
   // Scored by --target's rule, but always kicked at a 12 m target, well inside the long kick's range.
-  const auto t =
-      behaviors::testing::kick_trial(type, start, facing, kApproachTargetM, target, kApproachCycles, &live);
+  const auto t = behaviors::testing::kick_trial_round_the_ball(type, d, bearing, heading, kApproachTargetM,
+                                                               target, kApproachCycles, &live);
   Outcome o;
   o.fell = t.fell;
   o.distance_m = t.kicked ? t.distance_m * std::cos(t.direction_rad) : 0.0;

@@ -28,9 +28,11 @@ struct KickTrial {
   std::optional<Eigen::Vector2d> placed_truth, placed_belief;
 };
 
+inline const Eigen::Vector2d kKickTrialBall(-3.0, 0.0);
+
 inline KickTrial kick_trial(int type, const Eigen::Vector2d& start, double heading_rad, double target_m,
                             double target_rad, int max_cycles, const SkillParams* params = nullptr) {
-  const Eigen::Vector2d ball0(-3.0, 0.0);
+  const Eigen::Vector2d& ball0 = kKickTrialBall;
   const Eigen::Vector2d target =
       ball0 + target_m * Eigen::Vector2d(std::cos(target_rad), std::sin(target_rad));
   auto decide = [](agent::Decision d) { return [d](const agent::WorldState&) { return d; }; };
@@ -83,6 +85,18 @@ inline KickTrial kick_trial(int type, const Eigen::Vector2d& start, double headi
   r.distance_m = d.norm();
   r.direction_rad = agent::wrap_angle(std::atan2(d.y(), d.x()) - target_rad);
   return r;
+}
+
+// The same kick from `distance_m` away at `bearing_rad` round the ball, facing it but for
+// `heading_offset_rad` (where a game leaves a player; bench_kick_approach, tune_kick).
+inline KickTrial kick_trial_round_the_ball(int type, double distance_m, double bearing_rad,
+                                           double heading_offset_rad, double target_m, double target_rad,
+                                           int max_cycles, const SkillParams* params = nullptr) {
+  const Eigen::Vector2d start =
+      kKickTrialBall + distance_m * Eigen::Vector2d(std::cos(bearing_rad), std::sin(bearing_rad));
+  const double facing =
+      std::atan2(kKickTrialBall.y() - start.y(), kKickTrialBall.x() - start.x()) + heading_offset_rad;
+  return kick_trial(type, start, facing, target_m, target_rad, max_cycles, params);
 }
 
 }  // namespace ssl::behaviors::testing
