@@ -16,7 +16,7 @@
     <foot duration_s="0.379" sway_m="0.0447" forward_m="0.0490" side_m="-0.0252" lift_m="0.0147" pitch_deg="18.6" lean_deg="-11.9"/>
     <foot duration_s="0.216" sway_m="0.0000" forward_m="0.0000" side_m="0.0000" lift_m="0.0000" pitch_deg="0.0" lean_deg="0.0"/>
   </kick>
-  <kick name="long" min_distance_m="5" max_distance_m="40" ball_forward_m="0.1749" ball_side_m="0.06064" angle_deg="5.3">
+  <kick name="long" min_distance_m="5" max_distance_m="40" ball_forward_m="0.1749" ball_side_m="0.06064" angle_deg="5.3" max_speed_rad_s="6.139">
     <foot duration_s="0.562" sway_m="0.0449" forward_m="0.0279" side_m="0.0001" lift_m="0.0082" pitch_deg="-11.0" lean_deg="-3.0"/>
     <foot duration_s="0.354" sway_m="0.0870" forward_m="-0.0508" side_m="0.0080" lift_m="0.0148" pitch_deg="2.9" lean_deg="14.7"/>
     <foot duration_s="0.118" sway_m="0.0454" forward_m="0.2336" side_m="0.0070" lift_m="0.0238" pitch_deg="-21.4" lean_deg="-2.0"/>

@@ -94,6 +94,7 @@ SkillParams read(const core::XmlDocument& doc) {
     q.foot_spread_m = f.get<double>("foot_spread_m");
     q.torso_lean_rad = rad(f, "torso_lean_deg");
     q.blend_per_step = f.get_in<double>("blend_per_step", 0.01, 1.0);
+    q.swing_flat = f.get_in_or<double>("swing_flat", 0.0, 0.95, 0.0);
   }
   const auto h = root.child("head");
   p.head.scan_amplitude_rad = rad(h, "scan_amplitude_deg");
@@ -119,6 +120,8 @@ SkillParams read(const core::XmlDocument& doc) {
     kp.control.gain_per_s = k.get_in_or<double>("gain_per_s", 0.0, 200.0, kp.control.gain_per_s);
     kp.control.lead_s = k.get_in_or<double>("lead_s", 0.0, 0.1, kp.control.lead_s);
     kp.control.feedforward = k.get_in_or<double>("feedforward", 0.0, 1.5, kp.control.feedforward);
+    kp.control.max_speed_rad_s =
+        k.get_in_or<double>("max_speed_rad_s", 0.0, 10.0, kp.control.max_speed_rad_s);
     kp.motion.name = kp.name;
     kp.motion.frames = read_frames(k);
     for (const auto& f : k.children("foot")) {

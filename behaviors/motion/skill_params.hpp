@@ -57,6 +57,10 @@ struct FastWalkParams {
   double foot_spread_m = -0.01;
   double torso_lean_rad = 0.17;
   double blend_per_step = 0.25;  // largest change of the blend (0 slow .. 1 fast) between steps
+  // Share of the swing the foot moves at its top speed (0: a cosine ease all the way). A
+  // joint's speed is capped (protocol.md 6.4), and the eased swing's peak is pi/2 of its mean:
+  // a flatter profile asks the same step of less top joint speed.
+  double swing_flat = 0;
 };
 
 struct HeadParams {

@@ -9,6 +9,21 @@ namespace ssl::behaviors {
 namespace {
 
 double ease(double a) { return 0.5 - 0.5 * std::cos(std::numbers::pi * std::clamp(a, 0.0, 1.0)); }
+// The swing's progress at a (0..1): the eased swing's half-sine speed with a stretch of its top
+// speed held for `flat` of the swing between its rise and its fall (flat 0 is ease()).
+double swing_progress(double a, double flat) {
+  a = std::clamp(a, 0.0, 1.0);
+  if (flat <= 0) return ease(a);
+  const double ramps = 1 - flat;  // both halves of the half-sine together
+  const double top = 1 / (ramps * 2 / std::numbers::pi + flat);
+  auto rising = [&](double x) {
+    return top * ramps / std::numbers::pi * (1 - std::cos(std::numbers::pi * x / ramps));
+  };
+  const double half = ramps / 2;
+  if (a <= half) return rising(a);
+  if (a >= 1 - half) return 1 - rising(1 - a);
+  return rising(half) + top * (a - half);
+}
 FootOffset lerp(const FootOffset& a, const FootOffset& b, double w) {
   return {a.forward_m + w * (b.forward_m - a.forward_m), a.left_m + w * (b.left_m - a.left_m),
           a.yaw_rad + w * (b.yaw_rad - a.yaw_rad)};
@@ -65,18 +80,24 @@ WalkCommand WalkEngine::max_speed() const {
 WalkEngine::Gait WalkEngine::gait(double b) const {
   const auto& w = params_->walk;
   const auto& p = params_->posture;
-  const Gait slow{w.step_period_s,  w.double_support, w.lift_m,         w.sway_m,        w.max_forward_m,
-                  w.step_change_m,  w.balance_gain,   p.foot_height_m,  p.foot_forward_m, p.foot_spread_m,
-                  p.torso_lean_rad};
+  const Gait slow{w.step_period_s,  w.double_support, w.lift_m,         w.sway_m,
+                  w.max_forward_m,  w.step_change_m,  w.balance_gain,   p.foot_height_m,
+                  p.foot_forward_m, p.foot_spread_m,  p.torso_lean_rad, 0.0};
   const auto& f = params_->fast_walk;
   if (!f.enabled || b <= 0) return slow;
   auto mix = [b](double a, double c) { return a + b * (c - a); };
-  return {mix(slow.step_period_s, f.step_period_s), mix(slow.double_support, f.double_support),
-          mix(slow.lift_m, f.lift_m),               mix(slow.sway_m, f.sway_m),
-          mix(slow.max_forward_m, f.max_forward_m), mix(slow.step_change_m, f.step_change_m),
+  return {mix(slow.step_period_s, f.step_period_s),
+          mix(slow.double_support, f.double_support),
+          mix(slow.lift_m, f.lift_m),
+          mix(slow.sway_m, f.sway_m),
+          mix(slow.max_forward_m, f.max_forward_m),
+          mix(slow.step_change_m, f.step_change_m),
           mix(slow.balance_gain, f.balance_gain),
-          mix(slow.foot_height_m, f.foot_height_m), mix(slow.foot_forward_m, f.foot_forward_m),
-          mix(slow.foot_spread_m, f.foot_spread_m), mix(slow.torso_lean_rad, f.torso_lean_rad)};
+          mix(slow.foot_height_m, f.foot_height_m),
+          mix(slow.foot_forward_m, f.foot_forward_m),
+          mix(slow.foot_spread_m, f.foot_spread_m),
+          mix(slow.torso_lean_rad, f.torso_lean_rad),
+          mix(slow.swing_flat, f.swing_flat)};
 }
 
 void WalkEngine::begin_step(const WalkCommand& c) {
@@ -168,7 +189,8 @@ JointTargets WalkEngine::step(const WalkCommand& command, double dt, const agent
   const double lift = single > 0 && single < 1 ? g.lift_m * std::sin(std::numbers::pi * single) : 0.0;
   FootOffset& swing = right_swings_ ? right_ : left_;
   FootOffset& support = right_swings_ ? left_ : right_;
-  swing = lerp(right_swings_ ? right_start_ : left_start_, right_swings_ ? right_goal_ : left_goal_, ease(single));
+  swing = lerp(right_swings_ ? right_start_ : left_start_, right_swings_ ? right_goal_ : left_goal_,
+               swing_progress(single, g.swing_flat));
   support = lerp(right_swings_ ? left_start_ : right_start_, right_swings_ ? left_goal_ : right_goal_, phase_);
   // The torso leans over the support foot: the left foot supports when the right swings.
   const double sway = (right_swings_ ? 1.0 : -1.0) * g.sway_m * std::sin(std::numbers::pi * phase_);

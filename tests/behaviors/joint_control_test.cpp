@@ -76,7 +76,7 @@ TEST(JointControl, AKickTracksWithItsOwnGainsOrTheSharedOnes) {
       R"(<kick name="near" min_distance_m="0" max_distance_m="5" ball_forward_m="0.2" ball_side_m="0.07">)" +
       frame +
       R"(</kick><kick name="far" min_distance_m="5" max_distance_m="40" ball_forward_m="0.2" ball_side_m="0.07" )"
-      R"(gain_per_s="45" lead_s="0.012" feedforward="0.8">)" +
+      R"(gain_per_s="45" lead_s="0.012" feedforward="0.8" max_speed_rad_s="6.1">)" +
       frame + "</kick>";
   const auto p = parse_skill_params(testing::skills_xml(kicks), "kicks.xml");
   ASSERT_EQ(p.kicks.size(), 2u);
@@ -86,7 +86,8 @@ TEST(JointControl, AKickTracksWithItsOwnGainsOrTheSharedOnes) {
   EXPECT_EQ(p.kicks[1].control.lead_s, 0.012);
   EXPECT_EQ(p.kicks[1].control.feedforward, 0.8);
   EXPECT_EQ(p.kicks[0].control.feedforward, 0);
-  EXPECT_EQ(p.kicks[1].control.max_speed_rad_s, p.control.max_speed_rad_s);
+  EXPECT_EQ(p.kicks[0].control.max_speed_rad_s, p.control.max_speed_rad_s);
+  EXPECT_EQ(p.kicks[1].control.max_speed_rad_s, 6.1);
   const std::string bad = R"(<kick name="k" min_distance_m="0" max_distance_m="5" ball_forward_m="0.2" )"
                           R"(ball_side_m="0.07" lead_s="0.5">)" +
                           frame + "</kick>";

@@ -1,9 +1,13 @@
 // The walk engine's blend between the slow and the fast gait: bounded per step, following the
-// forward speed asked for, and back to the slow gait (and its stand) when stopping.
+// forward speed asked for, and back to the slow gait (and its stand) when stopping; the turn
+// per step; the swing's profile.
 #include <gtest/gtest.h>
+
+#include <cstdio>
 
 #include "behaviors/motion/walk_engine.hpp"
 #include "server_bridge/robot/robot_model.hpp"
+#include "skills_xml.hpp"
 
 namespace ssl::behaviors {
 namespace {
@@ -67,6 +71,54 @@ TEST(WalkEngine, TurnsFurtherPerStepOnTheSpotThanWalking) {
   const double walking =
       widest_hip_yaw({engine.precise_speed().forward_m_s, 0, engine.max_speed().turn_rad_s});
   EXPECT_GT(on_the_spot, 1.5 * walking);
+}
+
+// The fastest a full-speed walk asks a hip pitch to turn between two cycles, with the swing
+// profile `flat` (and every other number as type 0 ships them).
+double fastest_hip_pitch_rate(double flat) {
+  SkillParams params = default_skill_params(0);
+  params.fast_walk.swing_flat = flat;
+  const agent::ForwardKinematics fk(server_bridge::nao_model(0));
+  WalkEngine engine(fk, params);
+  const WalkCommand full{engine.max_speed().forward_m_s, 0, 0};
+  double fastest = 0, last = 0;
+  for (int i = 0; i < 250; ++i) {
+    const double now =
+        engine.step(full, 0.02, agent::TorsoTilt{})[server_bridge::JointId::kLHipPitch].value_or(0.0);
+    if (i > 100) fastest = std::max(fastest, std::abs(now - last) / 0.02);  // in the fast gait
+    last = now;
+  }
+  for (int i = 0; i < 300 && !engine.at_rest(); ++i) engine.step({}, 0.02, agent::TorsoTilt{});
+  EXPECT_TRUE(engine.at_rest()) << "flat " << flat;
+  return fastest;
+}
+
+TEST(WalkEngine, AFlatterSwingAsksLessTopJointSpeedForTheSameStep) {
+  const double eased = fastest_hip_pitch_rate(0), flat = fastest_hip_pitch_rate(0.6);
+  std::printf("figure: type 0 hip pitch target at most %.2f rad/s eased, %.2f with swing_flat 0.6\n", eased,
+              flat);
+  EXPECT_LT(flat, 0.9 * eased) << "eased " << eased << " rad/s, flat " << flat << " rad/s";
+  EXPECT_GT(flat, 0.5 * eased) << "the same step still has to be swung";
+}
+
+// The smallest skills file with a fast gait whose <fast_walk> ends in `extra`.
+std::string with_fast_walk(std::string_view extra) {
+  std::string xml = testing::skills_xml(
+      R"(<kick name="k" min_distance_m="0" max_distance_m="5" ball_forward_m="0.2" ball_side_m="0.07">)"
+      R"(<frame duration_s="0.2"><joint name="rlj3" deg="1"/></frame></kick>)");
+  const auto walk_end = xml.find("/>", xml.find("<walk ")) + 2;
+  xml.insert(walk_end, R"(
+<fast_walk step_period_s="0.16" double_support="0.03" lift_m="0.05" sway_m="0.01" max_forward_m="0.16" )"
+                       R"(step_change_m="0.04" balance_gain="0" foot_height_m="0.32" foot_forward_m="-0.02" )"
+                       R"(foot_spread_m="0" torso_lean_deg="5" blend_per_step="0.4")" +
+                           std::string(extra) + "/>");
+  return xml;
+}
+
+TEST(WalkEngine, TheSwingProfileIsReadAndCheckedAndEasedByDefault) {
+  EXPECT_EQ(parse_skill_params(with_fast_walk(""), "eased.xml").fast_walk.swing_flat, 0);
+  EXPECT_EQ(parse_skill_params(with_fast_walk(R"( swing_flat="0.4")"), "flat.xml").fast_walk.swing_flat, 0.4);
+  EXPECT_THROW(parse_skill_params(with_fast_walk(R"( swing_flat="1.2")"), "bad.xml"), std::exception);
 }
 
 }  // namespace
