@@ -16,7 +16,7 @@
     <foot duration_s="0.377" sway_m="0.0358" forward_m="0.0740" side_m="-0.0063" lift_m="0.0112" pitch_deg="24.0" lean_deg="-9.5"/>
     <foot duration_s="0.222" sway_m="0.0000" forward_m="0.0000" side_m="0.0000" lift_m="0.0000" pitch_deg="0.0" lean_deg="0.0"/>
   </kick>
-  <kick name="long" min_distance_m="5" max_distance_m="40" ball_forward_m="0.1774" ball_side_m="0.07273" angle_deg="10.51">
+  <kick name="long" min_distance_m="5" max_distance_m="40" ball_forward_m="0.1774" ball_side_m="0.07273" angle_deg="10.51" max_speed_rad_s="6.139">
     <foot duration_s="0.398" sway_m="0.0376" forward_m="0.0412" side_m="0.0097" lift_m="0.0109" pitch_deg="1.6" lean_deg="-7.5"/>
     <foot duration_s="0.408" sway_m="0.1001" forward_m="-0.0657" side_m="-0.0015" lift_m="0.0121" pitch_deg="3.6" lean_deg="11.4"/>
     <foot duration_s="0.092" sway_m="0.0507" forward_m="0.2387" side_m="0.0154" lift_m="0.0131" pitch_deg="-14.4" lean_deg="1.0"/>
