@@ -95,6 +95,7 @@ SkillParams read(const core::XmlDocument& doc) {
     q.torso_lean_rad = rad(f, "torso_lean_deg");
     q.blend_per_step = f.get_in<double>("blend_per_step", 0.01, 1.0);
     q.swing_flat = f.get_in_or<double>("swing_flat", 0.0, 0.95, 0.0);
+    q.arm_swing_rad_per_m = f.get_in_or<double>("arm_swing_rad_per_m", -20.0, 20.0, 0.0);
   }
   const auto h = root.child("head");
   p.head.scan_amplitude_rad = rad(h, "scan_amplitude_deg");

@@ -61,6 +61,9 @@ struct FastWalkParams {
   // joint's speed is capped (protocol.md 6.4), and the eased swing's peak is pi/2 of its mean:
   // a flatter profile asks the same step of less top joint speed.
   double swing_flat = 0;
+  // Shoulder pitch per metre the opposite foot is ahead of its place: the arms swing against
+  // the legs, which takes up the yaw a fast step throws the torso into. 0: arms held still.
+  double arm_swing_rad_per_m = 0;
 };
 
 struct HeadParams {

@@ -80,9 +80,19 @@ WalkCommand WalkEngine::max_speed() const {
 WalkEngine::Gait WalkEngine::gait(double b) const {
   const auto& w = params_->walk;
   const auto& p = params_->posture;
-  const Gait slow{w.step_period_s,  w.double_support, w.lift_m,         w.sway_m,
-                  w.max_forward_m,  w.step_change_m,  w.balance_gain,   p.foot_height_m,
-                  p.foot_forward_m, p.foot_spread_m,  p.torso_lean_rad, 0.0};
+  const Gait slow{w.step_period_s,
+                  w.double_support,
+                  w.lift_m,
+                  w.sway_m,
+                  w.max_forward_m,
+                  w.step_change_m,
+                  w.balance_gain,
+                  p.foot_height_m,
+                  p.foot_forward_m,
+                  p.foot_spread_m,
+                  p.torso_lean_rad,
+                  0.0,
+                  0.0};
   const auto& f = params_->fast_walk;
   if (!f.enabled || b <= 0) return slow;
   auto mix = [b](double a, double c) { return a + b * (c - a); };
@@ -97,7 +107,8 @@ WalkEngine::Gait WalkEngine::gait(double b) const {
           mix(slow.foot_forward_m, f.foot_forward_m),
           mix(slow.foot_spread_m, f.foot_spread_m),
           mix(slow.torso_lean_rad, f.torso_lean_rad),
-          mix(slow.swing_flat, f.swing_flat)};
+          mix(slow.swing_flat, f.swing_flat),
+          mix(slow.arm_swing_rad_per_m, f.arm_swing_rad_per_m)};
 }
 
 void WalkEngine::begin_step(const WalkCommand& c) {
@@ -234,8 +245,8 @@ JointTargets WalkEngine::pose(const FootOffset& left, const FootOffset& right, d
   const double pitch_error = tilt.pitch_rad() - g.torso_lean_rad;
   t[JointId::kLAnklePitch] = *t[JointId::kLAnklePitch] + g.balance_gain * pitch_error;
   t[JointId::kRAnklePitch] = *t[JointId::kRAnklePitch] + g.balance_gain * pitch_error;
-  t[JointId::kRShoulderPitch] = p.arm_pitch_rad;
-  t[JointId::kLShoulderPitch] = p.arm_pitch_rad;
+  t[JointId::kRShoulderPitch] = p.arm_pitch_rad + g.arm_swing_rad_per_m * left.forward_m;
+  t[JointId::kLShoulderPitch] = p.arm_pitch_rad + g.arm_swing_rad_per_m * right.forward_m;
   t[JointId::kRShoulderYaw] = p.arm_roll_rad;
   t[JointId::kLShoulderYaw] = -p.arm_roll_rad;
   t[JointId::kRArmRoll] = 0.0;

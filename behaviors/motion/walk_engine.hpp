@@ -72,7 +72,7 @@ class WalkEngine {
   // The numbers of the gait at blend b (0 slow .. 1 fast).
   struct Gait {
     double step_period_s, double_support, lift_m, sway_m, max_forward_m, step_change_m, balance_gain;
-    double foot_height_m, foot_forward_m, foot_spread_m, torso_lean_rad, swing_flat;
+    double foot_height_m, foot_forward_m, foot_spread_m, torso_lean_rad, swing_flat, arm_swing_rad_per_m;
   };
   Gait gait(double b) const;
 

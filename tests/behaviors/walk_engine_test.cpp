@@ -1,8 +1,10 @@
 // The walk engine's blend between the slow and the fast gait: bounded per step, following the
 // forward speed asked for, and back to the slow gait (and its stand) when stopping; the turn
-// per step; the swing's profile.
+// per step; the swing's profile; the arms' swing.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 #include "behaviors/motion/walk_engine.hpp"
@@ -119,6 +121,41 @@ TEST(WalkEngine, TheSwingProfileIsReadAndCheckedAndEasedByDefault) {
   EXPECT_EQ(parse_skill_params(with_fast_walk(""), "eased.xml").fast_walk.swing_flat, 0);
   EXPECT_EQ(parse_skill_params(with_fast_walk(R"( swing_flat="0.4")"), "flat.xml").fast_walk.swing_flat, 0.4);
   EXPECT_THROW(parse_skill_params(with_fast_walk(R"( swing_flat="1.2")"), "bad.xml"), std::exception);
+}
+
+TEST(WalkEngine, TheArmsSwingAgainstTheLegsInTheFastGaitOnly) {
+  SkillParams params = default_skill_params(0);
+  params.fast_walk.arm_swing_rad_per_m = 4;
+  const agent::ForwardKinematics fk(server_bridge::nao_model(0));
+  WalkEngine engine(fk, params);
+  const WalkCommand full{engine.max_speed().forward_m_s, 0, 0};
+  const double rest = params.posture.arm_pitch_rad;
+  double widest = 0, product = 0, left_sq = 0, right_sq = 0;
+  for (int i = 0; i < 250; ++i) {
+    const JointTargets t = engine.step(full, 0.02, agent::TorsoTilt{});
+    if (i <= 100) continue;  // in the fast gait from here
+    const double l = *t[server_bridge::JointId::kLShoulderPitch] - rest;
+    const double r = *t[server_bridge::JointId::kRShoulderPitch] - rest;
+    widest = std::max({widest, std::abs(l), std::abs(r)});
+    product += l * r;
+    left_sq += l * l;
+    right_sq += r * r;
+  }
+  // Half a step ahead of its place and half behind: 4 rad/m of half the longest step each way.
+  const double half_step_rad = 4 * params.fast_walk.max_forward_m / 2;
+  EXPECT_NEAR(widest, half_step_rad, 0.25 * half_step_rad);
+  EXPECT_LT(product / std::sqrt(left_sq * right_sq), -0.8) << "one arm forward while the other is back";
+
+  WalkEngine slow(fk, params);
+  for (int i = 0; i < 100; ++i) {
+    const JointTargets t =
+        slow.step({0.5 * slow.precise_speed().forward_m_s, 0, 0}, 0.02, agent::TorsoTilt{});
+    EXPECT_DOUBLE_EQ(*t[server_bridge::JointId::kLShoulderPitch], rest) << "the slow gait holds its arms";
+  }
+  EXPECT_EQ(parse_skill_params(with_fast_walk(""), "still.xml").fast_walk.arm_swing_rad_per_m, 0);
+  EXPECT_EQ(parse_skill_params(with_fast_walk(R"( arm_swing_rad_per_m="-3")"), "arms.xml")
+                .fast_walk.arm_swing_rad_per_m,
+            -3);
 }
 
 }  // namespace
