@@ -79,8 +79,6 @@ int main(int argc, char** argv) {
     return 2;
   }
   std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> dist(0.6, 2.5), angle(-std::numbers::pi, std::numbers::pi),
-      off(-0.5, 0.5);
   std::vector<double> times;
   int good = 0, fell = 0, kicked = 0;
   behaviors::KickTo::PhaseCycles sum;
@@ -89,9 +87,10 @@ int main(int argc, char** argv) {
               "ball m", "dir deg", "walk(turn)/align/stop/kick s");
   const int only = std::getenv("SSL_KICK_TRIAL") ? std::atoi(std::getenv("SSL_KICK_TRIAL")) : -1;
   for (int t = 0; t < trials; ++t) {
-    const double d = dist(rng), bearing = angle(rng), heading = off(rng), target = angle(rng);
+    const behaviors::testing::KickStart s = behaviors::testing::draw_kick_start(rng, 2.5);
     if (only >= 0 && t != only) continue;
-    const Trial trial = kick_from(type, d, bearing, heading, target, target_m);
+    const Trial trial =
+        kick_from(type, s.distance_m, s.bearing_rad, s.heading_offset_rad, s.target_rad, target_m);
     const auto& r = trial.kick;
     constexpr double kDeg = 180 / std::numbers::pi;
     char placed[96] = "";
@@ -101,11 +100,11 @@ int main(int argc, char** argv) {
                     r.placed_truth->x(), r.placed_truth->y(), e.x(), e.y());
       belief_error.push_back(e);
     }
-    std::printf("%-5d %7.2f %8.0f %8.0f %7.2f %8.2f %8.1f  %.2f(%.2f)/%.2f/%.2f/%.2f%s%s%s%s\n", t, d,
-                bearing * kDeg, target * kDeg, r.time_s, r.distance_m, r.direction_rad * kDeg,
-                0.02 * r.phases.walk, 0.02 * r.phases.turn, 0.02 * r.phases.align, 0.02 * r.phases.stop,
-                0.02 * r.phases.kick, placed, r.kicked ? "" : "  not kicked", r.fell ? "  fell" : "",
-                trial.good ? "" : "  <- not good");
+    std::printf("%-5d %7.2f %8.0f %8.0f %7.2f %8.2f %8.1f  %.2f(%.2f)/%.2f/%.2f/%.2f%s%s%s%s\n", t,
+                s.distance_m, s.bearing_rad * kDeg, s.target_rad * kDeg, r.time_s, r.distance_m,
+                r.direction_rad * kDeg, 0.02 * r.phases.walk, 0.02 * r.phases.turn, 0.02 * r.phases.align,
+                0.02 * r.phases.stop, 0.02 * r.phases.kick, placed, r.kicked ? "" : "  not kicked",
+                r.fell ? "  fell" : "", trial.good ? "" : "  <- not good");
     good += trial.good;
     fell += r.fell;
     if (r.kicked) {

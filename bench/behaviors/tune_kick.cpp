@@ -298,12 +298,11 @@ Outcome attempt_through_approach(int type, const behaviors::SkillParams& params,
   for (auto& kp : live.kicks)
     if (kp.name == k.name) kp = k;
   std::mt19937 rng(1000u + static_cast<unsigned>(trial));
-  std::uniform_real_distribution<double> dist(0.6, 1.5), angle(-std::numbers::pi, std::numbers::pi),
-      off(-0.5, 0.5);
-  const double d = dist(rng), bearing = angle(rng), heading = off(rng), target = angle(rng);
+  const behaviors::testing::KickStart s = behaviors::testing::draw_kick_start(rng, 1.5);
   // Scored by --target's rule, but always kicked at a 12 m target, well inside the long kick's range.
-  const auto t = behaviors::testing::kick_trial_round_the_ball(type, d, bearing, heading, kApproachTargetM,
-                                                               target, kApproachCycles, &live);
+  const auto t =
+      behaviors::testing::kick_trial_round_the_ball(type, s.distance_m, s.bearing_rad, s.heading_offset_rad,
+                                                    kApproachTargetM, s.target_rad, kApproachCycles, &live);
   Outcome o;
   o.fell = t.fell;
   o.distance_m = t.kicked ? t.distance_m * std::cos(t.direction_rad) : 0.0;

@@ -9,7 +9,9 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <numbers>
 #include <optional>
+#include <random>
 #include <string>
 
 #include "behaviors/skills/kick_to.hpp"
@@ -85,6 +87,22 @@ inline KickTrial kick_trial(int type, const Eigen::Vector2d& start, double headi
   r.distance_m = d.norm();
   r.direction_rad = agent::wrap_angle(std::atan2(d.y(), d.x()) - target_rad);
   return r;
+}
+
+// Where a game leaves a player before a kick, drawn from `rng`: 0.6 m to `max_distance_m` from
+// the ball at any bearing, facing it to within half a radian, toward a target in any direction.
+struct KickStart {
+  double distance_m, bearing_rad, heading_offset_rad, target_rad;
+};
+inline KickStart draw_kick_start(std::mt19937& rng, double max_distance_m) {
+  std::uniform_real_distribution<double> dist(0.6, max_distance_m),
+      angle(-std::numbers::pi, std::numbers::pi), off(-0.5, 0.5);
+  KickStart s{};  // drawn one after another, in this order
+  s.distance_m = dist(rng);
+  s.bearing_rad = angle(rng);
+  s.heading_offset_rad = off(rng);
+  s.target_rad = angle(rng);
+  return s;
 }
 
 // The same kick from `distance_m` away at `bearing_rad` round the ball, facing it but for
