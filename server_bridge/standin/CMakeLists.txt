@@ -3,6 +3,7 @@ ssl_add_layer(server_bridge/standin
     physics/materials.cpp
     physics/ode_handles.cpp
     physics/physics_world.cpp
+    physics/tree_constraint_solver.cpp
     game/agent_commands.cpp
     game/scene_graph_writer.cpp
     game/simulation.cpp

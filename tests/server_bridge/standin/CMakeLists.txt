@@ -34,3 +34,7 @@ ssl_add_test(standin_concurrent_worlds_tests
 ssl_add_test(standin_monitor_time_tests
   SOURCES monitor_time_test.cpp
   LIBS ssl_server_bridge_standin)
+
+ssl_add_test(standin_tree_solver_tests
+  SOURCES tree_constraint_solver_test.cpp
+  LIBS ssl_server_bridge_standin)
