@@ -4,6 +4,7 @@ ssl_add_layer(server_bridge/standin
     physics/ode_handles.cpp
     physics/physics_world.cpp
     physics/tree_constraint_solver.cpp
+    physics/robot_constraints.cpp
     game/agent_commands.cpp
     game/scene_graph_writer.cpp
     game/simulation.cpp

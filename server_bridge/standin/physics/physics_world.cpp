@@ -1,5 +1,7 @@
 #include "server_bridge/standin/physics/physics_world.hpp"
 
+#include "server_bridge/standin/physics/robot_constraints.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -29,6 +31,11 @@ constexpr double kRobotAngularDrag = 0.01;
 constexpr double kBallLinearDrag = 0.01;  // protocol.md 13.6
 constexpr double kBallAngularDrag = 0.00005;
 const Eigen::Vector3d kGravity(0, 0, -9.81);
+constexpr double kWorldCfm = 1e-5;
+constexpr double kWorldErp = 0.2;  // ODE's default; the real server never sets it
+constexpr double kSurfaceLayerM = 0.001;
+constexpr double kAutoDisableThreshold = 0.01;  // m/s and rad/s, ODE's defaults
+constexpr int kAutoDisableSteps = 10;
 
 Eigen::Vector3d to_eigen(const dReal* v) { return {v[0], v[1], v[2]}; }
 
@@ -65,15 +72,15 @@ PhysicsWorld::PhysicsWorld() {
   world_ = dWorldCreate();
   dWorldSetStepThreadingImplementation(world_, dThreadingImplementationGetFunctions(threading_), threading_);
   dWorldSetGravity(world_, kGravity.x(), kGravity.y(), kGravity.z());
-  dWorldSetCFM(world_, 1e-5);
-  // ERP is never set by the real server: ODE's default 0.2 applies.
+  dWorldSetCFM(world_, kWorldCfm);
+  dWorldSetERP(world_, kWorldErp);
   dWorldSetAutoDisableFlag(world_, 1);
-  dWorldSetAutoDisableLinearThreshold(world_, 0.01);
-  dWorldSetAutoDisableAngularThreshold(world_, 0.01);
-  dWorldSetAutoDisableSteps(world_, 10);
+  dWorldSetAutoDisableLinearThreshold(world_, kAutoDisableThreshold);
+  dWorldSetAutoDisableAngularThreshold(world_, kAutoDisableThreshold);
+  dWorldSetAutoDisableSteps(world_, kAutoDisableSteps);
   dWorldSetAutoDisableTime(world_, 0);
   dWorldSetAutoDisableAverageSamplesCount(world_, 1);
-  dWorldSetContactSurfaceLayer(world_, 0.001);
+  dWorldSetContactSurfaceLayer(world_, kSurfaceLayerM);
   space_ = dHashSpaceCreate(nullptr);
   contacts_ = dJointGroupCreate(0);
 
@@ -191,8 +198,25 @@ int PhysicsWorld::add_robot(const RobotModel& model, const Eigen::Vector3d& tors
     dJointSetHingeParam(j, dParamStopERP, 0.8);
     dJointSetHingeParam(j, dParamFudgeFactor, 1e-5);
     dJointSetHingeParam(j, dParamBounce, 1);
-    r->joints[server_bridge::index_of(jm.id)] = j;
+    const auto k = server_bridge::index_of(jm.id);
+    r->joints[k] = j;
+    // The bodies are axis-aligned at spawn, so their frames are the world's shifted.
+    HingeFrames& f = r->hinge_frames[k];
+    f.child = jm.child_body;
+    f.parent = jm.parent_body;
+    f.anchor_child = anchor - to_eigen(dBodyGetPosition(r->bodies[static_cast<std::size_t>(jm.child_body)]));
+    f.anchor_parent =
+        anchor - to_eigen(dBodyGetPosition(r->bodies[static_cast<std::size_t>(jm.parent_body)]));
+    f.axis_child = f.axis_parent = jm.axis.normalized();
+    dJointID link = dJointCreateNull(world_, nullptr);
+    dJointAttach(link, r->bodies[static_cast<std::size_t>(jm.child_body)],
+                 r->bodies[static_cast<std::size_t>(jm.parent_body)]);
+    r->island_links[k] = link;
   }
+  // The robots' auto-disable is run by step() itself (it must know, before ODE steps, which
+  // bodies ODE will put to sleep); ODE keeps it for the ball.
+  for (dBodyID b : r->bodies) dBodySetAutoDisableFlag(b, 0);
+  r->idle_steps_left.assign(r->bodies.size(), kAutoDisableSteps);
   robots_.push_back(std::move(r));
   return id;
 }
@@ -201,6 +225,9 @@ void PhysicsWorld::remove_robot(int robot) {
   auto& r = robots_.at(static_cast<std::size_t>(robot));
   if (!r) return;
   for (dJointID j : r->joints) {
+    if (j) dJointDestroy(j);
+  }
+  for (dJointID j : r->island_links) {
     if (j) dJointDestroy(j);
   }
   dSpaceDestroy(r->space);  // its geoms go with it
@@ -226,7 +253,12 @@ void PhysicsWorld::command_joint(int robot, JointId joint, double velocity_rad_s
     dJointSetHingeParam(j, dParamVel, v);
     r.commanded_rad_s[server_bridge::index_of(joint)] = v;
   }
-  if (velocity_rad_s != 0) dBodyEnable(dJointGetBody(j, 0));
+  if (velocity_rad_s != 0) wake(r, r.hinge_frames[server_bridge::index_of(joint)].child);
+}
+
+void PhysicsWorld::wake(RobotBody& r, int body) {
+  dBodyEnable(r.bodies[static_cast<std::size_t>(body)]);
+  r.idle_steps_left[static_cast<std::size_t>(body)] = kAutoDisableSteps;  // as dBodyEnable resets ODE's
 }
 
 std::optional<double> PhysicsWorld::joint_angle_rad(int robot, JointId joint) const {
@@ -330,10 +362,11 @@ void PhysicsWorld::restore_runaway_robots() {
 
 void PhysicsWorld::set_body_velocity(int robot, int body, const Eigen::Vector3d& linear_m_s,
                                      const Eigen::Vector3d& angular_rad_s) {
-  const dBodyID b = robots_.at(static_cast<std::size_t>(robot))->bodies.at(static_cast<std::size_t>(body));
+  RobotBody& r = *robots_.at(static_cast<std::size_t>(robot));
+  const dBodyID b = r.bodies.at(static_cast<std::size_t>(body));
   dBodySetLinearVel(b, linear_m_s.x(), linear_m_s.y(), linear_m_s.z());
   dBodySetAngularVel(b, angular_rad_s.x(), angular_rad_s.y(), angular_rad_s.z());
-  dBodyEnable(b);
+  wake(r, body);
 }
 
 BodyPose PhysicsWorld::body_pose(int robot, int body) const {
@@ -440,6 +473,12 @@ void PhysicsWorld::collide_pair(dGeomID a, dGeomID b) {
       robot_contacts_.push_back({ia->robot, ib->robot, Eigen::Vector3d(g.pos[0], g.pos[1], g.pos[2]), handlers});
     }
   }
+  // A robot touching anything that moves is stepped by ODE with everything it touches.
+  const bool against_static = a_static || b_static;  // the static one is b now
+  for (const GeomInfo* g : {ia, ib}) {
+    if (g->kind == GeomInfo::Kind::kRobot && !against_static)
+      needs_ode_[static_cast<std::size_t>(g->robot)] = 1;
+  }
   for (int i = 0; i < n; ++i) {
     dContact& c = contact[static_cast<std::size_t>(i)];
     c.surface.mode = 0;
@@ -462,18 +501,67 @@ void PhysicsWorld::collide_pair(dGeomID a, dGeomID b) {
       c.surface.slip1 = s.slip_value;
       c.surface.slip2 = s.slip_value;
     }
-    dJointID j = dJointCreateContact(world_, contacts_, &c);
-    dJointAttach(j, body_a, body_b);
-    ++contacts_last_step_;
-    // The foot's handler creates the joint, and measures it, only as the pair's first geom.
-    if (ia->touch_sensor >= 0) {
-      feedback_.emplace_back();
-      dJointSetFeedback(j, &feedback_.back());
-      foot_feedback_.push_back({ia->robot, ia->touch_sensor, true, &feedback_.back(),
-                                Eigen::Vector3d(c.geom.pos[0], c.geom.pos[1], c.geom.pos[2])});
-      ++robots_[static_cast<std::size_t>(ia->robot)]->touch[static_cast<std::size_t>(ia->touch_sensor)].contacts;
+    PendingContact p;
+    p.contact = c;
+    p.body_a = body_a;
+    p.body_b = body_b;
+    p.robot = ia->kind == GeomInfo::Kind::kRobot ? ia->robot : -1;
+    p.body = ia->body;
+    p.touch_sensor = ia->touch_sensor;
+    p.against_static = against_static;
+    pending_.push_back(p);
+  }
+}
+
+Eigen::Vector3d PhysicsWorld::contact_point(const PendingContact& p) {
+  return {p.contact.geom.pos[0], p.contact.geom.pos[1], p.contact.geom.pos[2]};
+}
+
+void PhysicsWorld::create_contact_joint(const PendingContact& p) {
+  dJointID j = dJointCreateContact(world_, contacts_, &p.contact);
+  dJointAttach(j, p.body_a, p.body_b);
+  ++contacts_last_step_;
+  // The foot's handler creates the joint, and measures it, only as the pair's first geom.
+  if (p.touch_sensor >= 0) {
+    feedback_.emplace_back();
+    dJointSetFeedback(j, &feedback_.back());
+    foot_feedback_.push_back({p.robot, p.touch_sensor, true, &feedback_.back(), contact_point(p)});
+    ++robots_[static_cast<std::size_t>(p.robot)]->touch[static_cast<std::size_t>(p.touch_sensor)].contacts;
+  }
+}
+
+void PhysicsWorld::auto_disable_robots() {
+  // ODE's rule (util.cpp dInternalHandleAutoDisabling, one velocity sample): a body idle for
+  // kAutoDisableSteps steps in a row is disabled and stopped; the island step then wakes it
+  // again if anything it is joined to is awake.
+  constexpr double kThreshold2 = kAutoDisableThreshold * kAutoDisableThreshold;
+  for (auto& r : robots_) {
+    if (!r) continue;
+    for (std::size_t i = 0; i < r->bodies.size(); ++i) {
+      const dBodyID b = r->bodies[i];
+      if (!dBodyIsEnabled(b)) continue;
+      const Eigen::Vector3d v = to_eigen(dBodyGetLinearVel(b)), w = to_eigen(dBodyGetAngularVel(b));
+      const bool idle = !(v.squaredNorm() > kThreshold2) && !(w.squaredNorm() > kThreshold2);
+      int& left = r->idle_steps_left[i];
+      left = idle ? left - 1 : kAutoDisableSteps;
+      if (left <= 0) {
+        dBodyDisable(b);
+        zero_velocity(b);
+      }
     }
   }
+}
+
+bool PhysicsWorld::solve_robot_step(std::size_t robot) {
+  const RobotBody& r = *robots_[robot];
+  static_contacts_.clear();
+  for (const auto& p : pending_) {
+    if (p.robot == static_cast<int>(robot)) static_contacts_.push_back({p.body, p.contact});
+  }
+  const WorldConstants world{kGravity, kWorldErp, kWorldCfm, kSurfaceLayerM};
+  auto& problem = problems_[robot];
+  return build_robot_problem(r, static_contacts_, world, kStepS, problem) &&
+         tree_solver_.solve(problem.bodies, problem.groups, problem.rows, kStepS);
 }
 
 void PhysicsWorld::step() {
@@ -503,9 +591,71 @@ void PhysicsWorld::step() {
   contacts_last_step_ = 0;
   robot_contacts_.clear();
   ball_in_goal_box_ = {false, false};
+  pending_.clear();
+  needs_ode_.assign(robots_.size(), 0);
   dSpaceCollide(space_, this, &PhysicsWorld::near_callback);
+  auto_disable_robots();
+  // A robot that is awake and touches only the static world is solved here, hinge by hinge
+  // over its tree; ODE then integrates it with its hinges left out (their rows are in the
+  // forces added). Anything else, and a robot the pivoting cannot settle, ODE steps whole.
+  by_tree_.assign(robots_.size(), 0);
+  problems_.resize(robots_.size());
+  tree_forces_.resize(robots_.size());
+  tree_lambda_.resize(robots_.size());
+  for (std::size_t i = 0; i < robots_.size(); ++i) {
+    const auto& r = robots_[i];
+    if (!r || !use_tree_solver_ || needs_ode_[i]) continue;
+    if (std::none_of(r->bodies.begin(), r->bodies.end(), [](dBodyID b) { return dBodyIsEnabled(b) != 0; }))
+      continue;
+    if (!solve_robot_step(i)) continue;
+    by_tree_[i] = 1;
+    tree_forces_[i] = tree_solver_.constraint_force();
+    tree_lambda_[i] = tree_solver_.row_lambda();
+  }
+  for (const auto& p : pending_) {
+    if (p.robot >= 0 && by_tree_[static_cast<std::size_t>(p.robot)]) continue;
+    create_contact_joint(p);
+  }
+  for (std::size_t i = 0; i < robots_.size(); ++i) {
+    if (!by_tree_[i]) continue;
+    RobotBody& r = *robots_[i];
+    const RobotProblem& problem = problems_[i];
+    for (std::size_t b = 0; b < r.bodies.size(); ++b) {
+      const Vector6d& f = tree_forces_[i][b];
+      const Eigen::Vector3d torque = f.tail<3>() + problem.stop_torque[b];
+      dBodyAddForce(r.bodies[b], f.x(), f.y(), f.z());
+      dBodyAddTorque(r.bodies[b], torque.x(), torque.y(), torque.z());
+    }
+    // The feet's contacts: their three rows' force on the foot, as ODE's feedback gives it.
+    std::size_t row = static_cast<std::size_t>(problem.first_contact_row);
+    for (const auto& p : pending_) {
+      if (p.robot != static_cast<int>(i)) continue;
+      ++contacts_last_step_;
+      if (p.touch_sensor >= 0) {
+        Eigen::Vector3d force = Eigen::Vector3d::Zero();
+        for (std::size_t k = row; k < row + 3; ++k)
+          force += tree_lambda_[i][k] * problem.rows[k].j1.head<3>();
+        feedback_.emplace_back();
+        feedback_.back().f1[0] = force.x();
+        feedback_.back().f1[1] = force.y();
+        feedback_.back().f1[2] = force.z();
+        foot_feedback_.push_back({p.robot, p.touch_sensor, true, &feedback_.back(), contact_point(p)});
+        ++r.touch[static_cast<std::size_t>(p.touch_sensor)].contacts;
+      }
+      row += 3;
+    }
+    for (dJointID j : r.joints) {
+      if (j) dJointDisable(j);
+    }
+  }
   save_poses();
   dWorldStep(world_, kStepS);
+  for (std::size_t i = 0; i < robots_.size(); ++i) {
+    if (!by_tree_[i]) continue;
+    for (dJointID j : robots_[i]->joints) {
+      if (j) dJointEnable(j);
+    }
+  }
   restore_runaway_robots();
   time_s_ += kStepS;
 

@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <array>
 #include <deque>
 #include <memory>
@@ -15,6 +16,8 @@
 #include "server_bridge/robot/robot_model.hpp"
 #include "server_bridge/standin/physics/materials.hpp"
 #include "server_bridge/standin/physics/robot_body.hpp"
+#include "server_bridge/standin/physics/robot_constraints.hpp"
+#include "server_bridge/standin/physics/tree_constraint_solver.hpp"
 
 namespace ssl::standin {
 
@@ -97,6 +100,15 @@ class PhysicsWorld {
   Eigen::Vector3d ball_position() const;
   Eigen::Vector3d ball_velocity() const;
 
+  // Robots that touch only the static world are solved over their kinematic tree
+  // (TreeConstraintSolver) instead of by ODE's dense LCP; the same equations, to rounding.
+  // On by default; off steps everything with ODE alone (for comparison).
+  void set_tree_solver(bool on) { use_tree_solver_ = on; }
+  // Robots the last step solved over their tree.
+  int robots_solved_by_tree_last_step() const {
+    return static_cast<int>(std::count(by_tree_.begin(), by_tree_.end(), 1));
+  }
+
   double time_s() const { return time_s_; }
   std::size_t contacts_last_step() const { return contacts_last_step_; }
   const std::vector<RobotContactPoint>& robot_contacts() const { return robot_contacts_; }
@@ -105,6 +117,21 @@ class PhysicsWorld {
 
  private:
   struct GeomInfo;
+  // A contact found by collision, made into an ODE joint only if ODE steps its robot.
+  struct PendingContact {
+    dContact contact{};
+    dBodyID body_a = nullptr;
+    dBodyID body_b = nullptr;
+    int robot = -1;  // the robot of body_a, if it is one
+    int body = -1;
+    int touch_sensor = -1;
+    bool against_static = false;
+  };
+  static Eigen::Vector3d contact_point(const PendingContact& p);
+  void create_contact_joint(const PendingContact& p);
+  void auto_disable_robots();
+  bool solve_robot_step(std::size_t robot);
+  void wake(RobotBody& r, int body);
   static void near_callback(void* data, dGeomID a, dGeomID b);
   void collide_pair(dGeomID a, dGeomID b);
   void make_static_box(const Eigen::Vector3d& centre, const Eigen::Vector3d& size);
@@ -137,6 +164,14 @@ class PhysicsWorld {
   };
   std::vector<std::vector<SavedPose>> before_step_;  // per robot, per body
   std::vector<int> restored_;
+  bool use_tree_solver_ = true;
+  TreeConstraintSolver tree_solver_;
+  std::vector<PendingContact> pending_;
+  std::vector<char> needs_ode_, by_tree_;
+  std::vector<RobotProblem> problems_;
+  std::vector<StaticContact> static_contacts_;
+  std::vector<std::vector<Vector6d>> tree_forces_;
+  std::vector<std::vector<double>> tree_lambda_;
   void save_poses();
   void restore_runaway_robots();
 };

@@ -28,12 +28,30 @@ struct TouchSensorState {
   bool measured = false;
 };
 
+// A hinge's anchor and axis in its two bodies' frames, as ODE stores them when the joint is set
+// up (hinge.cpp setAnchors/setAxes): body 1 is the child, body 2 the parent.
+struct HingeFrames {
+  int child = -1;
+  int parent = -1;
+  Eigen::Vector3d anchor_child = Eigen::Vector3d::Zero();
+  Eigen::Vector3d anchor_parent = Eigen::Vector3d::Zero();
+  Eigen::Vector3d axis_child = Eigen::Vector3d::UnitX();
+  Eigen::Vector3d axis_parent = Eigen::Vector3d::UnitX();
+};
+
 struct RobotBody {
   const server_bridge::RobotModel* model = nullptr;
   dSpaceID space = nullptr;
   std::vector<dBodyID> bodies;  // as model->bodies
   std::vector<dGeomID> geoms;   // as model->bodies; null where the part has no collider
   std::array<dJointID, server_bridge::kJointCount> joints{};  // null where the type lacks the joint
+  std::array<HingeFrames, server_bridge::kJointCount> hinge_frames{};
+  // A null joint (no rows) beside each hinge: it keeps the robot one ODE island, and so one
+  // auto-disable unit, while its hinges are left out of a step that TreeConstraintSolver solves.
+  std::array<dJointID, server_bridge::kJointCount> island_links{};
+  // ODE's auto-disable countdown per body (util.cpp dInternalHandleAutoDisabling), kept here
+  // because the stand-in runs that rule itself for robots (PhysicsWorld::step).
+  std::vector<int> idle_steps_left;
   std::array<double, server_bridge::kJointCount> commanded_rad_s{};
   std::array<bool, server_bridge::kJointCount> frozen{};  // self-collision freeze (rules)
   std::vector<TouchSensorState> touch;                    // as model->touch_sensors

@@ -10,12 +10,10 @@ namespace ssl::standin {
 
 namespace {
 
-Vector6d times_inverse_mass(const SolverBody& b, const Vector6d& f, const Eigen::Matrix3d& inverse_inertia) {
-  Vector6d out;
-  out.head<3>() = f.head<3>() / b.mass_kg;
-  out.tail<3>() = inverse_inertia * f.tail<3>();
-  return out;
-}
+// Feasibility is judged to this share of the problem's scale: a robot's rows are redundant (a
+// foot's four contacts put twelve rows on six freedoms) and only their cfm keeps them apart, so
+// a row sitting exactly at its bound comes out a few parts in 1e9 either side of it.
+constexpr double kTolerance = 1e-7;
 
 Vector6d times_mass(const SolverBody& b, const Vector6d& a) {
   Vector6d out;
@@ -24,240 +22,227 @@ Vector6d times_mass(const SolverBody& b, const Vector6d& a) {
   return out;
 }
 
-double row_times(const ConstraintRow& r, const std::vector<Vector6d>& a) {
-  double s = 0;
-  if (r.body1 >= 0) s += r.j1.dot(a[static_cast<std::size_t>(r.body1)]);
-  if (r.body2 >= 0) s += r.j2.dot(a[static_cast<std::size_t>(r.body2)]);
-  return s;
-}
-
-// The inverse of a symmetric definite block; `sign` -1 for a negative definite one.
-template <int N>
-Eigen::Matrix<double, N, N> definite_inverse(const Eigen::Matrix<double, N, N>& m, double sign) {
-  const Eigen::LLT<Eigen::Matrix<double, N, N>> llt(sign * m);
-  return sign * llt.solve(Eigen::Matrix<double, N, N>::Identity());
-}
-
 }  // namespace
 
-void TreeConstraintSolver::factor(const std::vector<SolverBody>& bodies, const std::vector<TreeJoint>& joints,
-                                  double h) {
+void TreeConstraintSolver::build_order(const std::vector<SolverBody>& bodies,
+                                       const std::vector<ConstraintGroup>& groups) {
   nb_ = static_cast<int>(bodies.size());
-  const std::size_t nb = bodies.size(), nj = joints.size();
+  const std::size_t nb = bodies.size();
   body_children_.assign(nb, {});
-  body_parent_joint_.assign(nb, -1);
-  for (std::size_t j = 0; j < nj; ++j) {
-    body_parent_joint_[static_cast<std::size_t>(joints[j].child)] = static_cast<int>(j);
-    body_children_[static_cast<std::size_t>(joints[j].parent)].push_back(static_cast<int>(j));
+  body_parent_group_.assign(nb, -1);
+  for (std::size_t g = 0; g < groups.size(); ++g) {
+    const auto& gr = groups[g];
+    if (gr.body2 >= 0) {
+      body_parent_group_[static_cast<std::size_t>(gr.body1)] = static_cast<int>(g);
+      body_children_[static_cast<std::size_t>(gr.body2)].push_back(static_cast<int>(g));
+    } else {
+      body_children_[static_cast<std::size_t>(gr.body1)].push_back(static_cast<int>(g));
+    }
   }
   // Breadth first from every root, then reversed: each node comes before its parent.
   order_.clear();
   for (std::size_t b = 0; b < nb; ++b) {
-    if (body_parent_joint_[b] >= 0) continue;
+    if (body_parent_group_[b] >= 0) continue;
     const std::size_t start = order_.size();
     order_.push_back(static_cast<int>(b));
     for (std::size_t i = start; i < order_.size(); ++i) {
       const int node = order_[i];
       if (node < nb_) {
-        for (int j : body_children_[static_cast<std::size_t>(node)]) order_.push_back(nb_ + j);
-      } else {
-        order_.push_back(joints[static_cast<std::size_t>(node - nb_)].child);
+        for (int g : body_children_[static_cast<std::size_t>(node)]) order_.push_back(nb_ + g);
+      } else if (groups[static_cast<std::size_t>(node - nb_)].body2 >= 0) {
+        order_.push_back(groups[static_cast<std::size_t>(node - nb_)].body1);
       }
     }
   }
   std::reverse(order_.begin(), order_.end());
-  body_dinv_.resize(nb);
-  joint_dinv_.resize(nj);
-  for (int node : order_) {
-    if (node < nb_) {
-      const auto& b = bodies[static_cast<std::size_t>(node)];
-      Matrix6d d = Matrix6d::Zero();
-      d.topLeftCorner<3, 3>() = Eigen::Matrix3d::Identity() * b.mass_kg;
-      d.bottomRightCorner<3, 3>() = b.inertia;
-      for (int j : body_children_[static_cast<std::size_t>(node)]) {
-        const auto& jp = joints[static_cast<std::size_t>(j)].j_parent;
-        d -= jp.transpose() * joint_dinv_[static_cast<std::size_t>(j)] * jp;
-      }
-      body_dinv_[static_cast<std::size_t>(node)] = definite_inverse<6>(d, 1);
-    } else {
-      const auto& jt = joints[static_cast<std::size_t>(node - nb_)];
-      Matrix5d d = -(jt.cfm / h).asDiagonal().toDenseMatrix();
-      d -= jt.j_child * body_dinv_[static_cast<std::size_t>(jt.child)] * jt.j_child.transpose();
-      joint_dinv_[static_cast<std::size_t>(node - nb_)] = definite_inverse<5>(d, -1);
-    }
-  }
 }
 
-void TreeConstraintSolver::tree_solve(const std::vector<TreeJoint>& joints) {
+void TreeConstraintSolver::solve_free_rows(const std::vector<SolverBody>& bodies,
+                                           const std::vector<ConstraintGroup>& groups,
+                                           const std::vector<ConstraintRow>& rows, double h) {
+  const std::size_t nb = bodies.size(), ng = groups.size();
+  // Rows held at a bound push with their bound, as a known force.
+  held_force_.assign(nb, Vector6d::Zero());
+  for (const auto& gr : groups) {
+    for (int k = gr.first_row; k < gr.first_row + gr.rows; ++k) {
+      const int s = state_[static_cast<std::size_t>(k)];
+      if (s == 0) continue;
+      const auto& r = rows[static_cast<std::size_t>(k)];
+      const double lambda = s == 1 ? r.lo : r.hi;
+      held_force_[static_cast<std::size_t>(gr.body1)] += r.j1 * lambda;
+      if (gr.body2 >= 0) held_force_[static_cast<std::size_t>(gr.body2)] += r.j2 * lambda;
+    }
+  }
+  for (std::size_t b = 0; b < nb; ++b) {
+    const auto& body = bodies[b];
+    const Vector6d f = body.force + held_force_[b];
+    u_[b].head<3>() = body.velocity.head<3>() / h + f.head<3>() / body.mass_kg;
+    u_[b].tail<3>() = body.velocity.tail<3>() / h + inverse_inertia_[b] * f.tail<3>();
+  }
+  // The free rows of each group: Jacobian toward the child (body 1 of a tree group) and toward
+  // the parent (body 2, or body 1 of a leaf), and their right-hand side c/h - J u.
+  for (std::size_t g = 0; g < ng; ++g) {
+    const auto& gr = groups[g];
+    auto& free = free_[g];
+    free.clear();
+    for (int k = gr.first_row; k < gr.first_row + gr.rows; ++k) {
+      if (state_[static_cast<std::size_t>(k)] == 0) free.push_back(k);
+    }
+    const int nf = static_cast<int>(free.size());
+    j1_[g].setZero();
+    j2_[g].setZero();
+    group_rhs_[g].setZero();
+    for (int i = 0; i < nf; ++i) {
+      const auto& r = rows[static_cast<std::size_t>(free[static_cast<std::size_t>(i)])];
+      double rhs = r.c / h - r.j1.dot(u_[static_cast<std::size_t>(gr.body1)]);
+      if (gr.body2 >= 0) {
+        j1_[g].row(i) = r.j1.transpose();
+        j2_[g].row(i) = r.j2.transpose();
+        rhs -= r.j2.dot(u_[static_cast<std::size_t>(gr.body2)]);
+      } else {
+        j2_[g].row(i) = r.j1.transpose();  // a leaf hangs from body 1
+      }
+      group_rhs_[g](i) = rhs;
+    }
+  }
+  // Factor and forward substitution, leaves first.
   for (int node : order_) {
     if (node < nb_) {
       const auto b = static_cast<std::size_t>(node);
-      Vector6d y = body_rhs_[b];
-      for (int j : body_children_[b]) {
-        y -= joints[static_cast<std::size_t>(j)].j_parent.transpose() * joint_z_[static_cast<std::size_t>(j)];
+      Matrix6d d = Matrix6d::Zero();
+      d.topLeftCorner<3, 3>().diagonal().setConstant(bodies[b].mass_kg);
+      d.bottomRightCorner<3, 3>() = bodies[b].inertia;
+      Vector6d y = Vector6d::Zero();
+      for (int gi : body_children_[b]) {
+        const auto g = static_cast<std::size_t>(gi);
+        if (free_[g].empty()) continue;
+        d.noalias() -= j2_[g].transpose() * dinv_j2_[g];
+        y.noalias() -= j2_[g].transpose() * group_z_[g];
       }
-      body_z_[b] = body_dinv_[b] * y;
+      body_dinv_[b] = d.llt().solve(Matrix6d::Identity());
+      body_z_[b].noalias() = body_dinv_[b] * y;
+      const int pg = body_parent_group_[b];
+      if (pg >= 0 && !free_[static_cast<std::size_t>(pg)].empty()) {
+        body_dinv_j1t_[b].noalias() = body_dinv_[b] * j1_[static_cast<std::size_t>(pg)].transpose();
+      }
     } else {
-      const auto j = static_cast<std::size_t>(node - nb_);
-      const Vector5d y =
-          joint_rhs_[j] - joints[j].j_child * body_z_[static_cast<std::size_t>(joints[j].child)];
-      joint_z_[j] = joint_dinv_[j] * y;
+      const auto g = static_cast<std::size_t>(node - nb_);
+      const int nf = static_cast<int>(free_[g].size());
+      if (nf == 0) continue;
+      const auto& gr = groups[g];
+      GroupSquare d = GroupSquare::Identity();
+      for (int i = 0; i < nf; ++i)
+        d(i, i) = rows[static_cast<std::size_t>(free_[g][static_cast<std::size_t>(i)])].cfm / h;
+      GroupVector y = group_rhs_[g];
+      if (gr.body2 >= 0) {
+        const auto c = static_cast<std::size_t>(gr.body1);
+        d.noalias() += j1_[g] * body_dinv_j1t_[c];
+        y.noalias() -= j1_[g] * body_z_[c];
+      }
+      // The group's block is -(cfm/h + J D^-1 J^T): negative definite.
+      group_dinv_[g] = -d.llt().solve(GroupSquare::Identity());
+      dinv_j2_[g].noalias() = group_dinv_[g] * j2_[g];
+      group_z_[g].noalias() = group_dinv_[g] * y;
     }
   }
+  // Back substitution, root first: body accelerations a and the free rows' lambda = -x.
   for (auto it = order_.rbegin(); it != order_.rend(); ++it) {
     const int node = *it;
     if (node < nb_) {
       const auto b = static_cast<std::size_t>(node);
-      const int j = body_parent_joint_[b];
-      a_[b] = body_z_[b];
-      if (j >= 0) {
-        a_[b] -= body_dinv_[b] * joints[static_cast<std::size_t>(j)].j_child.transpose() *
-                 joint_x_[static_cast<std::size_t>(j)];
+      Vector6d delta = body_z_[b];
+      const int pg = body_parent_group_[b];
+      if (pg >= 0 && !free_[static_cast<std::size_t>(pg)].empty()) {
+        delta.noalias() -= body_dinv_j1t_[b] * group_x_[static_cast<std::size_t>(pg)];
       }
+      a_[b] = u_[b] + delta;
+      force_[b] = times_mass(bodies[b], delta) + held_force_[b];
     } else {
-      const auto j = static_cast<std::size_t>(node - nb_);
-      joint_x_[j] =
-          joint_z_[j] - joint_dinv_[j] * joints[j].j_parent * a_[static_cast<std::size_t>(joints[j].parent)];
+      const auto g = static_cast<std::size_t>(node - nb_);
+      if (free_[g].empty()) continue;
+      const auto& gr = groups[g];
+      const auto parent = static_cast<std::size_t>(gr.body2 >= 0 ? gr.body2 : gr.body1);
+      group_x_[g] = group_z_[g];
+      group_x_[g].noalias() -= dinv_j2_[g] * (a_[parent] - u_[parent]);
+      for (std::size_t i = 0; i < free_[g].size(); ++i) {
+        lambda_[static_cast<std::size_t>(free_[g][i])] = -group_x_[g](static_cast<int>(i));
+      }
     }
   }
 }
 
-bool TreeConstraintSolver::solve(const std::vector<SolverBody>& bodies, const std::vector<TreeJoint>& joints,
+bool TreeConstraintSolver::solve(const std::vector<SolverBody>& bodies,
+                                 const std::vector<ConstraintGroup>& groups,
                                  const std::vector<ConstraintRow>& rows, double h) {
-  const std::size_t nb = bodies.size(), nj = joints.size(), k = rows.size();
-  factor(bodies, joints, h);
-  body_rhs_.assign(nb, Vector6d::Zero());
+  const std::size_t nb = bodies.size(), ng = groups.size(), n = rows.size();
+  for (const auto& gr : groups) {
+    if (gr.rows > kMaxGroupRows || gr.rows < 0) return false;
+  }
+  build_order(bodies, groups);
+  free_.resize(ng);
+  j1_.resize(ng);
+  j2_.resize(ng);
+  group_dinv_.resize(ng);
+  dinv_j2_.resize(ng);
+  group_rhs_.resize(ng);
+  group_z_.resize(ng);
+  group_x_.resize(ng);
+  body_dinv_.resize(nb);
+  body_dinv_j1t_.resize(nb);
   body_z_.resize(nb);
   a_.resize(nb);
-  joint_rhs_.resize(nj);
-  joint_z_.resize(nj);
-  joint_x_.resize(nj);
   u_.resize(nb);
-  a0_.resize(nb);
   force_.resize(nb);
-  // u: the velocity each body would reach unconstrained, over h (ODE's v/h + M^-1 fe).
-  std::vector<Eigen::Matrix3d> inverse_inertia(nb);
-  for (std::size_t b = 0; b < nb; ++b) {
-    inverse_inertia[b] = bodies[b].inertia.inverse();
-    u_[b] = bodies[b].velocity / h + times_inverse_mass(bodies[b], bodies[b].force, inverse_inertia[b]);
-  }
-  // The tree's rows alone: J (u + delta) = c/h - cfm/h lambda.
-  for (std::size_t j = 0; j < nj; ++j) {
-    const auto& jt = joints[j];
-    joint_rhs_[j] = jt.c / h - jt.j_child * u_[static_cast<std::size_t>(jt.child)] -
-                    jt.j_parent * u_[static_cast<std::size_t>(jt.parent)];
-  }
-  tree_solve(joints);
-  for (std::size_t b = 0; b < nb; ++b) a0_[b] = u_[b] + a_[b];
-  // Each other row's unit lambda, as the bodies feel it through the tree.
-  for (auto& j : joint_rhs_) j.setZero();
-  response_.resize(k);
-  for (std::size_t e = 0; e < k; ++e) {
-    const auto& r = rows[e];
-    if (r.body1 >= 0) body_rhs_[static_cast<std::size_t>(r.body1)] = r.j1;
-    if (r.body2 >= 0) body_rhs_[static_cast<std::size_t>(r.body2)] = r.j2;
-    tree_solve(joints);
-    response_[e] = a_;
-    if (r.body1 >= 0) body_rhs_[static_cast<std::size_t>(r.body1)].setZero();
-    if (r.body2 >= 0) body_rhs_[static_cast<std::size_t>(r.body2)].setZero();
-  }
-  const int n = static_cast<int>(k);
-  s_.resize(n, n);
-  b_.resize(n);
-  for (std::size_t i = 0; i < k; ++i) {
-    for (std::size_t e = 0; e < k; ++e)
-      s_(static_cast<int>(i), static_cast<int>(e)) = row_times(rows[i], response_[e]);
-    s_(static_cast<int>(i), static_cast<int>(i)) += rows[i].cfm / h;
-    b_(static_cast<int>(i)) = rows[i].c / h - row_times(rows[i], a0_);
-  }
-  // The products above are symmetric only to rounding; the pivoting wants them exact.
-  s_ = 0.5 * (s_ + s_.transpose()).eval();
-  lambda_.assign(k, 0.0);
-  if (!solve_box(n, rows)) return false;
-  for (std::size_t b = 0; b < nb; ++b) {
-    Vector6d a = a0_[b];
-    for (std::size_t e = 0; e < k; ++e) a += lambda_[e] * response_[e][b];
-    force_[b] = times_mass(bodies[b], a - u_[b]);
-  }
-  return true;
-}
-
-bool TreeConstraintSolver::solve_box(int n, const std::vector<ConstraintRow>& rows) {
-  // Block principal pivoting for the box LCP S x = b + w (Judice and Pires, 1994): every
-  // infeasible row changes sides at once while that shrinks the count of infeasible rows, and
-  // one row at a time (the last one, Murty's rule, finite for a positive definite S) when not.
-  pivots_ = 0;
-  if (n == 0) return true;
-  state_.assign(static_cast<std::size_t>(n), 0);
-  x_.resize(n);
-  w_.resize(n);
-  std::vector<int> free_rows;
-  Eigen::MatrixXd sff;
-  Eigen::VectorXd rhs;
-  int best = n + 1, tries = 3;
-  const double scale = 1 + b_.cwiseAbs().maxCoeff();
-  const double tol = 1e-11 * scale;
-  for (int iteration = 0; iteration < 20 * n + 50; ++iteration) {
-    free_rows.clear();
-    for (int i = 0; i < n; ++i) {
-      const auto& r = rows[static_cast<std::size_t>(i)];
-      if (state_[static_cast<std::size_t>(i)] == 0)
-        free_rows.push_back(i);
-      else
-        x_(i) = state_[static_cast<std::size_t>(i)] == 1 ? r.lo : r.hi;
-    }
-    const int f = static_cast<int>(free_rows.size());
-    if (f > 0) {
-      sff.resize(f, f);
-      rhs.resize(f);
-      for (int a = 0; a < f; ++a) {
-        double v = b_(free_rows[static_cast<std::size_t>(a)]);
-        for (int i = 0; i < n; ++i) {
-          if (state_[static_cast<std::size_t>(i)] != 0)
-            v -= s_(free_rows[static_cast<std::size_t>(a)], i) * x_(i);
-        }
-        rhs(a) = v;
-        for (int c = 0; c < f; ++c) {
-          sff(a, c) = s_(free_rows[static_cast<std::size_t>(a)], free_rows[static_cast<std::size_t>(c)]);
-        }
-      }
-      const Eigen::LLT<Eigen::MatrixXd> llt(sff);
-      if (llt.info() != Eigen::Success) return false;
-      const Eigen::VectorXd xf = llt.solve(rhs);
-      for (int a = 0; a < f; ++a) x_(free_rows[static_cast<std::size_t>(a)]) = xf(a);
-    }
-    w_ = s_ * x_ - b_;
+  inverse_inertia_.resize(nb);
+  for (std::size_t b = 0; b < nb; ++b) inverse_inertia_[b] = bodies[b].inertia.inverse();
+  lambda_.assign(n, 0.0);
+  state_.assign(n, 0);
+  // Block principal pivoting: every infeasible row changes sides at once while that shrinks the
+  // count of infeasible rows, else one row at a time (the last one: Murty's rule, which ends
+  // for a positive definite A).
+  double scale = 1;
+  for (const auto& r : rows) scale = std::max(scale, std::abs(r.c) / h);
+  for (const auto& b : bodies) scale = std::max(scale, b.velocity.cwiseAbs().maxCoeff() / h);
+  const double tol_w = kTolerance * scale;
+  int best = static_cast<int>(n) + 1, tries = 3;
+  factorizations_ = 0;
+  for (std::size_t iteration = 0; iteration < 20 * n + 50; ++iteration) {
+    solve_free_rows(bodies, groups, rows, h);
+    ++factorizations_;
     int infeasible = 0, last = -1;
-    auto bad = [&](int i) {
-      const auto& r = rows[static_cast<std::size_t>(i)];
-      switch (state_[static_cast<std::size_t>(i)]) {
-        case 0:
-          return x_(i) < r.lo - tol * std::max(1.0, std::abs(r.lo)) ||
-                 x_(i) > r.hi + tol * std::max(1.0, std::abs(r.hi));
-        case 1:
-          return w_(i) < -tol;
-        default:
-          return w_(i) > tol;
-      }
-    };
-    for (int i = 0; i < n; ++i) {
-      if (bad(i)) {
-        ++infeasible;
-        last = i;
+    auto& bad = bad_;
+    bad.assign(n, 0);
+    for (const auto& gr : groups) {
+      for (int k = gr.first_row; k < gr.first_row + gr.rows; ++k) {
+        const auto i = static_cast<std::size_t>(k);
+        const auto& r = rows[i];
+        const int s = state_[i];
+        bool wrong;
+        if (s == 0) {
+          wrong = lambda_[i] < r.lo - kTolerance * std::max(1.0, std::abs(r.lo)) ||
+                  lambda_[i] > r.hi + kTolerance * std::max(1.0, std::abs(r.hi));
+        } else {
+          lambda_[i] = s == 1 ? r.lo : r.hi;
+          double w = r.j1.dot(a_[static_cast<std::size_t>(gr.body1)]) + r.cfm / h * lambda_[i] - r.c / h;
+          if (gr.body2 >= 0) w += r.j2.dot(a_[static_cast<std::size_t>(gr.body2)]);
+          wrong = s == 1 ? w < -tol_w : w > tol_w;
+        }
+        if (wrong) {
+          bad[i] = 1;
+          ++infeasible;
+          last = k;
+        }
       }
     }
     if (infeasible == 0) {
-      for (int i = 0; i < n; ++i) lambda_[static_cast<std::size_t>(i)] = x_(i);
-      return true;
+      // Forces come from the body accelerations (M delta plus the held rows), which the tree
+      // determines well even where rows over-constrain a body and their split between those
+      // rows (the lambdas) is decided by cfm alone.
+      return std::all_of(force_.begin(), force_.end(), [](const Vector6d& f) { return f.allFinite(); });
     }
-    auto flip = [&](int i) {
-      auto& s = state_[static_cast<std::size_t>(i)];
-      const auto& r = rows[static_cast<std::size_t>(i)];
-      if (s != 0)
-        s = 0;
-      else
-        s = x_(i) < r.lo ? 1 : 2;
-      ++pivots_;
+    auto flip = [&](std::size_t i) {
+      const auto& r = rows[i];
+      state_[i] = state_[i] != 0 ? 0 : (lambda_[i] < r.lo ? 1 : 2);
     };
     if (infeasible < best) {
       best = infeasible;
@@ -265,11 +250,11 @@ bool TreeConstraintSolver::solve_box(int n, const std::vector<ConstraintRow>& ro
     }
     if (tries > 0) {
       --tries;
-      for (int i = 0; i < n; ++i) {
-        if (bad(i)) flip(i);
+      for (std::size_t i = 0; i < n; ++i) {
+        if (bad[i]) flip(i);
       }
     } else {
-      flip(last);
+      flip(static_cast<std::size_t>(last));
     }
   }
   return false;

@@ -1,17 +1,20 @@
 #pragma once
 // Constraint forces of jointed bodies as ODE's dWorldStep defines them (the same rows, the same
 // equations: A lambda = rhs with A = J M^-1 J^T + cfm/h and a boxed complementarity on the
-// bounded rows), solved in time linear in the number of hinges instead of cubic in the number
+// bounded rows), solved in time linear in the number of bodies instead of cubic in the number
 // of rows.
 //
-// Why: a NAO is 23 bodies and 22 hinges, 110 equality rows before its motors and contacts, and
-// ODE factors them as one dense matrix every step (about 87% of a moving robot's cycle). The
-// hinges of a robot form a tree, and over a tree the equality rows factor without fill-in
-// (Baraff, "Linear-time dynamics using Lagrange multipliers", SIGGRAPH 1996): bodies and hinges
-// are the nodes of one block-sparse system, eliminated leaves first. The few bounded rows
-// (motors, stops, contacts) are then a small dense boxed LCP on their Schur complement, solved
-// by block principal pivoting. The result is the unique solution ODE's solver also finds, to
-// rounding (A is positive definite: every row has a positive cfm).
+// Why: a NAO is 23 bodies and 22 hinges, 132 rows before its contacts, and ODE factors them as
+// one dense matrix every step (about 87% of a moving robot's cycle). The hinges of a robot form
+// a tree, and over a tree the rows factor without fill-in (Baraff, "Linear-time dynamics using
+// Lagrange multipliers", SIGGRAPH 1996): bodies and groups of rows are the nodes of one
+// block-sparse system, eliminated leaves first. The bounded rows (motors, stops, contact
+// normals) are found by block principal pivoting (Judice and Pires 1994, with Murty's
+// single-row rule as the fallback that always ends): a row at a bound becomes a known force,
+// the others are solved for, and the guess is corrected until every row is feasible. Each guess
+// costs one factorization of the tree, so a robot whose motors do not saturate costs one.
+// The result is the unique solution ODE's solver also finds, to rounding (A is positive
+// definite: every row has a positive cfm).
 #include <Eigen/Core>
 
 #include <limits>
@@ -28,68 +31,76 @@ struct SolverBody {
   Vector6d force = Vector6d::Zero();                      // external force and torque this step
 };
 
-// A hinge's five equality rows between `child` (ODE's body 1) and `parent` (body 2). Every body
-// is the child of at most one tree joint, and the tree joints form a forest.
-struct TreeJoint {
-  int child = -1;
-  int parent = -1;
-  Eigen::Matrix<double, 5, 6> j_child = Eigen::Matrix<double, 5, 6>::Zero();
-  Eigen::Matrix<double, 5, 6> j_parent = Eigen::Matrix<double, 5, 6>::Zero();
-  Eigen::Matrix<double, 5, 1> c = Eigen::Matrix<double, 5, 1>::Zero();    // ODE's c (velocity)
-  Eigen::Matrix<double, 5, 1> cfm = Eigen::Matrix<double, 5, 1>::Zero();  // ODE's cfm (unscaled)
-};
-
-// Any other row (a motor, a stop, a contact's normal or friction row) on one or two bodies.
+// One row on the bodies of its group: J = [j1 for body 1, j2 for body 2].
 struct ConstraintRow {
-  int body1 = -1;
-  int body2 = -1;  // -1: the static world
   Vector6d j1 = Vector6d::Zero();
   Vector6d j2 = Vector6d::Zero();
-  double c = 0;
-  double cfm = 0;
+  double c = 0;    // ODE's c: the wanted constraint velocity
+  double cfm = 0;  // ODE's cfm, before it is divided by h
   double lo = -std::numeric_limits<double>::infinity();
   double hi = std::numeric_limits<double>::infinity();
 };
 
+// Up to six rows between body 1 and its parent body 2 in the tree (a hinge with its motor or
+// stop), or on body 1 alone against the static world (body2 -1: a contact). Every body is body
+// 1 of at most one group with a body 2, and those groups form a forest.
+struct ConstraintGroup {
+  int body1 = -1;
+  int body2 = -1;
+  int first_row = 0;
+  int rows = 0;
+};
+
 class TreeConstraintSolver {
  public:
+  static constexpr int kMaxGroupRows = 6;
+
   // Solves one step of length h. On success `constraint_force()` holds, per body, the force and
-  // torque J^T lambda that the joints and rows apply (to be added to the body's accumulators
-  // before a free-body step), and `row_lambda()` each row's lambda. Fails (false) only when the
-  // pivoting does not settle, which leaves the step to ODE.
-  bool solve(const std::vector<SolverBody>& bodies, const std::vector<TreeJoint>& joints,
+  // torque J^T lambda of all rows (to be added to the body's accumulators before a free-body
+  // step), and `row_lambda()` each row's lambda. Fails (false) only when the pivoting does not
+  // settle, which leaves the step to ODE.
+  bool solve(const std::vector<SolverBody>& bodies, const std::vector<ConstraintGroup>& groups,
              const std::vector<ConstraintRow>& rows, double h);
 
   const std::vector<Vector6d>& constraint_force() const { return force_; }
   const std::vector<double>& row_lambda() const { return lambda_; }
-  int pivots_last_solve() const { return pivots_; }
+  // Guesses the last solve made (1 when no bound was reached).
+  int factorizations_last_solve() const { return factorizations_; }
 
  private:
+  // A group's free rows fill the first rows of fixed 6-row blocks, the rest zero (and a unit
+  // diagonal, so that they solve to nothing): fixed sizes keep Eigen's arithmetic independent
+  // of where the data sits in memory, which runtime-sized blocks are not (vectorized loops peel
+  // to an alignment), and the stand-in must step bit-identically run after run.
   using Matrix6d = Eigen::Matrix<double, 6, 6>;
-  using Matrix5d = Eigen::Matrix<double, 5, 5>;
-  using Vector5d = Eigen::Matrix<double, 5, 1>;
+  using GroupJacobian = Matrix6d;
+  using GroupSquare = Matrix6d;
+  using GroupVector = Vector6d;
 
-  void factor(const std::vector<SolverBody>& bodies, const std::vector<TreeJoint>& joints, double h);
-  // Solves K [a; y] = [body_rhs; joint_rhs]; leaves the body part in a_.
-  void tree_solve(const std::vector<TreeJoint>& joints);
-  bool solve_box(int n, const std::vector<ConstraintRow>& rows);
+  void build_order(const std::vector<SolverBody>& bodies, const std::vector<ConstraintGroup>& groups);
+  // Factors and solves the system of the rows now free, the others held at their bounds.
+  void solve_free_rows(const std::vector<SolverBody>& bodies, const std::vector<ConstraintGroup>& groups,
+                       const std::vector<ConstraintRow>& rows, double h);
 
-  // Elimination order: every node before its parent. Nodes 0..nb-1 are bodies, nb.. joints.
+  // Nodes 0..nb-1 are bodies, nb.. groups; every node comes before its parent.
   std::vector<int> order_;
-  std::vector<std::vector<int>> body_children_;  // tree joints whose parent is the body
-  std::vector<int> body_parent_joint_;
+  std::vector<std::vector<int>> body_children_;  // groups hanging from the body (tree and leaf)
+  std::vector<int> body_parent_group_;
+  int nb_ = 0;
+  // Per group: its free rows this guess, their Jacobian blocks and the factors.
+  std::vector<std::vector<int>> free_;
+  std::vector<GroupJacobian> j1_, j2_;
+  std::vector<GroupSquare> group_dinv_;
+  std::vector<GroupJacobian> dinv_j2_;  // D^-1 J2: the group's back-substitution from body 2
+  std::vector<GroupVector> group_rhs_, group_z_, group_x_;
   std::vector<Matrix6d> body_dinv_;
-  std::vector<Matrix5d> joint_dinv_;
-  std::vector<Vector6d> body_rhs_, body_z_, a_;
-  std::vector<Vector5d> joint_rhs_, joint_z_, joint_x_;
-  std::vector<Vector6d> u_, a0_, force_;
-  std::vector<std::vector<Vector6d>> response_;  // per row: body accelerations per unit lambda
-  Eigen::MatrixXd s_;
-  Eigen::VectorXd b_, x_, w_;
+  std::vector<Matrix6d> body_dinv_j1t_;
+  std::vector<Vector6d> body_z_, a_, u_, held_force_, force_;
+  std::vector<Eigen::Matrix3d> inverse_inertia_;
   std::vector<double> lambda_;
   std::vector<int> state_;  // per row: 0 free, 1 at lo, 2 at hi
-  int pivots_ = 0;
-  int nb_ = 0;
+  std::vector<char> bad_;
+  int factorizations_ = 0;
 };
 
 }  // namespace ssl::standin

@@ -38,3 +38,7 @@ ssl_add_test(standin_monitor_time_tests
 ssl_add_test(standin_tree_solver_tests
   SOURCES tree_constraint_solver_test.cpp
   LIBS ssl_server_bridge_standin)
+
+ssl_add_test(standin_tree_step_tests
+  SOURCES tree_step_test.cpp
+  LIBS ssl_server_bridge_standin)
