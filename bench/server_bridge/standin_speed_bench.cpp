@@ -9,20 +9,17 @@
 //    loopback, as the real server's figures were measured.
 // The real rcssserver3d 0.7.3 figures quoted for comparison were measured on this machine class
 // with the same driving; they are anchors, not part of this run.
-// Where the time goes: a moving robot's cycle is almost all ODE's dWorldStep, whose LCP solve
-// (LDLT factorization and the Dantzig pivots) is about 87% of it in a profile; standing robots
-// are put to sleep by auto-disable, and then message writing and vision are what is left.
-// ODE's own threading (its built-in thread pool serving dWorldStep's islands and stages, 2
-// threads), measured with this program: 4 robots moving 20.4x -> 25.0x real time in process,
-// 22 moving 3.2x -> 4.9x, but 1 moving 82.9x -> 51.6x and 4 standing 576x -> 205x, since the
-// stage threading costs more than it saves on one island; not used.
-// Two more levers measured and not used: dWorldQuickStep (20-100 iterations) instead of
-// dWorldStep breaks the conformance traces (joints swing 180-300 degrees off, the forward fall
-// 28-40 cycles late) and at 100 iterations is no faster; and each hinge's motor moved to an
-// angular motor of its own (the hinge then has only unbounded rows, which ODE factors as one
-// block) changes nothing measurable (1 moving 78-79x against 81x in process, 4 moving 21-22x
-// against 20x), since ODE's LCP already moves every unbounded row to the front: what is left
-// is the factorization of the joints' rows and the pivoting of the motor and contact rows.
+// Both are run twice: with the stand-in's default solver (robots touching only the static world
+// are solved over their kinematic trees, TreeConstraintSolver) and with ODE's dense LCP alone
+// (--solver ode), the baseline measured in the same run.
+// Where the time went with ODE alone: a moving robot's cycle is almost all ODE's dWorldStep,
+// whose LCP solve (LDLT factorization and the Dantzig pivots over some 160 rows) is about 87% of
+// it in a profile; standing robots are put to sleep by auto-disable, and then message writing
+// and vision are what is left. Levers measured with ODE alone and not used: ODE's own threading
+// (4 moving 20.4x -> 25.0x in process, but 1 moving 82.9x -> 51.6x); dWorldQuickStep (breaks the
+// conformance traces); each hinge's motor as an angular motor of its own (no change); motors
+// given unbounded force where they do not saturate (1 moving 82x -> 103x in process, 4 moving
+// 21x -> 26x: the dense factorization itself is the cost).
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -66,8 +63,14 @@ Figures percentiles(std::vector<double> us, double sim_s, double wall_s) {
   return f;
 }
 
-Figures in_process(int robots, bool moving, int cycles) {
-  ssl::standin::Simulation sim({});
+ssl::standin::SimulationOptions simulation_options(bool tree) {
+  ssl::standin::SimulationOptions o;
+  o.tree_solver = tree;
+  return o;
+}
+
+Figures in_process(int robots, bool moving, int cycles, bool tree) {
+  ssl::standin::Simulation sim(simulation_options(tree));
   std::vector<int> clients;
   for (int i = 0; i < robots; ++i) {
     const int c = sim.add_client();
@@ -95,13 +98,13 @@ Figures in_process(int robots, bool moving, int cycles) {
   return percentiles(us, cycles * 0.02, wall);
 }
 
-double networked(int robots, bool moving, int cycles) {
+double networked(int robots, bool moving, int cycles, bool tree) {
   ssl::standin::ServerOptions o;
   o.agent_port = 0;
   o.monitor_port = 0;
   o.sync = true;
   o.real_time = false;
-  ssl::standin::StandinServer server(o, {});
+  ssl::standin::StandinServer server(o, simulation_options(tree));
   std::atomic<bool> stop{false};
   std::thread server_thread([&] { server.run(stop); });
   std::atomic<int> ready{0};
@@ -157,12 +160,16 @@ int main() {
     double real_server_x;  // anchor: the real server's simulated s per wall s, 0 = it stops answering
   };
   const Case cases[] = {{1, false, 80}, {1, true, 47}, {4, false, 25}, {4, true, 15}, {22, false, 2}, {22, true, 0}};
-  std::printf("%-22s %14s %12s %12s %14s %12s %10s\n", "robots", "in-process x", "cycle p50", "cycle p99",
-              "networked x", "real server", "ratio");
+  std::printf("%-12s | %-28s | %-35s | %-21s | %s\n", "", "ODE alone (--solver ode)",
+              "default (--solver tree)", "speed-up", "against the real server");
+  std::printf("%-12s | %9s %8s %9s | %9s %7s %7s %9s | %10s %10s | %9s %7s\n", "robots", "process", "p50",
+              "network", "process", "p50", "p99", "network", "process", "network", "real", "ratio");
   for (const auto& c : cases) {
     const int cycles = c.robots >= 22 ? 500 : 1500;
-    const Figures f = in_process(c.robots, c.moving, cycles);
-    const double net = networked(c.robots, c.moving, cycles);
+    const Figures ode = in_process(c.robots, c.moving, cycles, false);
+    const double ode_net = networked(c.robots, c.moving, cycles, false);
+    const Figures f = in_process(c.robots, c.moving, cycles, true);
+    const double net = networked(c.robots, c.moving, cycles, true);
     char label[40];
     std::snprintf(label, sizeof label, "%d %s", c.robots, c.moving ? "moving" : "standing");
     char real[24];
@@ -174,8 +181,10 @@ int main() {
       std::snprintf(real, sizeof real, "stalls");
       std::snprintf(ratio, sizeof ratio, "runs");
     }
-    std::printf("%-22s %13.1fx %10.0f us %10.0f us %13.1fx %12s %10s\n", label, f.sim_per_wall, f.cycle_median_us,
-                f.cycle_p99_us, net, real, ratio);
+    std::printf(
+        "%-12s | %8.1fx %5.0f us %8.1fx | %8.1fx %4.0f us %4.0f us %8.1fx | %9.2fx %9.2fx | %9s %7s\n", label,
+        ode.sim_per_wall, ode.cycle_median_us, ode_net, f.sim_per_wall, f.cycle_median_us, f.cycle_p99_us,
+        net, f.sim_per_wall / ode.sim_per_wall, net / ode_net, real, ratio);
   }
   return 0;
 }

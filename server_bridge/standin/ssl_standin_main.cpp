@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
   std::string noise = "on";
   std::string referee = "full";
   std::string quit_at = "never";
+  std::string solver = "tree";
   std::optional<bool> real_time;
   app.add_option("--agent-port", server.agent_port, "agent port (0: any free port)")->capture_default_str();
   app.add_option("--server-port", server.monitor_port, "monitor/trainer port (0: any free port)")->capture_default_str();
@@ -40,6 +41,11 @@ int main(int argc, char** argv) {
   app.add_option("--quit-at", quit_at, "quit when the game is over")
       ->check(CLI::IsMember({"GameOver", "never"}))
       ->capture_default_str();
+  app.add_option("--solver", solver,
+                 "tree: robots touching only the field are solved over their joint trees; ode: ODE's dense "
+                 "solver steps everything (the same equations, several times slower)")
+      ->check(CLI::IsMember({"tree", "ode"}))
+      ->capture_default_str();
   ssl::core::add_log_options(app, log_settings);
   CLI11_PARSE(app, argc, argv);
 
@@ -51,6 +57,7 @@ int main(int argc, char** argv) {
   }
   sim.noise = noise == "on";
   sim.referee = referee == "full";
+  sim.tree_solver = solver == "tree";
   server.real_time = real_time.value_or(!server.sync);
   server.quit_at_game_over = quit_at == "GameOver";
   std::signal(SIGINT, on_signal);

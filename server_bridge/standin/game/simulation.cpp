@@ -68,7 +68,9 @@ Simulation::Simulation(SimulationOptions options)
       rng_(options.seed),
       referee_(params_, options.seed ^ 0x5eed, options.referee ? RefereeMode::kOn : RefereeMode::kOff),
       self_collision_(SelfCollisionParams{.step_s = params_.step_s}),
-      scene_cache_(std::make_unique<SceneCache>()) {}
+      scene_cache_(std::make_unique<SceneCache>()) {
+  world_.set_tree_solver(options.tree_solver);
+}
 
 Simulation::~Simulation() = default;
 

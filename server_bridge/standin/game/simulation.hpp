@@ -31,6 +31,7 @@ struct SimulationOptions {
   bool noise = true;          // vision and beam noise (protocol.md 5.1, 6.3)
   bool ground_truth = false;  // mypos / myorien / ballpos in See
   bool referee = true;        // false: hold whatever play mode the trainer sets
+  bool tree_solver = true;    // false: ODE's dense LCP steps every robot (PhysicsWorld::set_tree_solver)
 };
 
 class Simulation {
