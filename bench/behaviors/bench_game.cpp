@@ -58,7 +58,9 @@ struct FallCount {
 };
 
 int usage() {
-  std::fprintf(stderr, "usage: bench_game [3|11 players per team] [game seconds > 0]\n");
+  std::fprintf(
+      stderr,
+      "usage: bench_game [3|11 players per team] [game seconds > 0] [tree|ode: the stand-in's solver]\n");
   return 2;
 }
 
@@ -68,7 +70,9 @@ int main(int argc, char** argv) {
   core::configure_logging({spdlog::level::warn, ""});
   const int per_team = argc > 1 ? std::atoi(argv[1]) : 3;
   const double game_s = argc > 2 ? std::atof(argv[2]) : 120.0;
-  if ((per_team != 3 && per_team != 11) || !(game_s > 0)) return usage();
+  const std::string solver = argc > 3 ? argv[3] : "tree";
+  if ((per_team != 3 && per_team != 11) || !(game_s > 0) || (solver != "tree" && solver != "ode"))
+    return usage();
 
   const behaviors::Formation formation =
       per_team == 3 ? behaviors::load_formation(SSL_BEHAVIORS_TEST_DATA "/formation_3v3.xml")
@@ -83,7 +87,9 @@ int main(int argc, char** argv) {
       seats.push_back({t == 0 ? "Alpha" : "Beta", i + 1,
                        types[static_cast<std::size_t>(t)][static_cast<std::size_t>(i)]});
 
-  behaviors::testing::InProcessServer server{standin::SimulationOptions{}};
+  standin::SimulationOptions simulation;
+  simulation.tree_solver = solver == "tree";
+  behaviors::testing::InProcessServer server{simulation};
   // The monitor first: it sees the agents join, and a failure needs no agent stopped.
   server_bridge::MonitorOptions mo;
   mo.connect.port = server.monitor_port();

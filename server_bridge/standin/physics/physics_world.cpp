@@ -375,6 +375,24 @@ BodyPose PhysicsWorld::body_pose(int robot, int body) const {
   return {to_eigen(dBodyGetPosition(b)), rotation_of(b)};
 }
 
+BodyState PhysicsWorld::body_state(int robot, int body) const {
+  const dBodyID b = robots_.at(static_cast<std::size_t>(robot))->bodies.at(static_cast<std::size_t>(body));
+  const dReal* q = dBodyGetQuaternion(b);
+  return {to_eigen(dBodyGetPosition(b)), Eigen::Vector4d(q[0], q[1], q[2], q[3]),
+          to_eigen(dBodyGetLinearVel(b)), to_eigen(dBodyGetAngularVel(b))};
+}
+
+void PhysicsWorld::set_body_state(int robot, int body, const BodyState& s) {
+  RobotBody& r = *robots_.at(static_cast<std::size_t>(robot));
+  const dBodyID b = r.bodies.at(static_cast<std::size_t>(body));
+  dBodySetPosition(b, s.position_m.x(), s.position_m.y(), s.position_m.z());
+  const dQuaternion q = {s.quaternion[0], s.quaternion[1], s.quaternion[2], s.quaternion[3]};
+  dBodySetQuaternion(b, q);
+  dBodySetLinearVel(b, s.linear_m_s.x(), s.linear_m_s.y(), s.linear_m_s.z());
+  dBodySetAngularVel(b, s.angular_rad_s.x(), s.angular_rad_s.y(), s.angular_rad_s.z());
+  wake(r, body);
+}
+
 Eigen::Vector3d PhysicsWorld::gyro_rad_s(int robot) const {
   const RobotBody& r = *robots_.at(static_cast<std::size_t>(robot));
   return rotation_of(r.torso()).transpose() * to_eigen(dBodyGetAngularVel(r.torso()));

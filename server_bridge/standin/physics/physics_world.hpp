@@ -34,6 +34,14 @@ struct RobotContactPoint {
   int handlers = 0;
 };
 
+// Everything ODE integrates for one body: a snapshot that set_body_state restores exactly.
+struct BodyState {
+  Eigen::Vector3d position_m = Eigen::Vector3d::Zero();
+  Eigen::Vector4d quaternion = Eigen::Vector4d(1, 0, 0, 0);  // w, x, y, z as ODE keeps it
+  Eigen::Vector3d linear_m_s = Eigen::Vector3d::Zero();
+  Eigen::Vector3d angular_rad_s = Eigen::Vector3d::Zero();
+};
+
 struct BodyPose {
   Eigen::Vector3d position_m = Eigen::Vector3d::Zero();
   Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
@@ -82,6 +90,9 @@ class PhysicsWorld {
   void translate_robot(int robot, const Eigen::Vector3d& torso_m);
 
   BodyPose body_pose(int robot, int body) const;
+  BodyState body_state(int robot, int body) const;
+  // Restores a snapshot and wakes the body (comparisons of two worlds from one state).
+  void set_body_state(int robot, int body, const BodyState& s);
   BodyPose torso_pose(int robot) const { return body_pose(robot, 0); }
   Eigen::Vector3d gyro_rad_s(int robot) const;  // torso frame
   Eigen::Vector3d torso_velocity_m_s(int robot) const;  // world

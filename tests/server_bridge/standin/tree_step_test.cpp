@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <random>
 
 #include "server_bridge/robot/robot_model.hpp"
 #include "server_bridge/standin/physics/physics_world.hpp"
@@ -81,6 +82,48 @@ TEST(TreeStep, EveryTypeMovesAsUnderOdeAlone) {
         type, by_tree, worst_first, worst);
     EXPECT_GE(by_tree, 190) << "type " << type;
     EXPECT_LT(worst_first, 1e-6) << "type " << type;
+  }
+}
+
+TEST(TreeStep, EveryStepOfAFallAndItsStruggleOnTheGroundIsOdesToRounding) {
+  // Each step starts both worlds from the same state, so chaos cannot hide a difference: a
+  // robot thrown over by its legs, then kicking on the ground with many parts in contact.
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> speed(-6, 6);
+  for (int type : {0, 4}) {
+    const auto model = server_bridge::nao_model(type);
+    Pair p(model);
+    double worst = 0;
+    int by_tree = 0, lying = 0;
+    std::size_t most_contacts = 0;
+    for (int cycle = 0; cycle < 300; ++cycle) {
+      if (cycle == 30 || cycle == 150) p.tree.set_body_velocity(p.a, 0, {2.5, 0.8, 0}, {0, 0, 0});  // shoves
+      for (std::size_t b = 0; b < model.bodies.size(); ++b) {
+        p.ode.set_body_state(p.b, static_cast<int>(b), p.tree.body_state(p.a, static_cast<int>(b)));
+        p.tree.set_body_state(p.a, static_cast<int>(b), p.tree.body_state(p.a, static_cast<int>(b)));
+      }
+      for (std::size_t j = 0; j < kJointCount; ++j) {
+        if (cycle % 10 != 0) continue;
+        const double v = speed(rng);
+        p.tree.command_joint(p.a, static_cast<JointId>(j), v);
+        p.ode.command_joint(p.b, static_cast<JointId>(j), v);
+      }
+      p.tree.step();
+      p.ode.step();
+      by_tree += p.tree.robots_solved_by_tree_last_step();
+      lying += p.tree.torso_pose(p.a).position_m.z() < 0.2;
+      most_contacts = std::max(most_contacts, p.tree.contacts_last_step());
+      worst = std::max(worst, p.worst_body_gap_m());
+    }
+    std::printf(
+        "figure: type %d: %d of 300 steps over the tree, %d lying (torso under 0.2 m), up to %zu contacts; "
+        "worst "
+        "one-step gap %.2g m\n",
+        type, by_tree, lying, most_contacts, worst);
+    EXPECT_GE(by_tree, 290);
+    EXPECT_GT(lying, 50) << "type " << type;  // it did lie on the ground
+    EXPECT_GE(most_contacts, 8u) << "type " << type;
+    EXPECT_LT(worst, 1e-8);
   }
 }
 
