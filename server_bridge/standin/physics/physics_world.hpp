@@ -2,7 +2,9 @@
 // The stand-in's physics: ODE with the real server's settings (protocol.md 13.1): gravity, CFM
 // 1e-5, ERP 0.2, auto-disable with ODE's default thresholds, contact surface layer 1 mm,
 // dWorldStep (not QuickStep), exactly one 0.02 s step per cycle, the field plane, walls, goals,
-// the ball and the robots.
+// the ball and the robots. A robot touching only the static world has its joint and contact
+// forces computed by TreeConstraintSolver from ODE's own equations before ODE integrates it
+// (docs/standin_solver.md).
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
