@@ -72,6 +72,7 @@ TEST(TreeStep, EveryTypeMovesAsUnderOdeAlone) {
         EXPECT_EQ(ta[s].measured, tb[s].measured);
         EXPECT_LT((ta[s].force_n - tb[s].force_n).norm(), 1e-3 + 1e-4 * tb[s].force_n.norm())
             << "type " << type;
+        EXPECT_LT((ta[s].centre_m - tb[s].centre_m).norm(), 1e-4) << "type " << type;  // printed in mm
       }
     }
     // Rounding apart for 20 steps; after that the two drift as any two runs differing in the
