@@ -1,11 +1,12 @@
 #include "server_bridge/standin/physics/physics_world.hpp"
 
-#include "server_bridge/standin/physics/robot_constraints.hpp"
-
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <stdexcept>
+
+#include "server_bridge/standin/physics/ode_eigen.hpp"
+#include "server_bridge/standin/physics/robot_constraints.hpp"
 
 namespace ssl::standin {
 
@@ -36,15 +37,6 @@ constexpr double kWorldErp = 0.2;  // ODE's default; the real server never sets 
 constexpr double kSurfaceLayerM = 0.001;
 constexpr double kAutoDisableThreshold = 0.01;  // m/s and rad/s, ODE's defaults
 constexpr int kAutoDisableSteps = 10;
-
-Eigen::Vector3d to_eigen(const dReal* v) { return {v[0], v[1], v[2]}; }
-
-Eigen::Matrix3d rotation_of(dBodyID b) {
-  const dReal* r = dBodyGetRotation(b);  // row-major 3x4
-  Eigen::Matrix3d m;
-  m << r[0], r[1], r[2], r[4], r[5], r[6], r[8], r[9], r[10];
-  return m;
-}
 
 void set_rotation(dBodyID b, const Eigen::Matrix3d& m) {
   dMatrix3 r;

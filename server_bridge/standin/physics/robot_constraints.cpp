@@ -4,21 +4,15 @@
 
 #include <cmath>
 #include <limits>
+#include <numbers>
+
+#include "server_bridge/standin/physics/ode_eigen.hpp"
 
 namespace ssl::standin {
 
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-
-Eigen::Vector3d to_eigen(const dReal* v) { return {v[0], v[1], v[2]}; }
-
-Eigen::Matrix3d rotation_of(dBodyID b) {
-  const dReal* r = dBodyGetRotation(b);  // row-major 3x4
-  Eigen::Matrix3d m;
-  m << r[0], r[1], r[2], r[4], r[5], r[6], r[8], r[9], r[10];
-  return m;
-}
 
 Vector6d row(const Eigen::Vector3d& linear, const Eigen::Vector3d& angular) {
   Vector6d v;
@@ -119,7 +113,7 @@ bool build_robot_problem(const RobotBody& robot, const std::vector<StaticContact
     const double vel = dJointGetHingeParam(id, dParamVel);
     int limit = 0;
     double limit_error = 0;
-    if ((lo >= -M_PI || hi <= M_PI) && lo <= hi) {
+    if ((lo >= -std::numbers::pi || hi <= std::numbers::pi) && lo <= hi) {
       const double angle = dJointGetHingeAngle(id);
       if (angle <= lo) {
         limit = 1;
