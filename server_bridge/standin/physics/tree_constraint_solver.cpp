@@ -24,7 +24,7 @@ Vector6d times_mass(const SolverBody& b, const Vector6d& a) {
 
 }  // namespace
 
-void TreeConstraintSolver::build_order(const std::vector<SolverBody>& bodies,
+bool TreeConstraintSolver::build_order(const std::vector<SolverBody>& bodies,
                                        const std::vector<ConstraintGroup>& groups) {
   nb_ = static_cast<int>(bodies.size());
   const std::size_t nb = bodies.size();
@@ -32,7 +32,9 @@ void TreeConstraintSolver::build_order(const std::vector<SolverBody>& bodies,
   body_parent_group_.assign(nb, -1);
   for (std::size_t g = 0; g < groups.size(); ++g) {
     const auto& gr = groups[g];
+    if (gr.body1 < 0 || gr.body1 >= nb_ || gr.body2 >= nb_ || gr.body1 == gr.body2) return false;
     if (gr.body2 >= 0) {
+      if (body_parent_group_[static_cast<std::size_t>(gr.body1)] >= 0) return false;  // not a forest
       body_parent_group_[static_cast<std::size_t>(gr.body1)] = static_cast<int>(g);
       body_children_[static_cast<std::size_t>(gr.body2)].push_back(static_cast<int>(g));
     } else {
@@ -55,6 +57,7 @@ void TreeConstraintSolver::build_order(const std::vector<SolverBody>& bodies,
     }
   }
   std::reverse(order_.begin(), order_.end());
+  return order_.size() == nb + groups.size();  // else a loop of groups with no root
 }
 
 void TreeConstraintSolver::solve_free_rows(const std::vector<SolverBody>& bodies,
@@ -178,7 +181,7 @@ bool TreeConstraintSolver::solve(const std::vector<SolverBody>& bodies,
   for (const auto& gr : groups) {
     if (gr.rows > kMaxGroupRows || gr.rows < 0) return false;
   }
-  build_order(bodies, groups);
+  if (!build_order(bodies, groups)) return false;
   free_.resize(ng);
   j1_.resize(ng);
   j2_.resize(ng);

@@ -57,8 +57,8 @@ class TreeConstraintSolver {
 
   // Solves one step of length h. On success `constraint_force()` holds, per body, the force and
   // torque J^T lambda of all rows (to be added to the body's accumulators before a free-body
-  // step), and `row_lambda()` each row's lambda. Fails (false) only when the pivoting does not
-  // settle, which leaves the step to ODE.
+  // step), and `row_lambda()` each row's lambda. Fails (false) when the groups do not form a
+  // forest or the pivoting does not settle, which leaves the step to ODE.
   bool solve(const std::vector<SolverBody>& bodies, const std::vector<ConstraintGroup>& groups,
              const std::vector<ConstraintRow>& rows, double h);
 
@@ -77,7 +77,8 @@ class TreeConstraintSolver {
   using GroupSquare = Matrix6d;
   using GroupVector = Vector6d;
 
-  void build_order(const std::vector<SolverBody>& bodies, const std::vector<ConstraintGroup>& groups);
+  // False when the groups do not form a forest over the bodies.
+  bool build_order(const std::vector<SolverBody>& bodies, const std::vector<ConstraintGroup>& groups);
   // Factors and solves the system of the rows now free, the others held at their bounds.
   void solve_free_rows(const std::vector<SolverBody>& bodies, const std::vector<ConstraintGroup>& groups,
                        const std::vector<ConstraintRow>& rows, double h);

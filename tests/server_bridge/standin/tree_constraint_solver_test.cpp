@@ -218,5 +218,23 @@ TEST(TreeConstraintSolver, AForestOfTwoTreesSolvesEachOnItsOwn) {
   }
 }
 
+TEST(TreeConstraintSolver, GroupsThatAreNotAForestAreRefused) {
+  std::mt19937 rng(5);
+  Problem loop = random_problem(rng, 3, 0, 5);
+  // A third hinge closing the chain into a loop: body 0 then has a parent too.
+  loop.groups.push_back({0, 2, static_cast<int>(loop.rows.size()), 5});
+  for (int k = 0; k < 5; ++k) loop.rows.push_back(random_row(rng, true, 3, 5));
+  TreeConstraintSolver solver;
+  EXPECT_FALSE(solver.solve(loop.bodies, loop.groups, loop.rows, kH));
+  Problem two_parents = random_problem(rng, 3, 0, 5);
+  two_parents.groups.push_back({2, 0, static_cast<int>(two_parents.rows.size()), 5});
+  for (int k = 0; k < 5; ++k) two_parents.rows.push_back(random_row(rng, true, 3, 5));
+  EXPECT_FALSE(solver.solve(two_parents.bodies, two_parents.groups, two_parents.rows, kH));
+  Problem too_many = random_problem(rng, 2, 0, 5);
+  too_many.groups.push_back({1, -1, static_cast<int>(too_many.rows.size()), 7});
+  for (int k = 0; k < 7; ++k) too_many.rows.push_back(random_row(rng, false, 3, 5));
+  EXPECT_FALSE(solver.solve(too_many.bodies, too_many.groups, too_many.rows, kH));
+}
+
 }  // namespace
 }  // namespace ssl::standin
