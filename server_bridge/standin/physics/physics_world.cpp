@@ -518,7 +518,6 @@ void PhysicsWorld::collide_pair(dGeomID a, dGeomID b) {
     p.robot = ia->kind == GeomInfo::Kind::kRobot ? ia->robot : -1;
     p.body = ia->body;
     p.touch_sensor = ia->touch_sensor;
-    p.against_static = against_static;
     pending_.push_back(p);
   }
 }

@@ -138,7 +138,6 @@ class PhysicsWorld {
     int robot = -1;  // the robot of body_a, if it is one
     int body = -1;
     int touch_sensor = -1;
-    bool against_static = false;
   };
   static Eigen::Vector3d contact_point(const PendingContact& p);
   void create_contact_joint(const PendingContact& p);
