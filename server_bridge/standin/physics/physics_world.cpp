@@ -561,16 +561,47 @@ void PhysicsWorld::auto_disable_robots() {
   }
 }
 
-bool PhysicsWorld::solve_robot_step(std::size_t robot) {
-  const RobotBody& r = *robots_[robot];
+bool PhysicsWorld::step_robot_by_tree(std::size_t robot) {
+  RobotBody& r = *robots_[robot];
   static_contacts_.clear();
   for (const auto& p : pending_) {
     if (p.robot == static_cast<int>(robot)) static_contacts_.push_back({p.body, p.contact});
   }
   const WorldConstants world{kGravity, kWorldErp, kWorldCfm, kSurfaceLayerM};
-  auto& problem = problems_[robot];
-  return build_robot_problem(r, static_contacts_, world, kStepS, problem) &&
-         tree_solver_.solve(problem.bodies, problem.groups, problem.rows, kStepS);
+  if (!build_robot_problem(r, static_contacts_, world, kStepS, problem_) ||
+      !tree_solver_.solve(problem_.bodies, problem_.groups, problem_.rows, kStepS)) {
+    return false;
+  }
+  const auto& forces = tree_solver_.constraint_force();
+  const auto& lambda = tree_solver_.row_lambda();
+  for (std::size_t b = 0; b < r.bodies.size(); ++b) {
+    const Vector6d& f = forces[b];
+    const Eigen::Vector3d torque = f.tail<3>() + problem_.stop_torque[b];
+    dBodyAddForce(r.bodies[b], f.x(), f.y(), f.z());
+    dBodyAddTorque(r.bodies[b], torque.x(), torque.y(), torque.z());
+  }
+  // The feet's contacts: their three rows' force on the foot, as ODE's feedback gives it.
+  std::size_t row = static_cast<std::size_t>(problem_.first_contact_row);
+  for (const auto& p : pending_) {
+    if (p.robot != static_cast<int>(robot)) continue;
+    ++contacts_last_step_;
+    if (p.touch_sensor >= 0) {
+      Eigen::Vector3d force = Eigen::Vector3d::Zero();
+      for (std::size_t k = row; k < row + 3; ++k) force += lambda[k] * problem_.rows[k].j1.head<3>();
+      feedback_.emplace_back();
+      feedback_.back().f1[0] = force.x();
+      feedback_.back().f1[1] = force.y();
+      feedback_.back().f1[2] = force.z();
+      foot_feedback_.push_back({p.robot, p.touch_sensor, true, &feedback_.back(), contact_point(p)});
+      ++r.touch[static_cast<std::size_t>(p.touch_sensor)].contacts;
+    }
+    row += 3;
+  }
+  // Their rows are in the forces just added: ODE integrates the robot without them.
+  for (dJointID j : r.joints) {
+    if (j) dJointDisable(j);
+  }
+  return true;
 }
 
 void PhysicsWorld::step() {
@@ -608,54 +639,16 @@ void PhysicsWorld::step() {
   // over its tree; ODE then integrates it with its hinges left out (their rows are in the
   // forces added). Anything else, and a robot the pivoting cannot settle, ODE steps whole.
   by_tree_.assign(robots_.size(), 0);
-  problems_.resize(robots_.size());
-  tree_forces_.resize(robots_.size());
-  tree_lambda_.resize(robots_.size());
   for (std::size_t i = 0; i < robots_.size(); ++i) {
     const auto& r = robots_[i];
     if (!r || !use_tree_solver_ || needs_ode_[i]) continue;
     if (std::none_of(r->bodies.begin(), r->bodies.end(), [](dBodyID b) { return dBodyIsEnabled(b) != 0; }))
       continue;
-    if (!solve_robot_step(i)) continue;
-    by_tree_[i] = 1;
-    tree_forces_[i] = tree_solver_.constraint_force();
-    tree_lambda_[i] = tree_solver_.row_lambda();
+    by_tree_[i] = step_robot_by_tree(i) ? 1 : 0;
   }
   for (const auto& p : pending_) {
     if (p.robot >= 0 && by_tree_[static_cast<std::size_t>(p.robot)]) continue;
     create_contact_joint(p);
-  }
-  for (std::size_t i = 0; i < robots_.size(); ++i) {
-    if (!by_tree_[i]) continue;
-    RobotBody& r = *robots_[i];
-    const RobotProblem& problem = problems_[i];
-    for (std::size_t b = 0; b < r.bodies.size(); ++b) {
-      const Vector6d& f = tree_forces_[i][b];
-      const Eigen::Vector3d torque = f.tail<3>() + problem.stop_torque[b];
-      dBodyAddForce(r.bodies[b], f.x(), f.y(), f.z());
-      dBodyAddTorque(r.bodies[b], torque.x(), torque.y(), torque.z());
-    }
-    // The feet's contacts: their three rows' force on the foot, as ODE's feedback gives it.
-    std::size_t row = static_cast<std::size_t>(problem.first_contact_row);
-    for (const auto& p : pending_) {
-      if (p.robot != static_cast<int>(i)) continue;
-      ++contacts_last_step_;
-      if (p.touch_sensor >= 0) {
-        Eigen::Vector3d force = Eigen::Vector3d::Zero();
-        for (std::size_t k = row; k < row + 3; ++k)
-          force += tree_lambda_[i][k] * problem.rows[k].j1.head<3>();
-        feedback_.emplace_back();
-        feedback_.back().f1[0] = force.x();
-        feedback_.back().f1[1] = force.y();
-        feedback_.back().f1[2] = force.z();
-        foot_feedback_.push_back({p.robot, p.touch_sensor, true, &feedback_.back(), contact_point(p)});
-        ++r.touch[static_cast<std::size_t>(p.touch_sensor)].contacts;
-      }
-      row += 3;
-    }
-    for (dJointID j : r.joints) {
-      if (j) dJointDisable(j);
-    }
   }
   save_poses();
   dWorldStep(world_, kStepS);

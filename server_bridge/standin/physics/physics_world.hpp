@@ -142,7 +142,8 @@ class PhysicsWorld {
   static Eigen::Vector3d contact_point(const PendingContact& p);
   void create_contact_joint(const PendingContact& p);
   void auto_disable_robots();
-  bool solve_robot_step(std::size_t robot);
+  // Solves the robot's step over its tree and adds the forces; false leaves it to ODE.
+  bool step_robot_by_tree(std::size_t robot);
   void wake(RobotBody& r, int body);
   static void near_callback(void* data, dGeomID a, dGeomID b);
   void collide_pair(dGeomID a, dGeomID b);
@@ -180,10 +181,8 @@ class PhysicsWorld {
   TreeConstraintSolver tree_solver_;
   std::vector<PendingContact> pending_;
   std::vector<char> needs_ode_, by_tree_;
-  std::vector<RobotProblem> problems_;
+  RobotProblem problem_;  // scratch, one robot at a time
   std::vector<StaticContact> static_contacts_;
-  std::vector<std::vector<Vector6d>> tree_forces_;
-  std::vector<std::vector<double>> tree_lambda_;
   void save_poses();
   void restore_runaway_robots();
 };

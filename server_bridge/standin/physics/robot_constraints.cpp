@@ -55,8 +55,10 @@ bool build_robot_problem(const RobotBody& robot, const std::vector<StaticContact
   const std::size_t nb = robot.bodies.size();
   out.bodies.resize(nb);
   out.stop_torque.assign(nb, Eigen::Vector3d::Zero());
-  std::vector<Eigen::Matrix3d> rotation(nb);
-  std::vector<Eigen::Vector3d> position(nb);
+  auto& rotation = out.rotation;
+  auto& position = out.position;
+  rotation.resize(nb);
+  position.resize(nb);
   for (std::size_t i = 0; i < nb; ++i) {
     const dBodyID b = robot.bodies[i];
     dMass m;

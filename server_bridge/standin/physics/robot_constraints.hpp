@@ -35,6 +35,8 @@ struct RobotProblem {
   std::vector<ConstraintRow> rows;      // each hinge's five or six, then three per contact
   int first_contact_row = 0;
   std::vector<Eigen::Vector3d> stop_torque;  // per body: the motors' explicit torque at a stop
+  std::vector<Eigen::Matrix3d> rotation;     // per body, as the rows were built from
+  std::vector<Eigen::Vector3d> position;
 };
 
 // ODE's dPlaneSpace: two unit vectors completing n to an orthonormal basis.
