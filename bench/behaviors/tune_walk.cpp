@@ -78,8 +78,8 @@ const std::vector<Knob>& all_knobs() {
       SSL_KNOB("fast_walk", "arm_swing_rad_per_m", -8, 8, 1, p.fast_walk.arm_swing_rad_per_m),
       SSL_KNOB("walk_control", "gain_per_s", 10, 60, 1, p.walk_control.gain_per_s),
       SSL_KNOB("walk_control", "lead_s", 0, 0.03, 1, p.walk_control.lead_s),
-      // Up to the motors' own cap (protocol.md 6.4): the fast gaits drive their leg joints at
-      // the controller's cap most of a step.
+      // Up to the motors' own cap (protocol.md 6.4; main() raises it to the type's fastest
+      // joint): the fast gaits drive their leg joints at the controller's cap most of a step.
       SSL_KNOB("walk_control", "max_speed_rad_s", 5.0, 6.139, 1, p.walk_control.max_speed_rad_s),
       SSL_KNOB("walk_control", "feedforward", 0, 1.2, 1, p.walk_control.feedforward),
   };
@@ -347,10 +347,19 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
-  for (const auto& k : all_knobs())
-    if (tune_control || std::string_view(k.element) != "walk_control") g_knobs.push_back(k);
-  const SkillParams base = SoloRobot::params_for(type);
   SoloRobot robot(type, [](const agent::WorldState&) { return agent::Decision::stand(); });
+  // The cap searched reaches the type's fastest joint: type 2's ankle pitch turns at 8.8 rad/s,
+  // and a controller capped at the others' 6.1 would hold it back (each joint stays under its own).
+  double fastest_joint = 0;
+  for (const auto& j : robot.player().model().joints)
+    fastest_joint = std::max(fastest_joint, j.max_speed_rad_s);
+  for (auto k : all_knobs()) {
+    if (!tune_control && std::string_view(k.element) == "walk_control") continue;
+    if (std::string_view(k.attribute) == "max_speed_rad_s")
+      k.hi = std::max(k.hi, std::floor(fastest_joint * 1000) / 1000);
+    g_knobs.push_back(k);
+  }
+  const SkillParams base = SoloRobot::params_for(type);
   robot.trainer(server_bridge::trainer::play_mode(server_bridge::PlayMode::kPlayOn));
 
   if (report) {
