@@ -10,7 +10,9 @@
   <player unum="6" role="midfielder" x="-5" y="-4" kickoff_x="-6" kickoff_y="-4"/>
   <player unum="7" role="midfielder" x="-5" y="0" kickoff_x="-5" kickoff_y="0"/>
   <player unum="8" role="midfielder" x="-5" y="4" kickoff_x="-6" kickoff_y="4"/>
-  <player unum="9" role="forward" x="0" y="-5" kickoff_x="-2" kickoff_y="-5"/>
-  <player unum="10" role="forward" x="-0.3" y="0" kickoff_x="-0.3" kickoff_y="0"/>
+  <!-- The centre forward takes the kick-offs: in start.sh's mix unum 9 is type 2, which turns
+       and lines up behind the ball in about half the time of type 3 (unum 10). -->
+  <player unum="9" role="forward" x="-0.3" y="0" kickoff_x="-0.3" kickoff_y="0"/>
+  <player unum="10" role="forward" x="0" y="-5" kickoff_x="-2" kickoff_y="-5"/>
   <player unum="11" role="forward" x="0" y="5" kickoff_x="-2" kickoff_y="5"/>
 </formation>

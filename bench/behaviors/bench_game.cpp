@@ -110,8 +110,18 @@ int main(int argc, char** argv) {
     o.sync = true;
     o.formation = &formation;
     threads.emplace_back([o, i, &results, &stop] { results[i] = behaviors::run_agent(o, stop); });
-    // The real server jams when robots spawn on top of each other; so may ours.
-    std::this_thread::sleep_for(50ms);
+    // The real server jams when robots spawn on top of each other; so may ours. The monitor
+    // is read meanwhile: the agents already in play the game on, in sync mode as fast as they
+    // answer, and a monitor that stops reading is dropped once megabytes of updates wait for it.
+    for (int k = 0; k < 5; ++k) {
+      std::this_thread::sleep_for(10ms);
+      if (!monitor->poll()) {
+        std::fprintf(stderr, "monitor lost while the agents joined\n");
+        stop = true;
+        for (auto& t : threads) t.join();
+        return 1;
+      }
+    }
   }
 
   std::map<std::pair<int, int>, FallCount> counts;  // (side, unum)
