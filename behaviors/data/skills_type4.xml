@@ -16,7 +16,7 @@
     <foot duration_s="0.393" sway_m="0.0510" forward_m="0.0014" side_m="-0.0461" lift_m="0.0161" pitch_deg="18.6" lean_deg="-6.7"/>
     <foot duration_s="0.146" sway_m="0.0000" forward_m="0.0000" side_m="0.0000" lift_m="0.0000" pitch_deg="0.0" lean_deg="0.0"/>
   </kick>
-  <kick name="long" min_distance_m="5" max_distance_m="40" ball_forward_m="0.1706" ball_side_m="0.09409" angle_deg="9.736" max_speed_rad_s="6.139">
+  <kick name="long" min_distance_m="5" max_distance_m="40" ball_forward_m="0.150" ball_side_m="0.104" placement_tolerance_m="0.015" angle_deg="9.736" max_speed_rad_s="6.139">
     <foot duration_s="0.743" sway_m="0.0532" forward_m="-0.0290" side_m="0.0449" lift_m="0.0192" pitch_deg="-15.5" lean_deg="-2.5"/>
     <foot duration_s="0.151" sway_m="0.0798" forward_m="-0.0868" side_m="0.0525" lift_m="0.0417" pitch_deg="6.4" lean_deg="17.4"/>
     <foot duration_s="0.125" sway_m="0.0553" forward_m="0.1648" side_m="0.0185" lift_m="0.0057" pitch_deg="-31.6" lean_deg="-3.2"/>

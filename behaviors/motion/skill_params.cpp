@@ -117,6 +117,7 @@ SkillParams read(const core::XmlDocument& doc) {
     kp.ball_forward_m = k.get<double>("ball_forward_m");
     kp.ball_side_m = k.get<double>("ball_side_m");
     if (k.has_attribute("angle_deg")) kp.angle_rad = k.get_in<double>("angle_deg", -45.0, 45.0) * std::numbers::pi / 180.0;
+    kp.placement_tolerance_m = k.get_in_or<double>("placement_tolerance_m", 0.0, 0.2, 0.0);
     kp.control = p.control;
     kp.control.gain_per_s = k.get_in_or<double>("gain_per_s", 0.0, 200.0, kp.control.gain_per_s);
     kp.control.lead_s = k.get_in_or<double>("lead_s", 0.0, 0.1, kp.control.lead_s);

@@ -90,6 +90,10 @@ struct KickParams {
   double ball_forward_m = 0.17;  // ball ahead of the torso centre when the kick starts
   double ball_side_m = 0.06;     // right of the centre, for the right foot (mirrored for the left)
   double angle_rad = 0;          // the ball leaves this far toward the support foot's side of the heading
+  // How far from ball_forward_m / ball_side_m the ball may lie, as seen standing before the
+  // kick, for the kick to be made (else the approach goes round again): 0 takes the approach's
+  // kick_tolerance_m. A kick that mis-hits beside a narrow band needs a tighter one.
+  double placement_tolerance_m = 0;
   // How the kick's targets are tracked: the type's <control> unless the kick gives its own
   // gain_per_s / lead_s; a swing tracked closer reaches the ball faster.
   ControlGains control;

@@ -6,8 +6,9 @@
 // went (walking, aligning close to the ball, stopped, the motion), and how far the ball really
 // lay from where the robot believed it when each kick started.
 //
-//   bench_kick_approach [--type T] [--trials N] [--seed K] [--target D]
+//   bench_kick_approach [--type T] [--trials N] [--seed K] [--target D] [--seconds S]
 //
+// A trial that has not kicked within S seconds (20 by default) is not kicked.
 // It reads $SSL_SKILLS_DIR/skills_typeN.xml when that is set (solo_robot.hpp). SSL_KICK_TRIAL=K
 // runs trial K alone (the same start as in the full run); SSL_DEBUG_KICK=1 prints the robot's
 // belief and the truth every half second (kick_trial.hpp).
@@ -34,10 +35,11 @@ struct Trial {
 };
 
 Trial kick_from(int type, double distance_m, double bearing_rad, double heading_offset_rad, double target_rad,
-                double target_m) {
-  Trial r{behaviors::testing::kick_trial_round_the_ball(type, distance_m, bearing_rad, heading_offset_rad,
-                                                        target_m, target_rad, 1000),
-          false};
+                double target_m, double seconds) {
+  Trial r{
+      behaviors::testing::kick_trial_round_the_ball(type, distance_m, bearing_rad, heading_offset_rad,
+                                                    target_m, target_rad, static_cast<int>(seconds / 0.02)),
+      false};
   const auto& k = r.kick;
   r.good = k.kicked && !k.fell && k.distance_m > target_m * 2.0 / 3.0 && std::abs(k.direction_rad) < 0.3;
   return r;
@@ -54,9 +56,10 @@ double median(std::vector<double> v) {
 int main(int argc, char** argv) {
   int type = 0, trials = 20;
   unsigned seed = 1;
-  double target_m = 3.0;
+  double target_m = 3.0, seconds = 20.0;
   if (argc % 2 == 0) {
-    std::fprintf(stderr, "usage: bench_kick_approach [--type T] [--trials N] [--seed K] [--target D]\n");
+    std::fprintf(
+        stderr, "usage: bench_kick_approach [--type T] [--trials N] [--seed K] [--target D] [--seconds S]\n");
     return 2;
   }
   for (int i = 1; i + 1 < argc; i += 2) {
@@ -69,13 +72,18 @@ int main(int argc, char** argv) {
       seed = static_cast<unsigned>(std::atoi(argv[i + 1]));
     else if (a == "--target")
       target_m = std::atof(argv[i + 1]);
+    else if (a == "--seconds")
+      seconds = std::atof(argv[i + 1]);
     else {
-      std::fprintf(stderr, "usage: bench_kick_approach [--type T] [--trials N] [--seed K] [--target D]\n");
+      std::fprintf(
+          stderr,
+          "usage: bench_kick_approach [--type T] [--trials N] [--seed K] [--target D] [--seconds S]\n");
       return 2;
     }
   }
-  if (type < 0 || type > 4 || trials < 1 || !(target_m > 0 && target_m < 20)) {
-    std::fprintf(stderr, "bench_kick_approach: TYPE must be 0-4, N >= 1, 0 < D < 20\n");
+  if (type < 0 || type > 4 || trials < 1 || !(target_m > 0 && target_m < 20) ||
+      !(seconds > 0 && seconds <= 120)) {
+    std::fprintf(stderr, "bench_kick_approach: TYPE must be 0-4, N >= 1, 0 < D < 20, 0 < S <= 120\n");
     return 2;
   }
   std::mt19937 rng(seed);
@@ -90,7 +98,7 @@ int main(int argc, char** argv) {
     const behaviors::testing::KickStart s = behaviors::testing::draw_kick_start(rng, 2.5);
     if (only >= 0 && t != only) continue;
     const Trial trial =
-        kick_from(type, s.distance_m, s.bearing_rad, s.heading_offset_rad, s.target_rad, target_m);
+        kick_from(type, s.distance_m, s.bearing_rad, s.heading_offset_rad, s.target_rad, target_m, seconds);
     const auto& r = trial.kick;
     constexpr double kDeg = 180 / std::numbers::pi;
     char placed[96] = "";

@@ -161,7 +161,7 @@ GetUpFigures get_up_figures(int type, behaviors::testing::Lying from,
 }
 
 struct KickRun {
-  double distance_m = 0, direction_error_rad = 0;
+  double distance_m = 0, direction_error_rad = 0, seconds = 0;  // seconds: decision to the kick's end
   bool fell = false;
   bool kicked = false;
 };
@@ -174,7 +174,7 @@ KickRun kick(int type, double target_distance_m, behaviors::ThinkTime& think) {
   robot.run(100);
   robot.player().set_decider(constant(Decision::kick_to(ball0 + Eigen::Vector2d(target_distance_m, 0), 0.5)));
   KickRun r;
-  for (int i = 0; i < 750; ++i) {
+  for (int i = 0; i < 1500; ++i) {
     const auto t0 = std::chrono::steady_clock::now();
     robot.cycle();
     think.add(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
@@ -182,6 +182,7 @@ KickRun kick(int type, double target_distance_m, behaviors::ThinkTime& think) {
     const auto& reg = robot.player().registry();
     if (reg.current() == agent::BehaviourId::kKickTo && reg.status() == behaviors::Status::kDone) {
       r.kicked = true;
+      r.seconds = 0.02 * (i + 1);
       break;
     }
   }
@@ -265,13 +266,15 @@ int main(int argc, char** argv) {
                   g.retried, g.failed, g.lying_s, g.motion_s, g.settle_s, g.not_lying);
     }
   if (get_up_only) return 0;
-  std::printf("\n%-5s %-6s %10s %10s %12s %6s\n", "type", "kick", "target m", "dist m", "dir err deg", "fell");
+  std::printf("\n%-5s %-6s %10s %10s %12s %6s %8s\n", "type", "kick", "target m", "dist m", "dir err deg",
+              "fell", "time s");
   behaviors::ThinkTime think;
   for (int type = 0; type < 5; ++type)
     for (double target : {3.0, 12.0}) {
       const KickRun k = kick(type, target, think);
-      std::printf("%-5d %-6s %10.1f %10.2f %12.1f %6s%s\n", type, target < 5 ? "short" : "long", target, k.distance_m,
-                  k.direction_error_rad * kDeg, k.fell ? "yes" : "no", k.kicked ? "" : "  (kick not finished)");
+      std::printf("%-5d %-6s %10.1f %10.2f %12.1f %6s %8.1f%s\n", type, target < 5 ? "short" : "long", target,
+                  k.distance_m, k.direction_error_rad * kDeg, k.fell ? "yes" : "no", k.seconds,
+                  k.kicked ? "" : "  (kick not finished in 30 s)");
     }
   std::printf("\nthink time per cycle (world model + decision + skills + the in-process server round trip, %zu cycles): p50 %.3f ms, p99 %.3f ms\n",
               think.count(), 1e3 * think.quantile(0.5), 1e3 * think.quantile(0.99));

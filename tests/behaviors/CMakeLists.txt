@@ -13,6 +13,7 @@ ssl_add_test(behaviors_tests
     detour_test.cpp
     ball_approach_test.cpp
     get_up_test.cpp
+    kick_to_test.cpp
   LIBS ssl_behaviors)
 target_compile_definitions(behaviors_tests PRIVATE SSL_BEHAVIORS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 
