@@ -59,7 +59,7 @@ struct SetPiece {
 struct GameRecord {
   double game_s = 0, wall_s = 0;
   bool kicked_off = false;
-  int beamed = 0, beamed_wrong_half = 0;
+  int beamed = 0;
   std::set<PlayMode> modes;
   std::vector<SetPiece> set_pieces;
   double min_ball_x = 0, max_ball_x = 0;
@@ -119,7 +119,6 @@ GameRecord play(const Formation& formation, const std::vector<std::vector<int>>&
       for (const auto& r : monitor->state().truth().robots) {
         const bool own_half = r.side == server_bridge::Side::kLeft ? r.torso_m.x() < 0 : r.torso_m.x() > 0;
         if (!own_half) {
-          ++rec.beamed_wrong_half;
           ADD_FAILURE() << (r.side == server_bridge::Side::kLeft ? "left" : "right") << " unum " << r.unum
                         << " at x " << r.torso_m.x();
         }
