@@ -156,6 +156,9 @@ Status KickTo::step_phase(const SkillContext& ctx, SkillOutput& out) {
       }
       const auto& k = ctx.params.kicks[kick_];
       const Eigen::Vector2d want(k.ball_forward_m, left_foot_ ? k.ball_side_m : -k.ball_side_m);
+      // A kick's own tolerance tightens the judgement only: the alignment still stops at the
+      // approach's bound, since aligning tighter does not leave the ball closer (the error is
+      // made in the stop; docs/results/skills.md), it only takes longer.
       const double tolerance =
           k.placement_tolerance_m > 0 ? k.placement_tolerance_m : ctx.params.approach.kick_tolerance_m;
       const bool placed = (settled_sum_ / settled_cycles_ - want).norm() < tolerance;
