@@ -77,10 +77,8 @@ int main(int argc, char** argv) {
   const behaviors::Formation formation =
       per_team == 3 ? behaviors::load_formation(SSL_BEHAVIORS_TEST_DATA "/formation_3v3.xml")
                     : behaviors::default_formation();
-  // The 3 v 3 mix is the CI game's; the 11 is start.sh's, within the league's quotas.
   const std::vector<std::vector<int>> types =
-      per_team == 3 ? std::vector<std::vector<int>>{{0, 1, 2}, {3, 4, 0}}
-                    : std::vector<std::vector<int>>(2, {0, 0, 0, 0, 0, 1, 1, 2, 2, 3, 4});
+      per_team == 3 ? behaviors::testing::ci_game_types() : behaviors::testing::full_team_types();
   std::vector<Seat> seats;
   for (int t = 0; t < 2; ++t)
     for (int i = 0; i < per_team; ++i)

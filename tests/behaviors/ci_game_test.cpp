@@ -243,15 +243,13 @@ void expect_a_game(const GameRecord& rec, std::size_t players) {
 
 TEST(CiGame, ThreeVersusThreeInSyncMode) {
   const Formation formation = load_formation(SSL_BEHAVIORS_TEST_DATA "/formation_3v3.xml");
-  const std::vector<std::vector<int>> types{{0, 1, 2}, {3, 4, 0}};
-  const GameRecord rec = play(formation, types, 100s);
+  const GameRecord rec = play(formation, testing::ci_game_types(), 100s);
   expect_a_game(rec, 6);
 }
 
 TEST(CiGame, ElevenVersusElevenInSyncMode) {
-  // start.sh's mix, within the league's quotas, and the shipped formation with its goalie.
-  const std::vector<std::vector<int>> types(2, {0, 0, 0, 0, 0, 1, 1, 2, 2, 3, 4});
-  const GameRecord rec = play(default_formation(), types, 240s);
+  // start.sh's mix and the shipped formation with its goalie.
+  const GameRecord rec = play(default_formation(), testing::full_team_types(), 240s);
   expect_a_game(rec, 22);
 }
 

@@ -8,6 +8,7 @@
 #include <memory>
 #include <optional>
 #include <thread>
+#include <vector>
 
 #include "behaviors/player/player.hpp"
 #include "server_bridge/effector/action.hpp"
@@ -42,6 +43,13 @@ class InProcessServer {
   std::atomic<bool> stop_{false};
   std::thread thread_;
 };
+
+// The hetero types of the two teams of a game, by unum - 1: the CI game's 3 v 3 mix, and
+// agent/start.sh's 11 (TYPES there), which the league's quotas accept.
+inline std::vector<std::vector<int>> ci_game_types() { return {{0, 1, 2}, {3, 4, 0}}; }
+inline std::vector<std::vector<int>> full_team_types() {
+  return std::vector<std::vector<int>>(2, {0, 0, 0, 0, 0, 1, 1, 2, 2, 3, 4});
+}
 
 inline standin::SimulationOptions quiet_sim() {
   standin::SimulationOptions s;
