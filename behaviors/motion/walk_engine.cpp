@@ -66,7 +66,7 @@ bool WalkEngine::at_rest() const {
 
 WalkCommand WalkEngine::precise_speed() const {
   const auto& w = params_->walk;
-  return {w.max_forward_m / w.step_period_s, w.max_side_m / w.step_period_s,
+  return {w.max_forward_m / w.step_period_s, w.max_side_m / (2 * w.step_period_s),
           w.turn_in_place_rad / w.step_period_s};
 }
 
@@ -124,8 +124,10 @@ void WalkEngine::begin_step(const WalkCommand& c) {
   }
   const Gait g = gait(blend_);
   const double t = g.step_period_s;
+  // A side step takes two steps to make (one foot opens, the other closes), so each one is
+  // twice the command's distance per step.
   FootOffset want{std::clamp(c.forward_m_s * t, -w.max_backward_m, g.max_forward_m),
-                  std::clamp(c.left_m_s * t, -w.max_side_m, w.max_side_m), 0.0};
+                  std::clamp(2 * c.left_m_s * t, -w.max_side_m, w.max_side_m), 0.0};
   // In the slow gait shorter steps come twice as fast as longer ones: a stop that takes as long
   // as a start walks into whatever it stops for. (The fast gait's stop is tuned as it is.)
   const bool slowing = blend_ < 0.01 && std::abs(want.forward_m) < std::abs(step_.forward_m);
@@ -204,7 +206,11 @@ JointTargets WalkEngine::step(const WalkCommand& command, double dt, const agent
                swing_progress(single, g.swing_flat));
   support = lerp(right_swings_ ? left_start_ : right_start_, right_swings_ ? left_goal_ : right_goal_, phase_);
   // The torso leans over the support foot: the left foot supports when the right swings.
-  const double sway = (right_swings_ ? 1.0 : -1.0) * g.sway_m * std::sin(std::numbers::pi * phase_);
+  double sway = (right_swings_ ? 1.0 : -1.0) * g.sway_m * std::sin(std::numbers::pi * phase_);
+  // A side step opens one foot and closes the other. Centred between the feet, the torso moves
+  // half the step in each and stays over the support foot; left where it was, it hung a whole
+  // step outside the opened foot, and side steps wider than 2 cm walked the wrong way.
+  sway += 0.5 * (left_.left_m + right_.left_m);
   return pose(left_, right_, right_swings_ ? 0.0 : lift, right_swings_ ? lift : 0.0, sway, tilt, posture);
 }
 

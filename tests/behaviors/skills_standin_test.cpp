@@ -2,9 +2,11 @@
 // against ground truth from the trainer port.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <numbers>
 #include <string>
 
 #include "behaviors/skills/kick_to.hpp"
@@ -79,6 +81,40 @@ TEST_P(SkillsOnStandin, WalkForwardFiveSecondsWithoutFalling) {
   EXPECT_GT(lowest, 0.8) << "fell while walking";
   // From standstill, in the fast gait where the type has one (the slow gait alone makes ~0.6 m).
   EXPECT_GT(dx, SoloRobot::params_for(GetParam()).fast_walk.enabled ? 1.5 : 0.3);
+}
+
+// A field position half a metre to the side, facing the same way: walk_to steps sideways
+// there (it turns to face the way only from further off) and stops within its position
+// tolerance. Side steps used to move 2-3 cm/s, and wider ones walked the wrong way, so after
+// 10 s the robot was still 0.25 m short.
+TEST_P(SkillsOnStandin, StepsSidewaysToAPointBeside) {
+  const double tolerance = SoloRobot::params_for(GetParam()).approach.position_tolerance_m;
+  for (const double side : {0.5, -0.5}) {
+    SoloRobot robot(GetParam(), constant(Decision::stand()));
+    robot.trainer(server_bridge::trainer::play_mode(server_bridge::PlayMode::kPlayOn));
+    robot.place(-2, 0, 0);
+    robot.run(50);
+    robot.player().set_decider(constant(Decision::walk_to({{-2, side}, 0})));
+    double lowest = 1, arrived_s = -1;
+    for (int i = 0; i < 500; ++i) {
+      robot.cycle();
+      if (i % 5 != 0) continue;
+      const auto t = robot.truth();
+      lowest = std::min(lowest, t.uprightness);
+      if (arrived_s < 0 && std::hypot(t.torso_m.x() + 2, t.torso_m.y() - side) < tolerance + 0.02)
+        arrived_s = 0.02 * i;
+    }
+    const auto t = robot.truth();
+    std::printf(
+        "side step type %d toward %+.1f m: within %.2f m after %.1f s; at (%+.3f, %+.3f) m after 10 s, "
+        "heading %+.1f deg\n",
+        GetParam(), side, tolerance + 0.02, arrived_s, t.torso_m.x() + 2, t.torso_m.y(),
+        t.heading_rad * 180 / std::numbers::pi);
+    EXPECT_GT(lowest, 0.8) << "fell stepping sideways";
+    EXPECT_GE(arrived_s, 0) << "did not reach the point in 10 s";
+    EXPECT_LT(arrived_s, 7.0);
+    EXPECT_LT(std::abs(t.heading_rad), 0.3) << "it should step, not turn";
+  }
 }
 
 // Get-up from the front and from the back, after each of the pushes (each leaves the robot
