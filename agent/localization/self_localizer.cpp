@@ -56,10 +56,10 @@ void SelfLocalizer::predict(const Pose2& d) {
   update_estimate();
 }
 
-double SelfLocalizer::log_likelihood(const Pose2& pose, const FieldSightings& s) const {
+SelfLocalizer::LogLikelihood SelfLocalizer::log_likelihood(const Pose2& pose, const FieldSightings& s) const {
   const double max_penalty = -std::log(params_.outlier_floor);
   const double c = std::cos(pose.heading_rad), sn = std::sin(pose.heading_rad);
-  double ll = 0;
+  LogLikelihood ll;
   for (const auto& l : s.landmarks) {
     // Expected relative position, then the error split into range and bearing (the bearing
     // error is the cross product over both ranges: exact for small errors, no atan2).
@@ -71,7 +71,7 @@ double SelfLocalizer::log_likelihood(const Pose2& pose, const FieldSightings& s)
     const double eb = (expected.x() * l.relative.y() - expected.y() * l.relative.x()) / std::max(range * seen, 1e-6);
     const double sr = params_.landmark_range_sigma_m + params_.landmark_range_sigma_per_m * range;
     const double sb = params_.landmark_bearing_sigma_rad;
-    ll += truncated_log(er * er / (sr * sr) + eb * eb / (sb * sb), max_penalty);
+    ll.landmarks += truncated_log(er * er / (sr * sr) + eb * eb / (sb * sb), max_penalty);
   }
   const std::size_t n = std::min<std::size_t>(s.line_points.size(), static_cast<std::size_t>(params_.max_line_points));
   const std::size_t stride = n == 0 ? 1 : std::max<std::size_t>(1, s.line_points.size() / n);
@@ -80,7 +80,7 @@ double SelfLocalizer::log_likelihood(const Pose2& pose, const FieldSightings& s)
     const Eigen::Vector2d f = pose.position + Eigen::Vector2d(c * r.x() - sn * r.y(), sn * r.x() + c * r.y());
     const double e = distance_to_nearest_line(f);
     const double sl = params_.line_sigma_m + params_.line_sigma_per_m * r.norm();
-    ll += truncated_log(e * e / (sl * sl), max_penalty);
+    ll.lines += truncated_log(e * e / (sl * sl), max_penalty);
   }
   return ll;
 }
@@ -92,39 +92,51 @@ void SelfLocalizer::correct(const FieldSightings& s) {
     if (!landmark_pose) return;  // lines alone cannot tell the halves apart: wait for landmarks
     reset_to(*landmark_pose, params_.reset_xy_sigma_m, params_.reset_heading_sigma_rad);
   }
-  double quality = weigh(s);
-  low_quality_frames_ = quality < params_.kidnap_quality ? low_quality_frames_ + 1 : 0;
+  Quality quality = weigh(s);
+  // The landmarks are judged on their own as well: lines fit the point-mirrored pose as well
+  // as the true one, and where they outnumber the landmarks their fit hides a kidnap to the
+  // other half that only the landmarks' names reveal.
+  const bool misfit =
+      quality.all < params_.kidnap_quality || (landmark_pose && quality.landmarks < params_.kidnap_quality);
+  low_quality_frames_ = misfit ? low_quality_frames_ + 1 : 0;
   if (low_quality_frames_ >= params_.kidnap_frames && landmark_pose) {
     reset_to(*landmark_pose, params_.reset_xy_sigma_m, params_.reset_heading_sigma_rad);
     quality = weigh(s);
   }
-  estimate_.quality = quality;
+  estimate_.quality = quality.all;
   double sum_sq = 0;
   for (const auto& p : particles_) sum_sq += p.weight * p.weight;
   if (1.0 / sum_sq < 0.5 * static_cast<double>(particles_.size())) resample();
   update_estimate();
 }
 
-double SelfLocalizer::weigh(const FieldSightings& s) {
-  const double n_obs = static_cast<double>(
-      s.landmarks.size() + std::min<std::size_t>(s.line_points.size(), static_cast<std::size_t>(params_.max_line_points)));
+SelfLocalizer::Quality SelfLocalizer::weigh(const FieldSightings& s) {
+  const double n_landmarks = static_cast<double>(s.landmarks.size());
+  const double n_obs =
+      n_landmarks + static_cast<double>(std::min<std::size_t>(
+                        s.line_points.size(), static_cast<std::size_t>(params_.max_line_points)));
   log_w_.resize(particles_.size());
+  log_landmarks_.resize(particles_.size());
   double max_log = -1e300;
   for (std::size_t i = 0; i < particles_.size(); ++i) {
-    log_w_[i] = log_likelihood(particles_[i].pose, s);
+    const LogLikelihood ll = log_likelihood(particles_[i].pose, s);
+    log_w_[i] = ll.landmarks + ll.lines;
+    log_landmarks_[i] = ll.landmarks;
     max_log = std::max(max_log, log_w_[i]);
   }
   // Quality: the weighted mean over particles of the geometric-mean likelihood per sighting,
   // close to 1 when the particles fit (measured 0.97 on the golden See messages), near the
-  // outlier floor after a kidnap.
-  double quality = 0, total = 0;
+  // outlier floor after a kidnap; the same over the landmarks alone (1 when none is seen).
+  Quality q{0, n_landmarks > 0 ? 0.0 : 1.0};
+  double total = 0;
   for (std::size_t i = 0; i < particles_.size(); ++i) {
-    quality += particles_[i].weight * std::exp(log_w_[i] / n_obs);
+    q.all += particles_[i].weight * std::exp(log_w_[i] / n_obs);
+    if (n_landmarks > 0) q.landmarks += particles_[i].weight * std::exp(log_landmarks_[i] / n_landmarks);
     particles_[i].weight *= std::exp(log_w_[i] - max_log);
     total += particles_[i].weight;
   }
   for (auto& p : particles_) p.weight /= total;
-  return quality;
+  return q;
 }
 
 void SelfLocalizer::resample() {

@@ -74,15 +74,23 @@ class SelfLocalizer {
   const std::vector<Particle>& particles() const { return particles_; }
 
  private:
-  double log_likelihood(const Pose2& pose, const FieldSightings& s) const;
-  double weigh(const FieldSightings& s);  // multiplies in the likelihoods, returns the quality
+  // The log-likelihoods of one pose: of the landmarks and of the line points.
+  struct LogLikelihood {
+    double landmarks = 0, lines = 0;
+  };
+  LogLikelihood log_likelihood(const Pose2& pose, const FieldSightings& s) const;
+  // The fit of one See to the particles: of all sightings and of the landmarks alone.
+  struct Quality {
+    double all = 0, landmarks = 1;
+  };
+  Quality weigh(const FieldSightings& s);  // multiplies in the likelihoods
   void resample();
   void update_estimate();
 
   SelfLocalizerParams params_;
   std::vector<Particle> particles_;
   std::vector<Particle> scratch_;
-  std::vector<double> log_w_;
+  std::vector<double> log_w_, log_landmarks_;
   std::mt19937_64 rng_;
   PoseEstimate estimate_;
   int low_quality_frames_ = 0;

@@ -145,6 +145,31 @@ TEST(SelfLocalizer, RecoversFromAKidnap) {
   EXPECT_EQ(loc.estimate().resets, 2);
 }
 
+// A kidnap to the point-mirrored pose (a robot turned round at (3, 0) put back at (-3, 0)
+// facing the other goal, as a beam or the referee can): every line fits as well as before, and
+// only the landmarks, whose names tell the halves apart, say that the robot has moved. Judged
+// by all sightings together, the lines' good fit hid the landmarks' misfit and the estimate
+// stayed on the wrong half.
+TEST(SelfLocalizer, RecoversFromAKidnapToTheMirroredPose) {
+  SelfLocalizer loc;
+  testing::SyntheticVision vision(true, 21);
+  const Pose2 before{{3, 0.1}, std::numbers::pi - 0.05};
+  for (int i = 0; i < 10; ++i) loc.correct(sightings(vision, robot_at(before), Side::kLeft));
+  ASSERT_LT(position_error(loc, before.position), 0.1);
+  const Pose2 after{{-3, -0.1}, -0.05};
+  const FieldSightings first = sightings(vision, robot_at(after), Side::kLeft);
+  ASSERT_GE(first.landmarks.size(), 2u) << "the far goal and its flags are in view";
+  ASSERT_GE(first.line_points.size(), 2 * first.landmarks.size()) << "more line points than landmarks";
+  int frames = 0;
+  while (position_error(loc, after.position) > 0.1 && frames < 20) {
+    loc.correct(sightings(vision, robot_at(after), Side::kLeft));
+    ++frames;
+  }
+  std::printf("mirrored kidnap: recovered after %d vision frames\n", frames);
+  EXPECT_LE(frames, 3);
+  EXPECT_LT(heading_error(loc, after.heading_rad), 2 * kDeg);
+}
+
 TEST(SelfLocalizer, RightTeamLocalizesInItsMirroredFrame) {
   // A right-team robot at global (2, 0) facing -x is at (-2, 0) facing +x in its own frame.
   SelfLocalizer loc;
