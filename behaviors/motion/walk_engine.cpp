@@ -47,6 +47,7 @@ void WalkEngine::reset() {
   phase_ = 0;
   stepping_ = false;
   blend_ = previous_blend_ = 0;
+  in_place_ = false;
   solution_.fill(0);
   // A bent-knee start guess keeps the solver on the knee-forward branch.
   for (auto leg : {Leg::kLeft, Leg::kRight}) {
@@ -133,11 +134,12 @@ void WalkEngine::begin_step(const WalkCommand& c) {
   const bool slowing = blend_ < 0.01 && std::abs(want.forward_m) < std::abs(step_.forward_m);
   step_.forward_m = toward(step_.forward_m, want.forward_m, g.step_change_m * (slowing ? kSlowing : 1.0));
   step_.left_m = toward(step_.left_m, want.left_m, w.step_change_m);
-  // The turn per step shrinks from the on-the-spot one to the walking one as the step asked for
-  // grows toward the slow gait's longest, and is the walking one while the gait is still
-  // faster than the slow one: a wide turn in a fast gait's step falls.
-  const double stepping =
-      blend_ > 0.01 ? 1.0 : std::min(1.0, std::abs(want.forward_m) / std::max(w.max_forward_m, 1e-6));
+  // The turn per step shrinks from the on-the-spot one to the walking one as the step asked for,
+  // or the one still being walked out, grows toward the slow gait's longest, and is the walking
+  // one while the gait is still faster than the slow one: a wide turn in a fast gait's step
+  // falls, and so does one in the steps of a stop.
+  const double forward = std::max(std::abs(want.forward_m), std::abs(step_.forward_m));
+  const double stepping = blend_ > 0.01 ? 1.0 : std::min(1.0, forward / std::max(w.max_forward_m, 1e-6));
   // Walking, the turn rate is the slow gait's top one whatever the gait (a faster gait's
   // shorter steps turn less each).
   const double walking_turn = w.max_turn_rad * t / w.step_period_s;
@@ -164,6 +166,14 @@ void WalkEngine::begin_step(const WalkCommand& c) {
   const bool turn_outward = swing_is_left ? step_.yaw_rad >= 0 : step_.yaw_rad <= 0;
   swing_goal.yaw_rad = turn_outward ? step_.yaw_rad : 0;
   support_goal.yaw_rad = 0;
+  // On the spot the two feet share a turn: the swing foot opens half of it while the support
+  // foot turns the body by the other half, so neither twists more than half a turn from its
+  // place and the body turns in every step, not only while the other foot swings.
+  in_place_ = blend_ < 0.01 && std::abs(step_.forward_m) < 1e-4 && std::abs(step_.left_m) < 1e-4;
+  if (in_place_ && turn_outward) {
+    swing_goal.yaw_rad = step_.yaw_rad / 2;
+    support_goal.yaw_rad = -step_.yaw_rad / 2;
+  }
   if (swing_is_left) {
     left_goal_ = swing_goal;
     right_goal_ = support_goal;
@@ -205,6 +215,14 @@ JointTargets WalkEngine::step(const WalkCommand& command, double dt, const agent
   swing = lerp(right_swings_ ? right_start_ : left_start_, right_swings_ ? right_goal_ : left_goal_,
                swing_progress(single, g.swing_flat));
   support = lerp(right_swings_ ? left_start_ : right_start_, right_swings_ ? left_goal_ : right_goal_, phase_);
+  // Turning on the spot, the support foot turns only while the other is in the air: turning
+  // through double support too, it twisted against the foot still on the ground for a third of
+  // every step, and the turn came out at two thirds of its plan.
+  if (in_place_) {
+    const FootOffset& from = right_swings_ ? left_start_ : right_start_;
+    const FootOffset& to = right_swings_ ? left_goal_ : right_goal_;
+    support.yaw_rad = from.yaw_rad + single * (to.yaw_rad - from.yaw_rad);
+  }
   // The torso leans over the support foot: the left foot supports when the right swings.
   double sway = (right_swings_ ? 1.0 : -1.0) * g.sway_m * std::sin(std::numbers::pi * phase_);
   // A side step opens one foot and closes the other. Centred between the feet, the torso moves

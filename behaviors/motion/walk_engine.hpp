@@ -93,6 +93,7 @@ class WalkEngine {
   double phase_ = 0;               // 0..1 within the step
   bool stepping_ = false;
   double blend_ = 0, previous_blend_ = 0;  // this step's blend and the last one's
+  bool in_place_ = false;                  // this step turns on the spot (slow gait, no step)
 };
 
 }  // namespace ssl::behaviors

@@ -36,6 +36,7 @@ struct SteerLimits {
   WalkCommand precise;        // the slow gait's
   double walking_turn_rad_s;  // the turn rate a walk stepping forward may ask for
   double speed_cap_m_s;       // forward, here: a fast walk needs half a metre to stop
+  double turn_step_rad;       // the turn of one step on the spot
 };
 
 // How fast a robot `ball_distance_m` from the ball may walk toward it: slow enough near it to

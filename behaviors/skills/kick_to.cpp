@@ -78,7 +78,7 @@ Status KickTo::approach(const SkillContext& ctx, SkillOutput& out) {
     }
     if (via == staging) via = WalkTo::waypoint(w, {staging, heading}).position;
     const SteerLimits limits{max, engine_->precise_speed(), engine_->walking_turn_rad_s(),
-                             near_ball_speed((ball - self).norm(), max)};
+                             near_ball_speed((ball - self).norm(), max), engine_->params().turn_in_place_rad};
     c = steer_to(w.self.pose, via, via == staging ? std::optional<double>(heading) : std::nullopt, p.approach,
                  limits, engine_->at_rest(), steer_);
     aligned_cycles_ = 0;

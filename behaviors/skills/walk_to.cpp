@@ -26,16 +26,24 @@ WalkCommand WalkTo::command_to(const agent::Pose2& self, const agent::Pose2& tar
   const bool facing = std::abs(heading_error) < a.heading_tolerance_rad;
   if (arrived) *arrived = in_place && facing;
   WalkCommand c;
-  c.turn_rad_s = std::clamp(a.turn_gain * turn_error, -max.turn_rad_s, max.turn_rad_s);
+  // Turning a lot: turn on the spot first (it turns several times faster than a walk may curve),
+  // it is cheaper than walking a curve with the wrong heading.
+  const double straight = std::abs(turn_error) > 0.6 ? 0.0 : 1.0;
+  // On the spot at the top rate until what is left fits in one step (ball_approach.hpp's
+  // steer_to says why); a proportional command realized a fraction of itself below a radian
+  // and took 5 s to turn round.
+  c.turn_rad_s =
+      in_place || straight == 0
+          ? std::copysign(max.turn_rad_s *
+                              std::min(1.0, std::abs(turn_error) / std::max(p.walk.turn_in_place_rad, 1e-3)),
+                          turn_error)
+          : std::clamp(a.turn_gain * turn_error, -max.turn_rad_s, max.turn_rad_s);
   if (in_place) {
     if (facing) c.turn_rad_s = 0;
     return c;
   }
   const double scale = std::min(1.0, dist / std::max(a.slow_down_m, 1e-3));
   const Eigen::Vector2d dir = rel / std::max(dist, 1e-6);
-  // Turning a lot: turn on the spot first (it turns several times faster than a walk may curve),
-  // it is cheaper than walking a curve with the wrong heading.
-  const double straight = std::abs(turn_error) > 0.6 ? 0.0 : 1.0;
   const double ahead = arrival_speed(dist, a, max.forward_m_s);
   c.forward_m_s = dir.x() * straight * (dir.x() >= 0 ? ahead : scale * max.forward_m_s * 0.5);
   c.left_m_s = dir.y() * scale * straight * max.left_m_s;

@@ -48,7 +48,7 @@ TEST(LinedUp, BehindTheSpotFacingTheKickOnly) {
   EXPECT_TRUE(lined_up({-0.3, 0.1}, facing, spot, 0.0, 1.5));
 }
 
-SteerLimits limits() { return {{1.0, 0.07, 1.5}, {0.18, 0.07, 1.5}, 0.5, 1.0}; }
+SteerLimits limits() { return {{1.0, 0.07, 1.5}, {0.18, 0.07, 1.5}, 0.5, 1.0, 0.35}; }
 
 ApproachParams params() {
   ApproachParams p;
@@ -80,6 +80,11 @@ TEST(SteerTo, TurnsOnTheSpotTowardAGoalBehindAndKeepsTheWayItTurns) {
   // The goal slips to just right of straight behind: the turn goes on the same way.
   const WalkCommand again = steer_to({{0, 0}, 0}, {-2, -0.1}, std::nullopt, params(), limits(), true, s);
   EXPECT_GT(again.turn_rad_s, 0);
+  // What is left fits in one step (0.35 rad here): the step asks for what is left.
+  const WalkCommand near = steer_to({{0, 0}, 2.85}, {-2, 0.3}, std::nullopt, params(), limits(), true, s);
+  EXPECT_TRUE(s.turning);
+  const double left = agent::wrap_angle(std::atan2(0.3, -2.0) - 2.85);
+  EXPECT_NEAR(near.turn_rad_s, 1.5 * left / 0.35, 1e-9);
   // Nearly facing it: walking again.
   steer_to({{0, 0}, 3.0}, {-2, 0.3}, std::nullopt, params(), limits(), true, s);
   EXPECT_FALSE(s.turning);

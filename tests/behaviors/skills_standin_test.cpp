@@ -117,6 +117,38 @@ TEST_P(SkillsOnStandin, StepsSidewaysToAPointBeside) {
   }
 }
 
+// The same place, facing the other way: walk_to turns on the spot, at the top rate until what
+// is left fits in one step. With one foot making each step's turn, through double support too,
+// and a command proportional to the error, no type had turned round after 6 s (15-28 deg off).
+TEST_P(SkillsOnStandin, TurnsOnTheSpotToFaceBehind) {
+  SoloRobot robot(GetParam(), constant(Decision::stand()));
+  robot.trainer(server_bridge::trainer::play_mode(server_bridge::PlayMode::kPlayOn));
+  robot.place(-2, 0, 0);
+  robot.run(50);
+  robot.player().set_decider(constant(Decision::walk_to({{-2, 0}, std::numbers::pi})));
+  double lowest = 1, faced_s = -1, drift = 0;
+  for (int i = 0; i < 300; ++i) {
+    robot.cycle();
+    if (i % 5 != 0) continue;
+    const auto t = robot.truth();
+    lowest = std::min(lowest, t.uprightness);
+    drift = std::max(drift, std::hypot(t.torso_m.x() + 2, t.torso_m.y()));
+    if (faced_s < 0 && std::abs(agent::wrap_angle(t.heading_rad - std::numbers::pi)) < 0.2)
+      faced_s = 0.02 * i;
+  }
+  const double off = agent::wrap_angle(robot.truth().heading_rad - std::numbers::pi);
+  std::printf(
+      "turn type %d to face behind: within 0.2 rad after %.1f s, %.3f m from the spot at most, %+.1f deg off "
+      "after 6 s\n",
+      GetParam(), faced_s, drift, off * 180 / std::numbers::pi);
+  EXPECT_GT(lowest, 0.8) << "fell turning";
+  EXPECT_GE(faced_s, 0) << "not turned round in 6 s";
+  EXPECT_LT(faced_s, 4.0);
+  EXPECT_LT(drift, 0.2) << "it should turn on the spot, not walk";
+  EXPECT_LT(std::abs(off), SoloRobot::params_for(GetParam()).approach.heading_tolerance_rad + 0.1)
+      << "it should stop facing the way asked for";
+}
+
 // Get-up from the front and from the back, after each of the pushes (each leaves the robot
 // lying otherwise): upright again by its own fall state within 10 s, still so a second later,
 // and upright by the ground truth, after at least four of the five (bench_skills prints the
