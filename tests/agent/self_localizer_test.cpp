@@ -126,6 +126,17 @@ TEST(SelfLocalizer, LinesAloneHoldTheEstimateAgainstOdometryDrift) {
   EXPECT_LT(heading_error(loc, truth.heading_rad), 3 * kDeg);
 }
 
+// Vision frames at `after` (no odometry tells of the move) until the estimate is within 0.1 m
+// of it; 20 when it never is.
+int frames_to_recover(SelfLocalizer& loc, testing::SyntheticVision& vision, const Pose2& after) {
+  int frames = 0;
+  while (position_error(loc, after.position) > 0.1 && frames < 20) {
+    loc.correct(sightings(vision, robot_at(after), Side::kLeft));
+    ++frames;
+  }
+  return frames;
+}
+
 TEST(SelfLocalizer, RecoversFromAKidnap) {
   SelfLocalizer loc;
   testing::SyntheticVision vision(true, 9);
@@ -134,11 +145,7 @@ TEST(SelfLocalizer, RecoversFromAKidnap) {
   ASSERT_LT(position_error(loc, before.position), 0.1);
   // The referee repositions the robot 3 m away and turns it; no odometry tells of it.
   const Pose2 after{{-3, 1}, 35 * kDeg};
-  int frames = 0;
-  while (position_error(loc, after.position) > 0.1 && frames < 20) {
-    loc.correct(sightings(vision, robot_at(after), Side::kLeft));
-    ++frames;
-  }
+  const int frames = frames_to_recover(loc, vision, after);
   std::printf("kidnap: recovered after %d vision frames\n", frames);
   EXPECT_LE(frames, 3);
   EXPECT_LT(heading_error(loc, after.heading_rad), 2 * kDeg);
@@ -160,11 +167,7 @@ TEST(SelfLocalizer, RecoversFromAKidnapToTheMirroredPose) {
   const FieldSightings first = sightings(vision, robot_at(after), Side::kLeft);
   ASSERT_GE(first.landmarks.size(), 2u) << "the far goal and its flags are in view";
   ASSERT_GE(first.line_points.size(), 2 * first.landmarks.size()) << "more line points than landmarks";
-  int frames = 0;
-  while (position_error(loc, after.position) > 0.1 && frames < 20) {
-    loc.correct(sightings(vision, robot_at(after), Side::kLeft));
-    ++frames;
-  }
+  const int frames = frames_to_recover(loc, vision, after);
   std::printf("mirrored kidnap: recovered after %d vision frames\n", frames);
   EXPECT_LE(frames, 3);
   EXPECT_LT(heading_error(loc, after.heading_rad), 2 * kDeg);
