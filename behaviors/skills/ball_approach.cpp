@@ -68,14 +68,9 @@ WalkCommand steer_to(const agent::Pose2& self, const Eigen::Vector2d& goal,
     if (!state.settled) return {};  // stopping first
   }
   WalkCommand c;
-  // On the spot at the top rate until what is left fits in one step, then what is left: a turn
-  // is made over two steps, so a step asked for the whole rest stops near the heading, and a
-  // wide step asked for a small rest turns past it.
-  c.turn_rad_s =
-      state.turning ? std::copysign(limits.max.turn_rad_s *
-                                        std::min(1.0, std::abs(error) / std::max(limits.turn_step_rad, 1e-3)),
-                                    error)
-                    : std::clamp(p.turn_gain * error, -limits.max.turn_rad_s, limits.max.turn_rad_s);
+  c.turn_rad_s = state.turning
+                     ? WalkTo::on_the_spot_turn(error, limits.max.turn_rad_s, limits.turn_step_rad)
+                     : std::clamp(p.turn_gain * error, -limits.max.turn_rad_s, limits.max.turn_rad_s);
   if (std::abs(c.turn_rad_s) > 1e-3) state.turn_sign = std::copysign(1.0, c.turn_rad_s);
   if (state.turning) return c;
   if (arriving) {

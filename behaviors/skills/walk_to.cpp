@@ -29,15 +29,9 @@ WalkCommand WalkTo::command_to(const agent::Pose2& self, const agent::Pose2& tar
   // Turning a lot: turn on the spot first (it turns several times faster than a walk may curve),
   // it is cheaper than walking a curve with the wrong heading.
   const double straight = std::abs(turn_error) > 0.6 ? 0.0 : 1.0;
-  // On the spot at the top rate until what is left fits in one step (ball_approach.hpp's
-  // steer_to says why); a proportional command realized a fraction of itself below a radian
-  // and took 5 s to turn round.
-  c.turn_rad_s =
-      in_place || straight == 0
-          ? std::copysign(max.turn_rad_s *
-                              std::min(1.0, std::abs(turn_error) / std::max(p.walk.turn_in_place_rad, 1e-3)),
-                          turn_error)
-          : std::clamp(a.turn_gain * turn_error, -max.turn_rad_s, max.turn_rad_s);
+  c.turn_rad_s = in_place || straight == 0
+                     ? on_the_spot_turn(turn_error, max.turn_rad_s, p.walk.turn_in_place_rad)
+                     : std::clamp(a.turn_gain * turn_error, -max.turn_rad_s, max.turn_rad_s);
   if (in_place) {
     if (facing) c.turn_rad_s = 0;
     return c;
@@ -60,6 +54,11 @@ WalkCommand WalkTo::command_to(const agent::Pose2& self, const agent::Pose2& tar
 double WalkTo::arrival_speed(double dist_m, const ApproachParams& a, double max_forward_m_s) {
   const double at_slow_down = a.slow_down_speed_m_s > 0 ? a.slow_down_speed_m_s : max_forward_m_s;
   return std::min(max_forward_m_s, at_slow_down * dist_m / std::max(a.slow_down_m, 1e-3));
+}
+
+double WalkTo::on_the_spot_turn(double error_rad, double max_turn_rad_s, double turn_step_rad) {
+  return std::copysign(max_turn_rad_s * std::min(1.0, std::abs(error_rad) / std::max(turn_step_rad, 1e-3)),
+                       error_rad);
 }
 
 agent::Pose2 WalkTo::waypoint(const agent::WorldState& w, const agent::Pose2& target) {

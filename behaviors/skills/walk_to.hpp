@@ -23,6 +23,11 @@ class WalkTo final : public Behaviour {
   // The forward speed `dist_m` from where a walk stops: falling in proportion to the distance
   // from the approach's slow-down speed at its slow-down distance, at most the top speed.
   static double arrival_speed(double dist_m, const ApproachParams& a, double max_forward_m_s);
+  // The turn rate on the spot for `error_rad` still to turn: the top rate until what is left
+  // fits in one step of `turn_step_rad`, then what is left. A turn is made over two steps, so
+  // a command proportional to the error realized a fraction of itself below a radian, and a
+  // wide step asked for a small rest turns past it.
+  static double on_the_spot_turn(double error_rad, double max_turn_rad_s, double turn_step_rad);
   // Where to walk now on the way to `target`: the target itself, or a point beside the first
   // robot in the way (detour.hpp), to be passed facing the way there.
   static agent::Pose2 waypoint(const agent::WorldState& w, const agent::Pose2& target);
