@@ -32,6 +32,14 @@ core::Expected<Cycle, NetError> AgentConnection::receive_cycle() {
   return cycle;
 }
 
+core::Expected<Cycle, NetError> AgentConnection::receive_message() {
+  auto message = socket_->receive(options_.receive_timeout);
+  if (!message) return core::Unexpected{message.error()};
+  newest_.assign(message->data(), message->size());
+  ++cycles_received_;
+  return Cycle{newest_, 0};
+}
+
 core::Expected<core::Ok, NetError> AgentConnection::send(std::string_view payload) { return socket_->send(payload); }
 
 core::Expected<HandshakeResult, NetError> handshake(AgentConnection& connection, const HandshakeRequest& request,
@@ -45,7 +53,7 @@ core::Expected<HandshakeResult, NetError> handshake(AgentConnection& connection,
     return connection.send(message);
   };
   auto receive = [&](HandshakeResult& result) -> core::Expected<core::Ok, NetError> {
-    auto cycle = connection.receive_cycle();
+    auto cycle = connection.receive_message();
     if (!cycle) return core::Unexpected{cycle.error()};
     ++result.cycles;
     if (auto err = decoder.decode(cycle->payload, result.percept)) {

@@ -32,6 +32,9 @@ class AgentConnection {
   // Waits for a message, then takes every message already queued and keeps the newest: an
   // agent that fell behind acts on the present, not on a backlog.
   core::Expected<Cycle, NetError> receive_cycle();
+  // Waits for the next message, the oldest queued: for the handshake, whose one GS with unum
+  // and team must not be skipped.
+  core::Expected<Cycle, NetError> receive_message();
   core::Expected<core::Ok, NetError> send(std::string_view payload);
 
   bool sync_mode() const { return options_.sync_mode; }
@@ -65,9 +68,9 @@ struct HandshakeResult {
 };
 
 // scene, then init, then wait for the GS that carries unum and side (it comes once, a few
-// cycles after init). In sync mode every message carries (syn), the scene included: a client
-// that waits to hear first stalls a sync-mode server. A rejected init (team full, unum taken,
-// a third team) never gets that GS and ends in a timeout error that says so.
+// cycles after init, so every message is read, none skipped). In sync mode every message carries (syn), the
+// scene included: a client that waits to hear first stalls a sync-mode server. A rejected init (team full,
+// unum taken, a third team) never gets that GS and ends in a timeout error that says so.
 core::Expected<HandshakeResult, NetError> handshake(AgentConnection& connection, const HandshakeRequest& request,
                                                     PerceptDecoder& decoder);
 

@@ -51,6 +51,31 @@ TEST(AgentConnection, Handshake) {
   EXPECT_EQ(init, "(init (unum 0)(teamname TeamB))");
 }
 
+// The GS with unum and team comes once (protocol.md 3). An agent that falls behind in the
+// handshake finds it queued with later messages, and keeping only the newest lost it: the
+// agent waited out its deadline with a number the server had given it.
+TEST(AgentConnection, HandshakeReadsEveryQueuedMessage) {
+  FakeServer server([&](FakeConnection& c) {
+    (void)c.read_frame();
+    c.send_frame(kNoUnum);
+    (void)c.read_frame();
+    c.send_raw(encode_frame(kNoUnum) + encode_frame(kWithUnum) + encode_frame(kNoUnum) +
+               encode_frame(kNoUnum));
+    for (int i = 0; i < 100; ++i) {
+      c.send_frame(kNoUnum);
+      std::this_thread::sleep_for(10ms);
+    }
+  });
+  auto conn = AgentConnection::open(options_for(server.port()));
+  ASSERT_TRUE(conn) << conn.error().message;
+  PerceptDecoder decoder;
+  std::this_thread::sleep_for(50ms);  // the agent falls behind: the four arrive together
+  auto result = handshake(*conn, {0, 0, "TeamB", 1000ms}, decoder);
+  ASSERT_TRUE(result) << result.error().message;
+  EXPECT_EQ(result->unum, 3);
+  EXPECT_EQ(result->side, Side::kRight);
+}
+
 TEST(AgentConnection, SyncModeSendsSynFromTheFirstMessage) {
   std::vector<std::string> received;
   FakeServer server([&](FakeConnection& c) {
