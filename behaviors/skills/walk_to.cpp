@@ -28,8 +28,9 @@ WalkCommand WalkTo::command_to(const agent::Pose2& self, const agent::Pose2& tar
   WalkCommand c;
   // Turning a lot: turn on the spot first (it turns several times faster than a walk may curve),
   // it is cheaper than walking a curve with the wrong heading.
-  const double straight = std::abs(turn_error) > 0.6 ? 0.0 : 1.0;
-  c.turn_rad_s = in_place || straight == 0
+  const bool turn_first = std::abs(turn_error) > 0.6;
+  const double straight = turn_first ? 0.0 : 1.0;
+  c.turn_rad_s = in_place || turn_first
                      ? on_the_spot_turn(turn_error, max.turn_rad_s, p.walk.turn_in_place_rad)
                      : std::clamp(a.turn_gain * turn_error, -max.turn_rad_s, max.turn_rad_s);
   if (in_place) {

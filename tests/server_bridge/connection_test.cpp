@@ -61,7 +61,7 @@ TEST(AgentConnection, HandshakeReadsEveryQueuedMessage) {
     (void)c.read_frame();
     c.send_raw(encode_frame(kNoUnum) + encode_frame(kWithUnum) + encode_frame(kNoUnum) +
                encode_frame(kNoUnum));
-    for (int i = 0; i < 100; ++i) {
+    for (int i = 0; i < 30; ++i) {
       c.send_frame(kNoUnum);
       std::this_thread::sleep_for(10ms);
     }
@@ -70,7 +70,7 @@ TEST(AgentConnection, HandshakeReadsEveryQueuedMessage) {
   ASSERT_TRUE(conn) << conn.error().message;
   PerceptDecoder decoder;
   std::this_thread::sleep_for(50ms);  // the agent falls behind: the four arrive together
-  auto result = handshake(*conn, {0, 0, "TeamB", 1000ms}, decoder);
+  auto result = handshake(*conn, {0, 0, "TeamB", 250ms}, decoder);
   ASSERT_TRUE(result) << result.error().message;
   EXPECT_EQ(result->unum, 3);
   EXPECT_EQ(result->side, Side::kRight);
