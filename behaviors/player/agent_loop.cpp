@@ -42,6 +42,7 @@ AgentLoopResult run_agent(const AgentLoopOptions& options, const std::atomic<boo
     });
   }
   server_bridge::Percept percept = hs->percept;
+  server_bridge::Percept skipped_percept;  // what the messages skipped behind the newest said
   std::string message;
   int last_get_up = 0;
   bool was_down = false;
@@ -89,7 +90,7 @@ AgentLoopResult run_agent(const AgentLoopOptions& options, const std::atomic<boo
       break;
     }
     result.skipped_messages += cycle->skipped;
-    if (auto err = decoder.decode(cycle->payload, percept)) {
+    if (auto err = server_bridge::decode_cycle(*cycle, decoder, percept, skipped_percept)) {
       ++result.failed_cycles;
       log->warn("unum {}: undecodable percept: {}", result.unum, err->message);
     }

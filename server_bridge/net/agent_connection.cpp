@@ -15,6 +15,7 @@ core::Expected<Cycle, NetError> AgentConnection::receive_cycle() {
   if (!first) return core::Unexpected{first.error()};
   newest_.assign(first->data(), first->size());
   Cycle cycle;
+  std::size_t older = 0;
   for (;;) {
     auto more = socket_->poll();
     if (!more) {
@@ -23,12 +24,15 @@ core::Expected<Cycle, NetError> AgentConnection::receive_cycle() {
       return core::Unexpected{more.error()};
     }
     if (!*more) break;
+    if (older_.size() <= older) older_.emplace_back();
+    std::swap(older_[older++], newest_);
     newest_.assign((*more)->data(), (*more)->size());
-    ++cycle.skipped;
   }
+  cycle.skipped = older;
   ++cycles_received_;
   cycles_skipped_ += cycle.skipped;
   cycle.payload = newest_;
+  cycle.skipped_payloads = std::span<const std::string>(older_.data(), older);
   return cycle;
 }
 
@@ -37,7 +41,21 @@ core::Expected<Cycle, NetError> AgentConnection::receive_message() {
   if (!message) return core::Unexpected{message.error()};
   newest_.assign(message->data(), message->size());
   ++cycles_received_;
-  return Cycle{newest_, 0};
+  return Cycle{newest_, 0, {}};
+}
+
+std::optional<DecodeError> decode_cycle(const Cycle& cycle, PerceptDecoder& decoder, Percept& out,
+                                        Percept& scratch) {
+  auto err = decoder.decode(cycle.payload, out);
+  std::size_t at = 0;
+  for (const auto& older : cycle.skipped_payloads) {
+    if (older.find("(hear") == std::string::npos) continue;  // most cycles say nothing
+    if (decoder.decode(older, scratch)) continue;
+    out.heard.insert(out.heard.begin() + static_cast<std::ptrdiff_t>(at), scratch.heard.begin(),
+                     scratch.heard.end());
+    at += scratch.heard.size();
+  }
+  return err;
 }
 
 core::Expected<core::Ok, NetError> AgentConnection::send(std::string_view payload) { return socket_->send(payload); }

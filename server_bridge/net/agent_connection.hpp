@@ -4,8 +4,11 @@
 #include <chrono>
 #include <cstddef>
 #include <memory>
+#include <optional>
+#include <span>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "core/expected.hpp"
 #include "server_bridge/net/framed_socket.hpp"
@@ -23,6 +26,9 @@ struct AgentOptions {
 struct Cycle {
   std::string_view payload;  // the newest message; valid until the next receive
   std::size_t skipped = 0;   // older messages that were queued behind it and dropped
+  // Those older messages, oldest first, valid until the next receive: what they said is heard
+  // only in them (decode_cycle).
+  std::span<const std::string> skipped_payloads;
 };
 
 class AgentConnection {
@@ -49,9 +55,18 @@ class AgentConnection {
   AgentOptions options_;
   std::unique_ptr<FramedSocket> socket_;
   std::string newest_;
+  std::vector<std::string> older_;  // reused: a backlog does not allocate once seen
   std::size_t cycles_received_ = 0;
   std::size_t cycles_skipped_ = 0;
 };
+
+// Decodes the cycle's newest message into `out`, with the hear perceptors of the messages it
+// skipped ahead of its own, in the order heard: every other perceptor of an older message is
+// superseded by the newest one, but a say is heard once, in the message of its cycle. A skipped
+// message that does not decode adds nothing; the error returned is the newest message's.
+// `scratch` holds the older messages while they are read.
+std::optional<DecodeError> decode_cycle(const Cycle& cycle, PerceptDecoder& decoder, Percept& out,
+                                        Percept& scratch);
 
 struct HandshakeRequest {
   int robot_type = 0;

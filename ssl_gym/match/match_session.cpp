@@ -79,7 +79,7 @@ core::Expected<core::Ok, std::string> MatchSession::receive(Robot& r) {
   if (!c) return core::Unexpected{robot_name(r.spec) + ": receive: " + c.error().message};
   // An undecodable percept is a server fault for a training match: nothing would be learned
   // from a cycle the player cannot see.
-  if (auto err = r.decoder.decode(c->payload, r.percept)) {
+  if (auto err = server_bridge::decode_cycle(*c, r.decoder, r.percept, r.skipped_percept)) {
     return core::Unexpected{robot_name(r.spec) + ": undecodable percept: " + err->message};
   }
   if (r.phase == Phase::kInit) {

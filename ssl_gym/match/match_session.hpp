@@ -62,6 +62,7 @@ class MatchSession {
     std::optional<server_bridge::AgentConnection> connection;
     server_bridge::PerceptDecoder decoder;
     server_bridge::Percept percept;
+    server_bridge::Percept skipped_percept;  // the messages skipped behind the newest, for what they said
     std::unique_ptr<behaviors::Player> player;
     Phase phase = Phase::kScene;
     int unum = 0;

@@ -124,6 +124,49 @@ TEST(AgentConnection, MergedFramesKeepTheNewestAndSplitFramesAreJoined) {
   EXPECT_EQ(conn->cycles_skipped(), 2u);
 }
 
+// A say is heard once, in the message of its cycle (protocol.md 7). An agent that fell behind
+// keeps only the newest message, but it must still hear what the skipped ones said, in order.
+TEST(AgentConnection, ACycleHearsWhatItsSkippedMessagesSaid) {
+  FakeServer server([&](FakeConnection& c) {
+    c.send_raw(encode_frame("(time (now 1.00))(hear TeamA 0.50 20.0 first)") +
+               encode_frame("(time (now 1.02))(hear TeamA 0.52 -10.0 second)(hear TeamB 0.52 5.0 theirs)") +
+               encode_frame("(time (now 1.04))(hear broken") + encode_frame("(time (now 1.06))") +
+               encode_frame("(time (now 1.08))(hear TeamA 0.58 self mine)"));
+    (void)c.read_frame();
+    c.send_frame("(time (now 1.10))");
+    (void)c.read_frame();
+  });
+  auto conn = AgentConnection::open(options_for(server.port()));
+  ASSERT_TRUE(conn);
+  std::this_thread::sleep_for(50ms);  // all five arrive before the first receive
+  auto cycle = conn->receive_cycle();
+  ASSERT_TRUE(cycle) << cycle.error().message;
+  EXPECT_EQ(cycle->skipped, 4u);
+  ASSERT_EQ(cycle->skipped_payloads.size(), 4u);
+  EXPECT_EQ(cycle->skipped_payloads[0], "(time (now 1.00))(hear TeamA 0.50 20.0 first)");
+  PerceptDecoder decoder;
+  Percept percept, scratch;
+  EXPECT_FALSE(decode_cycle(*cycle, decoder, percept, scratch));
+  ASSERT_TRUE(percept.time_s);
+  EXPECT_DOUBLE_EQ(*percept.time_s, 1.08);  // every other perceptor is the newest message's
+  ASSERT_EQ(percept.heard.size(), 4u);      // the undecodable message adds nothing
+  EXPECT_EQ(percept.heard[0].text, "first");
+  EXPECT_EQ(percept.heard[1].text, "second");
+  EXPECT_EQ(percept.heard[2].text, "theirs");
+  EXPECT_EQ(percept.heard[2].team, "TeamB");
+  EXPECT_EQ(percept.heard[3].text, "mine");
+  EXPECT_TRUE(percept.heard[3].self);
+  // Nothing skipped: the newest message's own words only, none carried over.
+  ASSERT_TRUE(conn->send("(syn)"));
+  auto next = conn->receive_cycle();
+  ASSERT_TRUE(next) << next.error().message;
+  EXPECT_EQ(next->skipped, 0u);
+  EXPECT_TRUE(next->skipped_payloads.empty());
+  EXPECT_FALSE(decode_cycle(*next, decoder, percept, scratch));
+  EXPECT_TRUE(percept.heard.empty());
+  ASSERT_TRUE(conn->send("(syn)"));
+}
+
 TEST(AgentConnection, ServerClosingMidMessageIsReported) {
   FakeServer server([&](FakeConnection& c) {
     c.send_raw(encode_frame("(time (now 1.00))").substr(0, 9));
