@@ -144,7 +144,14 @@ void WalkEngine::begin_step(const WalkCommand& c) {
   // shorter steps turn less each).
   const double walking_turn = w.max_turn_rad * t / w.step_period_s;
   const double max_turn = w.turn_in_place_rad + stepping * (walking_turn - w.turn_in_place_rad);
-  want.yaw_rad = std::clamp(c.turn_rad_s * t, -max_turn, max_turn);
+  // Walking, a turn takes two steps, as a side step does (one foot opens, the body turns over
+  // it in the next): a step of the slow gait asks for twice the command's turn. The fast gaits
+  // keep the turn per step they were tuned with (in games they fell more with twice that), and
+  // on the spot the feet share each step's turn, which the commands there are made for.
+  const bool walking = std::abs(want.forward_m) > 1e-4 || std::abs(want.left_m) > 1e-4 ||
+                       std::abs(step_.forward_m) > 1e-4 || std::abs(step_.left_m) > 1e-4;
+  const double steps_per_turn = walking ? 2.0 - blend_ : 1.0;
+  want.yaw_rad = std::clamp(steps_per_turn * c.turn_rad_s * t, -max_turn, max_turn);
   step_.yaw_rad = std::clamp(toward(step_.yaw_rad, want.yaw_rad, max_turn * 0.5), -max_turn, max_turn);
   // Side steps and turns open the legs first: the foot on the side of the motion swings, so
   // the feet never cross.

@@ -14,7 +14,9 @@ constexpr double kRadius = 0.45;     // the circle round the ball a robot walks 
 constexpr double kClearance = 0.22;  // the torso's half width, the ball's radius and a margin
 constexpr double kLeadRad = 0.9;     // past the tangent point: the next point is never at the feet
 constexpr double kArriveM = 0.25;    // from here on a goal's final heading is turned to
-constexpr double kTurnOnSpotRad = 0.3, kWalkAgainRad = 0.1;
+// Off the way by more than this, a robot stops and turns on the spot: on the way, where the walk
+// may curve out a smaller error as it goes, and arriving, where the heading is the kick's.
+constexpr double kCurveUpToRad = 0.45, kTurnOnSpotRad = 0.3, kWalkAgainRad = 0.1;
 constexpr double kPassSpeed = 0.3;  // m/s through a point on the way
 
 }  // namespace
@@ -58,7 +60,7 @@ WalkCommand steer_to(const agent::Pose2& self, const Eigen::Vector2d& goal,
   if (state.turning && state.turn_sign != 0 && std::abs(error) > 2.6 &&
       std::copysign(1.0, error) != state.turn_sign)
     error = state.turn_sign * (2 * std::numbers::pi - std::abs(error));
-  if (std::abs(error) > kTurnOnSpotRad && !state.turning) {
+  if (std::abs(error) > (arriving ? kTurnOnSpotRad : kCurveUpToRad) && !state.turning) {
     state.turning = true;
     state.settled = walk_at_rest;
   }

@@ -91,8 +91,11 @@ Status KickTo::approach(const SkillContext& ctx, SkillOutput& out) {
     const Eigen::Vector2d err = w.ball.relative - want;
     const auto precise = engine_->precise_speed();
     // Straight on and well off: a few steps of the faster gait; the last centimetres in the
-    // slow one, which places the feet precisely.
-    const bool straight = std::abs(err.y()) < 0.04 && std::abs(heading_error) < 0.15;
+    // slow one, which places the feet precisely. Far behind, "straight on" allows more of a
+    // sideways and heading error, which the steps in correct as they go (in the slow gait
+    // alone, the last half metre took up to 7 s).
+    const double far = std::max(0.0, err.x() - 0.1);
+    const bool straight = std::abs(err.y()) < 0.04 + 0.25 * far && std::abs(heading_error) < 0.15 + 0.3 * far;
     const double ahead = straight && err.x() > 0.1 ? kLastStretchSpeed : precise.forward_m_s * 0.6;
     c.forward_m_s = std::clamp(1.5 * err.x(), -precise.forward_m_s * 0.5, ahead);
     c.left_m_s = std::clamp(2.0 * err.y(), -precise.left_m_s, precise.left_m_s);

@@ -198,11 +198,11 @@ KickRun kick(int type, double target_distance_m, behaviors::ThinkTime& think) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  // "walk" or "get_up": that table only (for tuning with SSL_SKILLS_DIR, see solo_robot.hpp);
+  // "walk", "curve" or "get_up": that table only (for tuning with SSL_SKILLS_DIR, see solo_robot.hpp);
   // "get_up other": the get-up table after the twelve pushes the tuner never uses; "get_up
   // side": after the five pushes turned sideways, onto the left and the right side.
   const std::string_view only = argc > 1 ? std::string_view(argv[1]) : std::string_view();
-  const bool walk_only = only == "walk", get_up_only = only == "get_up";
+  const bool walk_only = only == "walk", get_up_only = only == "get_up", curve_only = only == "curve";
   const bool other_pushes = get_up_only && argc > 2 && std::string_view(argv[2]) == "other";
   const bool sideways = get_up_only && argc > 2 && std::string_view(argv[2]) == "side";
   const std::span<const behaviors::testing::Push> pushes =
@@ -210,7 +210,7 @@ int main(int argc, char** argv) {
                    : std::span<const behaviors::testing::Push>(behaviors::testing::kPushes);
   constexpr double kDeg = 180 / std::numbers::pi;
   std::printf("bench_skills: on the in-process stand-in, ground truth from the trainer port\n\n");
-  if (!get_up_only) {
+  if (!get_up_only && !curve_only) {
     std::printf("%-5s %10s %10s %10s %12s %8s %8s %8s %8s\n", "type", "fwd m/s", "side m/s", "turn deg/s",
                 "falls/min", "loc p50", "loc p90", "hdg p50", "hdg p90");
     for (int type = 0; type < 5; ++type) {
@@ -248,6 +248,28 @@ int main(int argc, char** argv) {
         " position median and p90 in m, heading median and p90 in degrees)\n");
   }
   if (walk_only) return 0;
+  if (curve_only) {
+    // Turning while walking in the slow gait, as a kick's alignment and the last stretch to
+    // the ball ask for it: the heading the walk really turns against the command.
+    std::printf(
+        "\nslow walk while turning, 8 s each from standstill: forward m/s, turn deg/s (asked for: forward, "
+        "turn)\n");
+    std::printf("%-5s", "type");
+    const std::pair<double, double> asks[] = {{0.05, 0.3}, {0.1, 0.3}, {0.1, 0.5}, {0.18, 0.3}, {0.18, 0.5}};
+    for (const auto& [f, t] : asks) std::printf("  %5.2f,%4.0f:  fwd  turn", f, t * kDeg);
+    std::printf("\n");
+    for (int type = 0; type < 5; ++type) {
+      std::printf("%-5d", type);
+      int falls = 0;
+      for (const auto& [f, t] : asks) {
+        const WalkRun r = walk(type, {f, 0, t}, 8);
+        falls += r.falls;
+        std::printf("  %12s %4.3f %5.1f", "", r.forward_m / 8, r.turn_rad / 8 * kDeg);
+      }
+      std::printf("  falls %d\n", falls);
+    }
+    return 0;
+  }
   std::printf(
       "\nget-up after %zu pushes each, from lying to standing (s): median, slowest; pushes that needed a\n"
       "second attempt, and that were not up within 10 s; the medians of the get-up's phases (s): lying\n"

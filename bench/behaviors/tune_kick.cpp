@@ -243,17 +243,40 @@ Outcome attempt(SoloRobot& robot, const behaviors::SkillParams& params, const Ki
     std::printf("\n");
   }
   gains = &k.control;
+  // --trace: how the ball left the foot: its speed over the ground over its first 0.1 s of
+  // flight, and the top of its flight, which say whether a kick rolls the ball or lifts it.
+  // (The ground truth may repeat a cycle's position, so the speed is over a span.)
+  double top_z = 0, elapsed = 0, launched_at = -1, launch_speed = 0;
+  Eigen::Vector3d launch_from = Eigen::Vector3d::Zero();
+  auto watch_ball = [&] {
+    elapsed += 0.02;
+    const auto b = robot.ball_truth();
+    if (!b) return;
+    top_z = std::max(top_z, b->z());
+    const double moved = (b->head<2>() - placed).norm();
+    if (launched_at < 0 && moved > 0.01) {
+      launched_at = elapsed;
+      launch_from = *b;
+    } else if (launched_at >= 0 && launch_speed == 0 && elapsed - launched_at > 0.099) {
+      launch_speed = (*b - launch_from).head<2>().norm() / (elapsed - launched_at);
+    }
+  };
   if (k.foot_frames.empty()) {
     behaviors::KeyframePlayer player;
     player.start(k.motion, robot.player().world().self.joints);
-    while (!player.done()) act([&] { return player.step(0.02); });
+    while (!player.done()) {
+      act([&] { return player.step(0.02); });
+      watch_ball();
+    }
   } else {
-    for (double t = 0.02; t < behaviors::total_s(k.foot_frames) + 0.02; t += 0.02)
+    for (double t = 0.02; t < behaviors::total_s(k.foot_frames) + 0.02; t += 0.02) {
       act([&] {
         return engine.foot_pose(
             behaviors::foot_kick_pose(k.foot_frames, t, left ? behaviors::Leg::kLeft : behaviors::Leg::kRight),
             robot.player().world().self.tilt);
       });
+      watch_ball();
+    }
   }
   if (g_trace) std::printf("  settled uprightness %.2f; after the kick %.2f\n", t0.uprightness, robot.truth().uprightness);
   gains = &params.control;
@@ -262,6 +285,7 @@ Outcome attempt(SoloRobot& robot, const behaviors::SkillParams& params, const Ki
   double lowest = robot.truth().uprightness;
   for (int i = 0; i < 300; ++i) {
     act(stand);
+    if (i < 50) watch_ball();
     if (i % 10 == 9) {
       const auto b = robot.ball_truth();
       lowest = std::min(lowest, robot.truth().uprightness);
@@ -271,6 +295,11 @@ Outcome attempt(SoloRobot& robot, const behaviors::SkillParams& params, const Ki
       if (still && i > 60) break;
     }
   }
+  if (g_trace)
+    std::printf(
+        "  ball: %.2f m/s over the ground in its first 0.1 s, from %.2f s into the kick; top of its flight "
+        "%.3f m (its centre; 0.042 lying)\n",
+        launch_speed, launched_at, top_z);
   o.fell = lowest < 0.6;
   o.distance_m = last.x() - placed.x();
   o.side_m = (last.y() - placed.y()) * (left ? -1 : 1);  // toward the support foot's side

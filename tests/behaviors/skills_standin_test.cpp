@@ -149,6 +149,48 @@ TEST_P(SkillsOnStandin, TurnsOnTheSpotToFaceBehind) {
       << "it should stop facing the way asked for";
 }
 
+// The slow gait asked to walk and turn, as a kick's alignment asks it: a turn takes two steps
+// (one foot opens, the body turns over it in the next), and when each step asked for the
+// command's turn over one step, a slow walk turned at a third of the rate asked for (about 6
+// deg/s of 17).
+TEST_P(SkillsOnStandin, TurnsWhileWalkingSlowly) {
+  SoloRobot robot(GetParam(), constant(Decision::stand()));
+  robot.trainer(server_bridge::trainer::play_mode(server_bridge::PlayMode::kPlayOn));
+  robot.place(-6, 0, 0);
+  robot.run(25);
+  const auto& params = SoloRobot::params_for(GetParam());
+  const agent::ForwardKinematics fk(robot.player().model());
+  WalkEngine engine(fk, params);
+  const WalkCommand command{0.1, 0, 0.3};
+  ControlHistory control;
+  const auto start = robot.truth();
+  double heading = start.heading_rad, turned = 0, lowest = 1;
+  for (int i = 0; i < 300; ++i) {
+    robot.cycle_with([&] {
+      const auto& w = robot.player().world();
+      server_bridge::Action a;
+      write_commands(track(engine.step(command, 0.02, w.self.tilt), w.self.joints, robot.player().model(),
+                           params.walk_control, control),
+                     robot.player().model(), a);
+      return a;
+    });
+    if (i % 5 != 4) continue;
+    const auto t = robot.truth();
+    turned += agent::wrap_angle(t.heading_rad - heading);
+    heading = t.heading_rad;
+    lowest = std::min(lowest, t.uprightness);
+  }
+  const auto end = robot.truth();
+  const double walked = std::hypot(end.torso_m.x() - start.torso_m.x(), end.torso_m.y() - start.torso_m.y());
+  std::printf("slow walk type %d asked for 0.1 m/s and %.1f deg/s: turned %.1f deg/s, walked %.3f m/s\n",
+              GetParam(), command.turn_rad_s * 180 / std::numbers::pi, turned / 6 * 180 / std::numbers::pi,
+              walked / 6);
+  EXPECT_GT(lowest, 0.8) << "fell";
+  EXPECT_GT(turned / 6, 0.6 * command.turn_rad_s) << "turned far less than asked";
+  EXPECT_LT(turned / 6, 1.2 * command.turn_rad_s) << "turned far more than asked";
+  EXPECT_GT(walked / 6, 0.04) << "it should walk while it turns";
+}
+
 // Get-up from the front and from the back, after each of the pushes (each leaves the robot
 // lying otherwise): upright again by its own fall state within 10 s, still so a second later,
 // and upright by the ground truth, after at least four of the five (bench_skills prints the
