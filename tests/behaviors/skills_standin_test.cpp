@@ -83,6 +83,26 @@ TEST_P(SkillsOnStandin, WalkForwardFiveSecondsWithoutFalling) {
   EXPECT_GT(dx, SoloRobot::params_for(GetParam()).fast_walk.enabled ? 1.5 : 0.3);
 }
 
+// A robot that has just joined stands with straight legs; beamed so, the longer legs reach into
+// the ground at the beam's torso height (0.4 m) and the contact throws the robot. Type 3 landed
+// leaning back and fell on its back in every game, about 1.5 s after its beam.
+TEST_P(SkillsOnStandin, StaysUprightWhenBeamedStraightAfterJoining) {
+  SoloRobot robot(GetParam(), constant(Decision{BehaviourId::kBeam, {{-5, 1}, 0.5}, 0, {}}));
+  double lowest = 1;
+  bool believed_fallen = false;
+  for (int i = 0; i < 200; ++i) {
+    robot.cycle();
+    if (agent::is_fallen(robot.player().world().self.fall)) believed_fallen = true;
+    if (i % 5 == 4) lowest = std::min(lowest, robot.truth().uprightness);
+  }
+  const auto t = robot.truth();
+  std::printf("beamed after joining, type %d: uprightness min %.3f, at (%.2f, %.2f) facing %.2f rad\n",
+              GetParam(), lowest, t.torso_m.x(), t.torso_m.y(), t.heading_rad);
+  EXPECT_GT(lowest, 0.8) << "fell after the beam";
+  EXPECT_FALSE(believed_fallen);
+  EXPECT_LT(std::hypot(t.torso_m.x() + 5, t.torso_m.y() - 1), 0.2) << "not where it beamed to";
+}
+
 // A field position half a metre to the side, facing the same way: walk_to steps sideways
 // there (it turns to face the way only from further off) and stops within its position
 // tolerance. Side steps used to move 2-3 cm/s, and wider ones walked the wrong way, so after
