@@ -14,13 +14,14 @@ class Stand final : public Behaviour {
   void retarget(const agent::Decision& d) override { target_ = d.target; }
   Status step(const SkillContext& ctx, SkillOutput& out) override;
   bool abortable() const override { return true; }
+
+ private:
   // Both knees within kLegsReadyRad of the stand's targets.
   static bool legs_hold_the_stand(const agent::WorldState& w, const JointTargets& targets);
   static constexpr double kLegsReadyRad = 0.1;
   static constexpr int kSettleCycles = 2;    // after the first beam, before the second
   static constexpr int kMaxWaitCycles = 50;  // for knees that do not get there
 
- private:
   WalkEngine* engine_;
   bool beam_;
   agent::Pose2 target_;
