@@ -72,14 +72,8 @@ WalkRun walk(int type, const behaviors::WalkCommand& cmd, double seconds, Locali
   for (int i = 0; i < cycles; ++i) {
     // The action is made after the player has perceived the cycle, as the skills make it, with
     // the walk's controller, as the player uses it for the walk.
-    robot.cycle_with([&] {
-      const auto& w = robot.player().world();
-      server_bridge::Action a;
-      behaviors::write_commands(behaviors::track(engine.step(cmd, 0.02, w.self.tilt), w.self.joints,
-                                                 robot.player().model(), params.walk_control, control),
-                                robot.player().model(), a);
-      return a;
-    });
+    robot.cycle_tracked([&] { return engine.step(cmd, 0.02, robot.player().world().self.tilt); },
+                        params.walk_control, control);
     if (i % 10 == 0) {
       const auto& w = robot.player().world();
       const auto t = robot.truth();
@@ -98,16 +92,9 @@ WalkRun walk(int type, const behaviors::WalkCommand& cmd, double seconds, Locali
         engine.reset();
         // It lands in whatever pose it fell in: a second of standing first, outside the walk's
         // time, so that the next fall counted is the gait's and not the landing's.
-        for (int k = 0; k < 50; ++k) {
-          robot.cycle_with([&] {
-            const auto& now = robot.player().world();
-            server_bridge::Action a;
-            behaviors::write_commands(behaviors::track(engine.stand_pose(now.self.tilt), now.self.joints,
-                                                       robot.player().model(), params.control, control),
-                                      robot.player().model(), a);
-            return a;
-          });
-        }
+        for (int k = 0; k < 50; ++k)
+          robot.cycle_tracked([&] { return engine.stand_pose(robot.player().world().self.tilt); },
+                              params.control, control);
       }
       down = now_down;
     }

@@ -166,16 +166,7 @@ Trial walk(SoloRobot& robot, const SkillParams& p, const behaviors::WalkCommand&
   robot.place(-8, 0, 0);
   // The targets are made after the player has perceived the cycle, as the skills make them.
   behaviors::ControlHistory control;
-  auto act = [&](auto&& make_targets) {
-    robot.cycle_with([&] {
-      const behaviors::JointTargets t = make_targets();
-      server_bridge::Action a;
-      behaviors::write_commands(behaviors::track(t, robot.player().world().self.joints,
-                                                 robot.player().model(), p.walk_control, control),
-                                robot.player().model(), a);
-      return a;
-    });
-  };
+  auto act = [&](auto&& make_targets) { robot.cycle_tracked(make_targets, p.walk_control, control); };
   // The head scans all the time, as the player's head scan has it do while standing and walking:
   // its swing is a push the gait has to stand.
   behaviors::HeadScan scan;

@@ -83,9 +83,10 @@ struct HandshakeResult {
 };
 
 // scene, then init, then wait for the GS that carries unum and side (it comes once, a few
-// cycles after init, so every message is read, none skipped). In sync mode every message carries (syn), the
-// scene included: a client that waits to hear first stalls a sync-mode server. A rejected init (team full,
-// unum taken, a third team) never gets that GS and ends in a timeout error that says so.
+// cycles after init, so every message is read, none skipped). In sync mode every message
+// carries (syn), the scene included: a client that waits to hear first stalls a sync-mode
+// server. A rejected init (team full, unum taken, a third team) never gets that GS and ends in
+// a timeout error that says so.
 core::Expected<HandshakeResult, NetError> handshake(AgentConnection& connection, const HandshakeRequest& request,
                                                     PerceptDecoder& decoder);
 

@@ -186,14 +186,8 @@ TEST_P(SkillsOnStandin, TurnsWhileWalkingSlowly) {
   const auto start = robot.truth();
   double heading = start.heading_rad, turned = 0, lowest = 1;
   for (int i = 0; i < 300; ++i) {
-    robot.cycle_with([&] {
-      const auto& w = robot.player().world();
-      server_bridge::Action a;
-      write_commands(track(engine.step(command, 0.02, w.self.tilt), w.self.joints, robot.player().model(),
-                           params.walk_control, control),
-                     robot.player().model(), a);
-      return a;
-    });
+    robot.cycle_tracked([&] { return engine.step(command, 0.02, robot.player().world().self.tilt); },
+                        params.walk_control, control);
     if (i % 5 != 4) continue;
     const auto t = robot.truth();
     turned += agent::wrap_angle(t.heading_rad - heading);

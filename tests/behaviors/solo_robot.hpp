@@ -10,6 +10,7 @@
 #include <thread>
 #include <vector>
 
+#include "behaviors/motion/joint_targets.hpp"
 #include "behaviors/player/player.hpp"
 #include "server_bridge/effector/action.hpp"
 #include "server_bridge/net/agent_connection.hpp"
@@ -104,6 +105,18 @@ class SoloRobot {
   void cycle_with(Make&& make) {
     player_.think(percept_);
     send_and_receive(make());
+  }
+  // cycle_with for joint targets: `make_targets` (after the player has perceived the cycle)
+  // tracked by the controller `gains`, as the player's skills are.
+  template <class MakeTargets>
+  void cycle_tracked(MakeTargets&& make_targets, const ControlGains& gains, ControlHistory& history) {
+    cycle_with([&] {
+      const JointTargets t = make_targets();
+      server_bridge::Action a;
+      write_commands(track(t, player_.world().self.joints, player_.model(), gains, history), player_.model(),
+                     a);
+      return a;
+    });
   }
   void run(int cycles) {
     for (int i = 0; i < cycles; ++i) cycle();
