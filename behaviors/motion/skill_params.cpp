@@ -96,6 +96,8 @@ SkillParams read(const core::XmlDocument& doc) {
     q.blend_per_step = f.get_in<double>("blend_per_step", 0.01, 1.0);
     q.swing_flat = f.get_in_or<double>("swing_flat", 0.0, 0.95, 0.0);
     q.arm_swing_rad_per_m = f.get_in_or<double>("arm_swing_rad_per_m", -20.0, 20.0, 0.0);
+    q.toe_off_rad = f.get_in_or<double>("toe_off_deg", 0.0, 40.0, 0.0) * std::numbers::pi / 180;
+    q.toe_off_share = f.get_in_or<double>("toe_off_share", 0.05, 1.0, 0.3);
   }
   const auto h = root.child("head");
   p.head.scan_amplitude_rad = rad(h, "scan_amplitude_deg");

@@ -33,10 +33,27 @@ double toward(double from, double to, double max_change) {
   return from + std::clamp(to - from, -max_change, max_change);
 }
 
+// The edge a foot rolling off its heel turns about, in the foot body's frame at spawn (where
+// every body is axis-aligned, +y forward), at the sole's height: the front edge of the foot
+// box, or on type 4 the toe joint's axis, so that the toe stays flat on the ground while the
+// foot turns about it.
+Eigen::Vector3d front_edge(const agent::ForwardKinematics& fk, int foot, server_bridge::JointId toe) {
+  const auto& m = fk.model();
+  const auto& f = m.bodies[static_cast<std::size_t>(foot)];
+  const double sole = -f.box_size_m.z() / 2;
+  if (const auto* j = m.joint(toe)) return {0, j->anchor_m.y() - f.centre_m.y(), sole};
+  return {0, f.box_size_m.y() / 2, sole};
+}
+
 }  // namespace
 
 WalkEngine::WalkEngine(const agent::ForwardKinematics& fk, const SkillParams& params)
-    : ik_(fk), params_(&params), spawn_left_(ik_.spawn_foot(Leg::kLeft)), spawn_right_(ik_.spawn_foot(Leg::kRight)) {
+    : ik_(fk),
+      params_(&params),
+      spawn_left_(ik_.spawn_foot(Leg::kLeft)),
+      spawn_right_(ik_.spawn_foot(Leg::kRight)),
+      front_edge_left_(front_edge(fk, fk.left_foot_body(), JointId::kLToe)),
+      front_edge_right_(front_edge(fk, fk.right_foot_body(), JointId::kRToe)) {
   reset();
 }
 
@@ -48,6 +65,7 @@ void WalkEngine::reset() {
   stepping_ = false;
   blend_ = previous_blend_ = 0;
   in_place_ = false;
+  roll_left_ = roll_right_ = swing_roll_start_ = 0;
   solution_.fill(0);
   // A bent-knee start guess keeps the solver on the knee-forward branch.
   for (auto leg : {Leg::kLeft, Leg::kRight}) {
@@ -93,7 +111,9 @@ WalkEngine::Gait WalkEngine::gait(double b) const {
                   p.foot_spread_m,
                   p.torso_lean_rad,
                   0.0,
-                  0.0};
+                  0.0,
+                  0.0,
+                  params_->fast_walk.toe_off_share};
   const auto& f = params_->fast_walk;
   if (!f.enabled || b <= 0) return slow;
   auto mix = [b](double a, double c) { return a + b * (c - a); };
@@ -109,7 +129,9 @@ WalkEngine::Gait WalkEngine::gait(double b) const {
           mix(slow.foot_spread_m, f.foot_spread_m),
           mix(slow.torso_lean_rad, f.torso_lean_rad),
           mix(slow.swing_flat, f.swing_flat),
-          mix(slow.arm_swing_rad_per_m, f.arm_swing_rad_per_m)};
+          mix(slow.arm_swing_rad_per_m, f.arm_swing_rad_per_m),
+          mix(slow.toe_off_rad, f.toe_off_rad),
+          f.toe_off_share};
 }
 
 void WalkEngine::begin_step(const WalkCommand& c) {
@@ -160,6 +182,7 @@ void WalkEngine::begin_step(const WalkCommand& c) {
   else right_swings_ = !right_swings_;
   left_start_ = left_;
   right_start_ = right_;
+  swing_roll_start_ = right_swings_ ? roll_right_ : roll_left_;
   const FootOffset half{step_.forward_m / 2, step_.left_m / 2, step_.yaw_rad / 2};
   const FootOffset minus{-half.forward_m, -half.left_m, -half.yaw_rad};
   // Lateral and turn offsets are only ever opened outward by the foot on that side (the hip
@@ -236,7 +259,16 @@ JointTargets WalkEngine::step(const WalkCommand& command, double dt, const agent
   // half the step in each and stays over the support foot; left where it was, it hung a whole
   // step outside the opened foot, and side steps wider than 2 cm walked the wrong way.
   sway += 0.5 * (left_.left_m + right_.left_m);
-  return pose(left_, right_, right_swings_ ? 0.0 : lift, right_swings_ ? lift : 0.0, sway, tilt, posture);
+  // Rolling off the heel: the support foot of a forward step over the step's last stretch,
+  // the swing foot back to flat by the middle of its swing.
+  const double reach = std::clamp(step_.forward_m / std::max(g.max_forward_m, 1e-6), 0.0, 1.0);
+  const double share = std::max(g.toe_off_share, 1e-3);
+  double& support_roll = right_swings_ ? roll_left_ : roll_right_;
+  double& swing_roll = right_swings_ ? roll_right_ : roll_left_;
+  support_roll = -g.toe_off_rad * reach * ease((phase_ - (1 - share)) / share);
+  swing_roll = swing_roll_start_ * (1 - ease(2 * single));
+  return pose(left_, right_, right_swings_ ? 0.0 : lift, right_swings_ ? lift : 0.0, sway, tilt, posture, 0.0,
+              0.0, roll_left_, roll_right_);
 }
 
 JointTargets WalkEngine::stand_pose(const agent::TorsoTilt& tilt) { return pose({}, {}, 0, 0, 0, tilt, gait(0)); }
@@ -248,29 +280,44 @@ JointTargets WalkEngine::foot_pose(const FootKickPose& p, const agent::TorsoTilt
               p.sway_m, tilt, g, p.left_pitch_rad, p.right_pitch_rad);
 }
 
-JointTargets WalkEngine::pose(const FootOffset& left, const FootOffset& right, double lift_left_m, double lift_right_m,
-                              double sway_m, const agent::TorsoTilt& tilt, const Gait& g, double pitch_left_rad,
-                              double pitch_right_rad) {
+JointTargets WalkEngine::pose(const FootOffset& left, const FootOffset& right, double lift_left_m,
+                              double lift_right_m, double sway_m, const agent::TorsoTilt& tilt, const Gait& g,
+                              double pitch_left_rad, double pitch_right_rad, double roll_left_rad,
+                              double roll_right_rad) {
   const auto& p = params_->posture;
   // Foot poses in a level frame at the torso (x right, y forward, z up, the torso frame of
   // spawn), then tilted by the wanted lean into the torso frame.
   const Eigen::Matrix3d lean(Eigen::AngleAxisd(g.torso_lean_rad, Eigen::Vector3d::UnitX()));
-  auto foot = [&](const Eigen::Isometry3d& spawn, const FootOffset& off, double side, double lift, double pitch) {
+  // `roll` pitches the foot about the front edge of its sole (`edge`) rather than its centre.
+  auto foot = [&](const Eigen::Isometry3d& spawn, const FootOffset& off, double side, double lift,
+                  double pitch, double roll, const Eigen::Vector3d& edge) {
     Eigen::Vector3d pos = spawn.translation();
     pos.x() += side * g.foot_spread_m - off.left_m + sway_m;
     pos.y() += g.foot_forward_m + off.forward_m;
     pos.z() = -g.foot_height_m + lift;
+    const Eigen::Matrix3d yaw = Eigen::AngleAxisd(off.yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    const Eigen::Matrix3d rolled = Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()).toRotationMatrix();
+    pos += yaw * (edge - rolled * edge);
     Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-    t.linear() = lean * Eigen::AngleAxisd(off.yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix() *
-                 Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitX()).toRotationMatrix();
+    t.linear() = lean * yaw * Eigen::AngleAxisd(pitch + roll, Eigen::Vector3d::UnitX()).toRotationMatrix();
     t.translation() = lean * pos;
     return t;
   };
-  ik_.solve(Leg::kLeft, foot(spawn_left_, left, -1, lift_left_m, pitch_left_rad), solution_, 8);
-  ik_.solve(Leg::kRight, foot(spawn_right_, right, 1, lift_right_m, pitch_right_rad), solution_, 8);
+  ik_.solve(Leg::kLeft,
+            foot(spawn_left_, left, -1, lift_left_m, pitch_left_rad, roll_left_rad, front_edge_left_),
+            solution_, 8);
+  ik_.solve(Leg::kRight,
+            foot(spawn_right_, right, 1, lift_right_m, pitch_right_rad, roll_right_rad, front_edge_right_),
+            solution_, 8);
   JointTargets t;
   for (auto leg : {Leg::kLeft, Leg::kRight})
     for (auto j : leg_joints(leg)) t[j] = solution_[server_bridge::index_of(j)];
+  // Toes (type 4) stay flat on the ground while the foot rolls about them. A gait that never
+  // rolls sets no toe target, as before, so its toes are held still wherever they are.
+  if (params_->fast_walk.toe_off_rad > 0 && ik_.fk().model().has_joint(JointId::kLToe)) {
+    t[JointId::kLToe] = -roll_left_rad;
+    t[JointId::kRToe] = -roll_right_rad;
+  }
   // Balance: a torso pitched further forward than wanted (pitch > 0 is forward) is caught by the
   // ankles, whose positive pitch turns the shank back over a flat foot.
   const double pitch_error = tilt.pitch_rad() - g.torso_lean_rad;

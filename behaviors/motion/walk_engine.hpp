@@ -73,18 +73,22 @@ class WalkEngine {
   struct Gait {
     double step_period_s, double_support, lift_m, sway_m, max_forward_m, step_change_m, balance_gain;
     double foot_height_m, foot_forward_m, foot_spread_m, torso_lean_rad, swing_flat, arm_swing_rad_per_m;
+    double toe_off_rad, toe_off_share;
   };
   Gait gait(double b) const;
 
   JointTargets pose(const FootOffset& left, const FootOffset& right, double lift_left_m, double lift_right_m,
                     double sway_m, const agent::TorsoTilt& tilt, const Gait& g, double pitch_left_rad = 0,
-                    double pitch_right_rad = 0);
+                    double pitch_right_rad = 0, double roll_left_rad = 0, double roll_right_rad = 0);
   void begin_step(const WalkCommand& command);
 
   LegIk ik_;
   const SkillParams* params_;
   WalkCommand last_command_;
   Eigen::Isometry3d spawn_left_, spawn_right_;
+  // The front edge of each sole (of the toe on type 4), in its foot body's frame: what a foot
+  // rolling off its heel turns about.
+  Eigen::Vector3d front_edge_left_, front_edge_right_;
   agent::JointAngles solution_{};  // last IK result, the next start guess
   FootOffset left_, right_;        // now
   FootOffset left_start_, right_start_, left_goal_, right_goal_;
@@ -94,6 +98,9 @@ class WalkEngine {
   bool stepping_ = false;
   double blend_ = 0, previous_blend_ = 0;  // this step's blend and the last one's
   bool in_place_ = false;                  // this step turns on the spot (slow gait, no step)
+  // How far each foot has rolled onto its front edge (toe_off_rad, negative: heel up), and
+  // the swing foot's roll when its swing began, which it flattens from.
+  double roll_left_ = 0, roll_right_ = 0, swing_roll_start_ = 0;
 };
 
 }  // namespace ssl::behaviors

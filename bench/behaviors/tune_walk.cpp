@@ -76,6 +76,8 @@ const std::vector<Knob>& all_knobs() {
       SSL_KNOB("fast_walk", "blend_per_step", 0.05, 0.5, 1, p.fast_walk.blend_per_step),
       SSL_KNOB("fast_walk", "swing_flat", 0.0, 0.9, 1, p.fast_walk.swing_flat),
       SSL_KNOB("fast_walk", "arm_swing_rad_per_m", -8, 8, 1, p.fast_walk.arm_swing_rad_per_m),
+      SSL_KNOB("fast_walk", "toe_off_deg", 0, 25, kDeg, p.fast_walk.toe_off_rad),
+      SSL_KNOB("fast_walk", "toe_off_share", 0.1, 0.8, 1, p.fast_walk.toe_off_share),
       SSL_KNOB("walk_control", "gain_per_s", 10, 60, 1, p.walk_control.gain_per_s),
       SSL_KNOB("walk_control", "lead_s", 0, 0.03, 1, p.walk_control.lead_s),
       // Up to the motors' own cap (protocol.md 6.4; main() raises it to the type's fastest

@@ -1,11 +1,12 @@
 // The walk engine's blend between the slow and the fast gait: bounded per step, following the
 // forward speed asked for, and back to the slow gait (and its stand) when stopping; the turn
-// per step; the swing's profile; the arms' swing.
+// per step; the swing's profile; the arms' swing; the support foot's roll off its heel.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 
 #include "behaviors/motion/walk_engine.hpp"
 #include "server_bridge/robot/robot_model.hpp"
@@ -156,6 +157,92 @@ TEST(WalkEngine, TheArmsSwingAgainstTheLegsInTheFastGaitOnly) {
   EXPECT_EQ(parse_skill_params(with_fast_walk(R"( arm_swing_rad_per_m="-3")"), "arms.xml")
                 .fast_walk.arm_swing_rad_per_m,
             -3);
+}
+
+// Over a full-speed walk of `type` with the support foot rolling `toe_off_deg` off its heel, in
+// the level frame (the lean taken out): the most the heel edge of a sole on the ground rises
+// above the sole's front edge (on type 4, the toe's), with the sole's length from the heel to
+// the edge it turns about (on type 4, the toe joint); the most the toe's own two edges then
+// differ; and the lowest any front edge goes under a flat sole's height.
+struct Roll {
+  double heel_over_front_m = 0;
+  double lever_m = 0;
+  double toe_tilt_m = 0;
+  double deepest_m = 0;
+};
+Roll widest_roll(int type, double toe_off_deg) {
+  SkillParams params = default_skill_params(type);
+  params.fast_walk.toe_off_rad = toe_off_deg * std::numbers::pi / 180;
+  params.fast_walk.toe_off_share = 0.3;
+  // The balance term pitches both ankles against a torso off its lean; this torso is level.
+  params.walk.balance_gain = params.fast_walk.balance_gain = 0;
+  const auto& model = server_bridge::nao_model(type);
+  const agent::ForwardKinematics fk(model);
+  WalkEngine engine(fk, params);
+  const WalkCommand full{engine.max_speed().forward_m_s, 0, 0};
+  const Eigen::Matrix3d unlean(
+      Eigen::AngleAxisd(-params.fast_walk.torso_lean_rad, Eigen::Vector3d::UnitX()).toRotationMatrix());
+  agent::JointAngles angles{};
+  Roll widest;
+  for (int i = 0; i < 250; ++i) {
+    const JointTargets t = engine.step(full, 0.02, agent::TorsoTilt{});
+    for (std::size_t j = 0; j < angles.size(); ++j) angles[j] = t.angle_rad[j].value_or(0.0);
+    if (i <= 100) continue;  // in the fast gait from here
+    const auto poses = fk.compute(angles);
+    for (bool left : {true, false}) {
+      const int foot = left ? fk.left_foot_body() : fk.right_foot_body();
+      const int toe = left ? fk.left_toe_body() : fk.right_toe_body();
+      const auto& fb = model.bodies[static_cast<std::size_t>(foot)];
+      const Eigen::Vector3d half = fb.box_size_m / 2;
+      const Eigen::Vector3d heel = unlean * (poses[foot] * Eigen::Vector3d(0, -half.y(), -half.z()));
+      Eigen::Vector3d front = unlean * (poses[foot] * Eigen::Vector3d(0, half.y(), -half.z()));
+      double lever = fb.box_size_m.y(), toe_tilt = 0;
+      if (toe >= 0) {
+        const Eigen::Vector3d th = model.bodies[static_cast<std::size_t>(toe)].box_size_m / 2;
+        front = unlean * (poses[toe] * Eigen::Vector3d(0, th.y(), -th.z()));
+        toe_tilt = std::abs(front.z() - (unlean * (poses[toe] * Eigen::Vector3d(0, -th.y(), -th.z()))).z());
+        const auto& joint = *model.joint(left ? JointId::kLToe : JointId::kRToe);
+        lever = joint.anchor_m.y() - (fb.centre_m.y() - half.y());
+      }
+      // The gait puts a support foot's centre foot_height_m below the torso, so a flat sole
+      // lies half the foot's thickness lower.
+      const double above_flat = front.z() - (-params.fast_walk.foot_height_m - half.z());
+      widest.deepest_m = std::min(widest.deepest_m, above_flat);
+      if (above_flat > 2e-3) continue;  // a swinging foot
+      if (heel.z() - front.z() > widest.heel_over_front_m) {
+        widest.heel_over_front_m = heel.z() - front.z();
+        widest.lever_m = lever;
+        widest.toe_tilt_m = toe_tilt;
+      }
+    }
+  }
+  return widest;
+}
+
+TEST(WalkEngine, TheSupportFootRollsOffItsHeelOverTheFrontOfItsSole) {
+  for (int type : {0, 4}) {
+    SCOPED_TRACE(type);
+    const Roll flat = widest_roll(type, 0);
+    EXPECT_LT(flat.heel_over_front_m, 2e-3) << "the shipped gait keeps its soles flat";
+    const Roll rolled = widest_roll(type, 20);
+    // 20 degrees at the longest step's end (type 0's sole is 0.16 m long: 5.5 cm). A step
+    // lasts whole cycles, and its last one may come up to 12 % of it short of its end (type
+    // 4: 8 %), where the roll is still rising.
+    const double full = rolled.lever_m * std::sin(20 * std::numbers::pi / 180);
+    EXPECT_GT(rolled.heel_over_front_m, 0.8 * full);
+    EXPECT_LT(rolled.heel_over_front_m, full + 2e-3);
+    EXPECT_GT(rolled.deepest_m, -2e-3) << "the foot turns about its front, not into the ground";
+    EXPECT_LT(rolled.toe_tilt_m, 2e-3) << "type 4's toe stays flat while the foot turns about it";
+    std::printf(
+        "figure: type %d heel %.4f m over the front, turning about a point %.3f m ahead of it; "
+        "toe edges %.4f m apart in height; a front edge at most %.4f m under a flat sole\n",
+        type, rolled.heel_over_front_m, rolled.lever_m, rolled.toe_tilt_m, -rolled.deepest_m);
+  }
+  EXPECT_NEAR(parse_skill_params(with_fast_walk(R"( toe_off_deg="15")"), "toe.xml").fast_walk.toe_off_rad,
+              15 * std::numbers::pi / 180, 1e-12);
+  EXPECT_EQ(parse_skill_params(with_fast_walk(""), "flat.xml").fast_walk.toe_off_rad, 0);
+  EXPECT_THROW(parse_skill_params(with_fast_walk(R"( toe_off_deg="60")"), "bad.xml"), std::exception);
+  EXPECT_THROW(parse_skill_params(with_fast_walk(R"( toe_off_share="0")"), "bad.xml"), std::exception);
 }
 
 }  // namespace
