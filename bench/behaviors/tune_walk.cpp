@@ -4,7 +4,8 @@
 // attributes of skills_typeN.xml and, with --out, writes the patched file.
 //
 //   tune_walk TYPE [--generations N] [--seconds S] [--seed K] [--sigma S] [--out FILE] [--report on]
-//            [--control fixed] [--check N] [--game-runs N] [--game-seed S]
+//            [--control fixed] [--check N] [--game-runs N] [--game-seed S] [--straight-runs N]
+//            [--keep ATTRIBUTE]...
 //
 // --report on walks the start parameters at a range of commands from a stand, then turns on
 // the spot after walks of several speeds and lengths, and prints what each realized.
@@ -18,10 +19,13 @@
 // It starts from $SSL_SKILLS_DIR/skills_typeN.xml when that is set (see solo_robot.hpp), else
 // from the shipped file.
 //
-// Each candidate walks straight ahead twice, at half and a quarter of its top speed, a curve
-// twice as long as the straight runs, half speed with a side step, a stop from full speed, and
-// 10 s of commands changing every second as in a game,
-// so that a gait that only survives one exact start or one speed does not win.
+// --keep ATTRIBUTE holds that <fast_walk> or <walk_control> number at the start file's value
+// (e.g. toe_off_deg, to search a gait around a roll the search would otherwise drop).
+//
+// Each candidate walks straight ahead twice (--straight-runs N: N times), at half and a quarter
+// of its top speed, a curve twice as long as the straight runs, half speed with a side step, a
+// stop from full speed, and 10 s of commands changing every second as in a game (--game-runs N:
+// N such runs), so that a gait that only survives one exact start or one speed does not win.
 #include <Eigen/Dense>
 
 #include <algorithm>
@@ -97,6 +101,10 @@ const std::vector<Knob>& knobs() { return g_knobs; }
 // others follow it); --check uses seeds from 1000.
 int g_game_runs = 1;
 unsigned g_game_seed = 1;
+// How many straight runs at full speed each candidate walks (--straight-runs N, at least 2): the
+// first from the spawn posture, the others from a stand, each with the head at another point of
+// its scan. One start of each is easy to overfit; --check walks six.
+int g_straight_runs = 2;
 
 SkillParams decode(const SkillParams& base, const Eigen::VectorXd& x) {
   SkillParams p = base;
@@ -260,11 +268,13 @@ double score(SoloRobot& robot, const SkillParams& p, double seconds, Trial* stra
   // Each run starts with the head at another point of its scan.
   auto head = [&](int run) { return p.head.scan_period_s * run / 7; };
   double f = 0;
-  for (int run = 0; run < 2; ++run) {
+  for (int run = 0; run < g_straight_runs; ++run) {
+    // Runs past the second take the head phases between the others' (halves of the sevenths).
+    const double phase = run < 2 ? head(run) : p.head.scan_period_s * (2 * (run - 2) + 1) / 14;
     const Trial a = walk(robot, p, {max.forward_m_s, 0, 0}, seconds,
-                         {.steer = true, .from_spawn = run == 0, .head_phase_s = head(run)});
+                         {.steer = true, .from_spawn = run == 0, .head_phase_s = phase});
     if (straight_out && run == 0) *straight_out = a;
-    f += 0.5 * (a.forward_m - std::abs(a.left_m)) / seconds;
+    f += (a.forward_m - std::abs(a.left_m)) / seconds / g_straight_runs;
     if (a.fell) return f - 1.0 - (seconds - a.seconds) / seconds;
   }
   for (const double share : {0.5, 0.25}) {
@@ -305,7 +315,8 @@ int main(int argc, char** argv) {
   if (argc < 2) {
     std::fprintf(stderr,
                  "usage: tune_walk TYPE [--generations N] [--seconds S] [--seed K] [--sigma S] [--out FILE] "
-                 "[--control fixed] [--check N] [--game-runs N] [--game-seed S]\n");
+                 "[--control fixed] [--check N] [--game-runs N] [--game-seed S] [--straight-runs N] [--keep "
+                 "ATTRIBUTE]...\n");
     return 2;
   }
   const auto parsed_type = bench::parse_type(argv[1]);
@@ -318,6 +329,7 @@ int main(int argc, char** argv) {
   std::string out;
   bool report = false;
   bool tune_control = true;
+  std::vector<std::string> kept;  // --keep ATTRIBUTE (repeatable): held at the start file's value
   int check = 0;
   for (int i = 2; i + 1 < argc; i += 2) {
     const std::string_view a = argv[i];
@@ -331,10 +343,14 @@ int main(int argc, char** argv) {
       check = std::atoi(argv[i + 1]);
     else if (a == "--game-runs")
       g_game_runs = std::clamp(std::atoi(argv[i + 1]), 0, 99);
+    else if (a == "--straight-runs")
+      g_straight_runs = std::clamp(std::atoi(argv[i + 1]), 2, 14);
     else if (a == "--game-seed")
       g_game_seed = static_cast<unsigned>(std::clamp(std::atoi(argv[i + 1]), 1, 900));
     else if (a == "--control")
       tune_control = std::string_view(argv[i + 1]) != "fixed";
+    else if (a == "--keep")
+      kept.emplace_back(argv[i + 1]);
     else {
       std::fprintf(stderr, "unknown option %s\n", argv[i]);
       return 2;
@@ -348,6 +364,7 @@ int main(int argc, char** argv) {
     fastest_joint = std::max(fastest_joint, j.max_speed_rad_s);
   for (auto k : all_knobs()) {
     if (!tune_control && std::string_view(k.element) == "walk_control") continue;
+    if (std::find(kept.begin(), kept.end(), k.attribute) != kept.end()) continue;
     if (std::string_view(k.attribute) == "max_speed_rad_s")
       k.hi = std::max(k.hi, std::floor(fastest_joint * 1000) / 1000);
     g_knobs.push_back(k);
