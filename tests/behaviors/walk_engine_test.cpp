@@ -173,7 +173,7 @@ struct Roll {
 Roll widest_roll(int type, double toe_off_deg) {
   SkillParams params = default_skill_params(type);
   params.fast_walk.toe_off_rad = toe_off_deg * std::numbers::pi / 180;
-  params.fast_walk.toe_off_share = 0.3;
+  params.fast_walk.toe_off_share = 1;  // rising over the whole step: see the bounds below
   // The balance term pitches both ankles against a torso off its lean; this torso is level.
   params.walk.balance_gain = params.fast_walk.balance_gain = 0;
   const auto& model = server_bridge::nao_model(type);
@@ -223,11 +223,11 @@ TEST(WalkEngine, TheSupportFootRollsOffItsHeelOverTheFrontOfItsSole) {
   for (int type : {0, 4}) {
     SCOPED_TRACE(type);
     const Roll flat = widest_roll(type, 0);
-    EXPECT_LT(flat.heel_over_front_m, 2e-3) << "the shipped gait keeps its soles flat";
+    EXPECT_LT(flat.heel_over_front_m, 2e-3) << "without a roll the soles stay flat";
     const Roll rolled = widest_roll(type, 20);
     // 20 degrees at the longest step's end (type 0's sole is 0.16 m long: 5.5 cm). A step
-    // lasts whole cycles, and its last one may come up to 12 % of it short of its end (type
-    // 4: 8 %), where the roll is still rising.
+    // lasts whole cycles, and its last one comes up to a cycle short of its end (0.02 s of the
+    // 0.16 s steps), where the roll, eased over the whole step, has 96 % of its way behind it.
     const double full = rolled.lever_m * std::sin(20 * std::numbers::pi / 180);
     EXPECT_GT(rolled.heel_over_front_m, 0.8 * full);
     EXPECT_LT(rolled.heel_over_front_m, full + 2e-3);
