@@ -64,11 +64,12 @@ struct FastWalkParams {
   // Shoulder pitch per metre the opposite foot is ahead of its place: the arms swing against
   // the legs, which takes up the yaw a fast step throws the torso into. 0: arms held still.
   double arm_swing_rad_per_m = 0;
-  // The support foot rolls over the front edge of its sole at the end of a forward step: heel
-  // up by this much at the longest step (less in proportion for shorter ones), reached over the
-  // last `toe_off_share` of the step, and flattened again over the first half of the foot's
-  // swing. Over a foot that rolls, the ankle turns less per metre walked and the leg reaches
-  // further back; a flat foot (0) is what every gait was first tuned with.
+  // The support foot rolls off its heel at the end of a forward step, about the front edge of
+  // its sole (type 4: about its toe joint, the toe held flat): heel up by this much at the
+  // longest step (less in proportion for shorter ones), reached over the last `toe_off_share`
+  // of the step, and flattened again over the first half of the foot's swing. Over a foot that
+  // rolls, the hip and the knee turn less per metre walked, and they are what the speed cap
+  // binds (docs/results/skills.md). 0: flat soles.
   double toe_off_rad = 0;
   double toe_off_share = 0.3;
 };

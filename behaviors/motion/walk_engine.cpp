@@ -288,7 +288,7 @@ JointTargets WalkEngine::pose(const FootOffset& left, const FootOffset& right, d
   // Foot poses in a level frame at the torso (x right, y forward, z up, the torso frame of
   // spawn), then tilted by the wanted lean into the torso frame.
   const Eigen::Matrix3d lean(Eigen::AngleAxisd(g.torso_lean_rad, Eigen::Vector3d::UnitX()));
-  // `roll` pitches the foot about the front edge of its sole (`edge`) rather than its centre.
+  // `roll` pitches the foot about `edge` (its sole's front, front_edge()) rather than its centre.
   auto foot = [&](const Eigen::Isometry3d& spawn, const FootOffset& off, double side, double lift,
                   double pitch, double roll, const Eigen::Vector3d& edge) {
     Eigen::Vector3d pos = spawn.translation();

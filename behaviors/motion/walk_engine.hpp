@@ -86,8 +86,8 @@ class WalkEngine {
   const SkillParams* params_;
   WalkCommand last_command_;
   Eigen::Isometry3d spawn_left_, spawn_right_;
-  // The front edge of each sole (of the toe on type 4), in its foot body's frame: what a foot
-  // rolling off its heel turns about.
+  // What each foot turns about when it rolls off its heel, in its foot body's frame: the front
+  // edge of its sole, or on type 4 its toe joint's axis.
   Eigen::Vector3d front_edge_left_, front_edge_right_;
   agent::JointAngles solution_{};  // last IK result, the next start guess
   FootOffset left_, right_;        // now
@@ -98,7 +98,7 @@ class WalkEngine {
   bool stepping_ = false;
   double blend_ = 0, previous_blend_ = 0;  // this step's blend and the last one's
   bool in_place_ = false;                  // this step turns on the spot (slow gait, no step)
-  // How far each foot has rolled onto its front edge (toe_off_rad, negative: heel up), and
+  // How far each foot has rolled off its heel (toe_off_rad, negative: heel up), and
   // the swing foot's roll when its swing began, which it flattens from.
   double roll_left_ = 0, roll_right_ = 0, swing_roll_start_ = 0;
 };
