@@ -112,8 +112,7 @@ WalkEngine::Gait WalkEngine::gait(double b) const {
                   p.torso_lean_rad,
                   0.0,
                   0.0,
-                  0.0,
-                  params_->fast_walk.toe_off_share};
+                  0.0};
   const auto& f = params_->fast_walk;
   if (!f.enabled || b <= 0) return slow;
   auto mix = [b](double a, double c) { return a + b * (c - a); };
@@ -130,8 +129,7 @@ WalkEngine::Gait WalkEngine::gait(double b) const {
           mix(slow.torso_lean_rad, f.torso_lean_rad),
           mix(slow.swing_flat, f.swing_flat),
           mix(slow.arm_swing_rad_per_m, f.arm_swing_rad_per_m),
-          mix(slow.toe_off_rad, f.toe_off_rad),
-          f.toe_off_share};
+          mix(slow.toe_off_rad, f.toe_off_rad)};
 }
 
 void WalkEngine::begin_step(const WalkCommand& c) {
@@ -262,7 +260,8 @@ JointTargets WalkEngine::step(const WalkCommand& command, double dt, const agent
   // Rolling off the heel: the support foot of a forward step over the step's last stretch,
   // the swing foot back to flat by the middle of its swing.
   const double reach = std::clamp(step_.forward_m / std::max(g.max_forward_m, 1e-6), 0.0, 1.0);
-  const double share = std::max(g.toe_off_share, 1e-3);
+  // The share is the fast gait's alone: the slow gait does not roll.
+  const double share = std::max(params_->fast_walk.toe_off_share, 1e-3);
   double& support_roll = right_swings_ ? roll_left_ : roll_right_;
   double& swing_roll = right_swings_ ? roll_right_ : roll_left_;
   support_roll = -g.toe_off_rad * reach * ease((phase_ - (1 - share)) / share);

@@ -73,7 +73,7 @@ class WalkEngine {
   struct Gait {
     double step_period_s, double_support, lift_m, sway_m, max_forward_m, step_change_m, balance_gain;
     double foot_height_m, foot_forward_m, foot_spread_m, torso_lean_rad, swing_flat, arm_swing_rad_per_m;
-    double toe_off_rad, toe_off_share;
+    double toe_off_rad;
   };
   Gait gait(double b) const;
 

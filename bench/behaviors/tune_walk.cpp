@@ -362,6 +362,12 @@ int main(int argc, char** argv) {
   double fastest_joint = 0;
   for (const auto& j : robot.player().model().joints)
     fastest_joint = std::max(fastest_joint, j.max_speed_rad_s);
+  for (const auto& name : kept)
+    if (std::none_of(all_knobs().begin(), all_knobs().end(),
+                     [&](const Knob& k) { return k.attribute == name; })) {
+      std::fprintf(stderr, "--keep %s: no such number is tuned\n", name.c_str());
+      return 2;
+    }
   for (auto k : all_knobs()) {
     if (!tune_control && std::string_view(k.element) == "walk_control") continue;
     if (std::find(kept.begin(), kept.end(), k.attribute) != kept.end()) continue;
