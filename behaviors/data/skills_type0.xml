@@ -5,7 +5,7 @@
   <walk_control gain_per_s="28.16" max_speed_rad_s="6.0" lead_s="0.013"/>
   <posture foot_height_m="0.35" foot_forward_m="0.0" foot_spread_m="0.01" torso_lean_deg="0" arm_pitch_deg="-90" arm_roll_deg="-10" elbow_deg="30"/>
   <walk step_period_s="0.28" double_support="0.3" lift_m="0.02" sway_m="0.025" max_forward_m="0.05" max_backward_m="0.02" max_side_m="0.08" max_turn_deg="8" turn_in_place_deg="50" step_change_m="0.015" balance_gain="0.0"/>
-  <fast_walk step_period_s="0.1632" double_support="0.03398" lift_m="0.05484" sway_m="0.009026" max_forward_m="0.1622" step_change_m="0.03868" balance_gain="0.04467" foot_height_m="0.3162" foot_forward_m="-0.01806" foot_spread_m="0.005131" torso_lean_deg="7.761" blend_per_step="0.4281"/>
+  <fast_walk speed_up_blend_per_step="1" speed_up_step_change_m="0.08" step_period_s="0.1632" double_support="0.03398" lift_m="0.05484" sway_m="0.009026" max_forward_m="0.1622" step_change_m="0.03868" balance_gain="0.04467" foot_height_m="0.3162" foot_forward_m="-0.01806" foot_spread_m="0.005131" torso_lean_deg="7.761" blend_per_step="0.4281"/>
   <head scan_amplitude_deg="100" scan_period_s="4" pitch_deg="-20"/>
   <approach position_tolerance_m="0.15" heading_tolerance_deg="12" slow_down_m="0.4" slow_down_speed_m_s="0.4" turn_gain="1.2" kick_tolerance_m="0.03"/>
   <kick name="short" min_distance_m="0" max_distance_m="5" ball_forward_m="0.1602" ball_side_m="0.04604" angle_deg="0">

@@ -94,6 +94,8 @@ SkillParams read(const core::XmlDocument& doc) {
     q.foot_spread_m = f.get<double>("foot_spread_m");
     q.torso_lean_rad = rad(f, "torso_lean_deg");
     q.blend_per_step = f.get_in<double>("blend_per_step", 0.01, 1.0);
+    q.speed_up_blend_per_step = f.get_in_or<double>("speed_up_blend_per_step", 0.01, 1.0, q.blend_per_step);
+    q.speed_up_step_change_m = f.get_in_or<double>("speed_up_step_change_m", 0.0, 0.2, q.step_change_m);
     q.swing_flat = f.get_in_or<double>("swing_flat", 0.0, 0.95, 0.0);
     q.arm_swing_rad_per_m = f.get_in_or<double>("arm_swing_rad_per_m", -20.0, 20.0, 0.0);
     q.toe_off_rad = f.get_in_or<double>("toe_off_deg", 0.0, 40.0, 0.0) * std::numbers::pi / 180;

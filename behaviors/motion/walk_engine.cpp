@@ -64,6 +64,7 @@ void WalkEngine::reset() {
   phase_ = 0;
   stepping_ = false;
   blend_ = previous_blend_ = 0;
+  starting_ = false;
   in_place_ = false;
   roll_left_ = roll_right_ = swing_roll_start_ = 0;
   solution_.fill(0);
@@ -136,12 +137,18 @@ void WalkEngine::begin_step(const WalkCommand& c) {
   const auto& w = params_->walk;
   const auto& f = params_->fast_walk;
   previous_blend_ = blend_;
+  // The speed-up limits are a start's: from rest, for as long as each step speeds up straight
+  // ahead. A walk that speeds up from steps it is already making (in place, slowly, turning)
+  // keeps the tuned limits: a robot stepping in place that went straight into the fast gait
+  // fell.
+  starting_ = c.forward_m_s > 0 && (!stepping_ || starting_);
   if (f.enabled) {
     // Blend by the share of the slow-to-fast speed range asked for; the slow gait's own range
     // is walked in the slow gait.
     const double slow_max = w.max_forward_m / w.step_period_s, fast_max = f.max_forward_m / f.step_period_s;
     const double wanted = std::clamp((c.forward_m_s - slow_max) / std::max(fast_max - slow_max, 1e-6), 0.0, 1.0);
-    blend_ = toward(blend_, wanted, f.blend_per_step);
+    blend_ =
+        toward(blend_, wanted, starting_ && wanted > blend_ ? f.speed_up_blend_per_step : f.blend_per_step);
   }
   const Gait g = gait(blend_);
   const double t = g.step_period_s;
@@ -152,7 +159,15 @@ void WalkEngine::begin_step(const WalkCommand& c) {
   // In the slow gait shorter steps come twice as fast as longer ones: a stop that takes as long
   // as a start walks into whatever it stops for. (The fast gait's stop is tuned as it is.)
   const bool slowing = blend_ < 0.01 && std::abs(want.forward_m) < std::abs(step_.forward_m);
-  step_.forward_m = toward(step_.forward_m, want.forward_m, g.step_change_m * (slowing ? kSlowing : 1.0));
+  // A start's forward step lengthening in a blend of the fast gait grows by the blend's mix of
+  // the slow gait's change and the fast gait's speed-up one.
+  const bool lengthening = f.enabled && blend_ > 0 && want.forward_m > std::max(step_.forward_m, 0.0);
+  const double change = starting_ && lengthening
+                            ? w.step_change_m + blend_ * (f.speed_up_step_change_m - w.step_change_m)
+                            : g.step_change_m;
+  step_.forward_m = toward(step_.forward_m, want.forward_m, change * (slowing ? kSlowing : 1.0));
+  // The start is over once its steps are as long as asked for, or no longer lengthen.
+  if (!lengthening || step_.forward_m >= want.forward_m) starting_ = false;
   step_.left_m = toward(step_.left_m, want.left_m, w.step_change_m);
   // The turn per step shrinks from the on-the-spot one to the walking one as the step asked for,
   // or the one still being walked out, grows toward the slow gait's longest, and is the walking

@@ -64,6 +64,8 @@ class WalkEngine {
   WalkCommand precise_speed() const;
   // 0 while the slow gait walks, 1 in the fast gait.
   double blend() const { return blend_; }
+  // The forward length of the step being made (per step).
+  double step_forward_m() const { return step_.forward_m; }
   // The command of the last step() call (zero after reset()): what the walk was asked for.
   const WalkCommand& last_command() const { return last_command_; }
   const WalkParams& params() const { return params_->walk; }
@@ -97,6 +99,7 @@ class WalkEngine {
   double phase_ = 0;               // 0..1 within the step
   bool stepping_ = false;
   double blend_ = 0, previous_blend_ = 0;  // this step's blend and the last one's
+  bool starting_ = false;                  // a start from rest, still speeding up straight ahead
   bool in_place_ = false;                  // this step turns on the spot (slow gait, no step)
   // How far each foot has rolled off its heel (toe_off_rad, negative: heel up), and
   // the swing foot's roll when its swing began, which it flattens from.

@@ -1,12 +1,14 @@
 // The walk engine's blend between the slow and the fast gait: bounded per step, following the
 // forward speed asked for, and back to the slow gait (and its stand) when stopping; the turn
-// per step; the swing's profile; the arms' swing; the support foot's roll off its heel.
+// per step; the swing's profile; the arms' swing; the support foot's roll off its heel; the
+// quicker limits of a start.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <vector>
 
 #include "behaviors/motion/walk_engine.hpp"
 #include "server_bridge/robot/robot_model.hpp"
@@ -29,13 +31,13 @@ TEST(WalkEngine, BlendsIntoTheFastGaitABoundedAmountPerStep) {
   for (int i = 0; i < 200; ++i) {
     engine.step(full, 0.02, level);
     if (engine.blend() != last) {
-      EXPECT_LE(engine.blend() - last, params.fast_walk.blend_per_step + 1e-9);
+      EXPECT_LE(engine.blend() - last, params.fast_walk.speed_up_blend_per_step + 1e-9);
       last = engine.blend();
       ++steps;
     }
   }
   EXPECT_DOUBLE_EQ(engine.blend(), 1.0) << "full speed walks in the fast gait";
-  EXPECT_GE(steps, static_cast<int>(1.0 / params.fast_walk.blend_per_step)) << "reached over several steps";
+  EXPECT_GE(steps, static_cast<int>(1.0 / params.fast_walk.speed_up_blend_per_step)) << "reached over steps";
 
   // Within the slow gait's own speed range the slow gait walks.
   WalkEngine slow(fk, params);
@@ -43,9 +45,91 @@ TEST(WalkEngine, BlendsIntoTheFastGaitABoundedAmountPerStep) {
   EXPECT_DOUBLE_EQ(slow.blend(), 0.0);
 
   // A stop from full speed walks out the steps and ends in the slow gait's stand.
-  for (int i = 0; i < 300 && !engine.at_rest(); ++i) engine.step({}, 0.02, level);
+  for (int i = 0; i < 300 && !engine.at_rest(); ++i) {
+    engine.step({}, 0.02, level);
+    EXPECT_LE(last - engine.blend(), params.fast_walk.blend_per_step + 1e-9);
+    last = engine.blend();
+  }
   EXPECT_TRUE(engine.at_rest());
   EXPECT_DOUBLE_EQ(engine.blend(), 0.0);
+}
+
+// Every step of a start from rest to full speed and of the stop after it: (blend, forward step).
+struct StepMade {
+  double blend, forward_m;
+};
+std::vector<StepMade> start_and_stop(const SkillParams& params, bool stopping) {
+  const agent::ForwardKinematics fk(server_bridge::nao_model(0));
+  WalkEngine engine(fk, params);
+  const WalkCommand full{engine.max_speed().forward_m_s, 0, 0};
+  std::vector<StepMade> steps;
+  auto record = [&] {
+    if (steps.empty() || steps.back().blend != engine.blend() ||
+        steps.back().forward_m != engine.step_forward_m())
+      steps.push_back({engine.blend(), engine.step_forward_m()});
+  };
+  for (int i = 0; i < 150; ++i) {
+    engine.step(full, 0.02, agent::TorsoTilt{});
+    record();
+  }
+  if (stopping) {
+    steps.clear();
+    for (int i = 0; i < 300 && !engine.at_rest(); ++i) {
+      engine.step({}, 0.02, agent::TorsoTilt{});
+      record();
+    }
+  }
+  return steps;
+}
+
+TEST(WalkEngine, SpeedsUpByItsOwnLimitsAndSlowsDownByTheOthers) {
+  SkillParams params = default_skill_params(0);
+  params.fast_walk.blend_per_step = params.fast_walk.speed_up_blend_per_step = 0.25;
+  params.fast_walk.step_change_m = params.fast_walk.speed_up_step_change_m = 0.03;
+  const auto tuned_start = start_and_stop(params, false), tuned_stop = start_and_stop(params, true);
+  params.fast_walk.speed_up_blend_per_step = 1.0;
+  params.fast_walk.speed_up_step_change_m = 0.1;
+  const auto quick_start = start_and_stop(params, false), quick_stop = start_and_stop(params, true);
+
+  ASSERT_FALSE(tuned_start.empty());
+  ASSERT_FALSE(quick_start.empty());
+  // The first step from rest: a quarter of the way into the fast gait and 2-3 cm long, or
+  // straight into it and 10 cm long.
+  EXPECT_NEAR(tuned_start.front().blend, 0.25, 1e-9);
+  EXPECT_LT(tuned_start.front().forward_m, 0.031);
+  EXPECT_DOUBLE_EQ(quick_start.front().blend, 1.0);
+  EXPECT_NEAR(quick_start.front().forward_m, 0.1, 1e-9);
+  const double longest = params.fast_walk.max_forward_m;
+  auto steps_to_longest = [&](const std::vector<StepMade>& s) {
+    for (std::size_t i = 0; i < s.size(); ++i)
+      if (s[i].forward_m >= longest - 1e-9) return static_cast<int>(i) + 1;
+    return -1;
+  };
+  std::printf(
+      "figure: steps from rest to the longest step: %d with the tuned limits, %d speeding up quicker\n",
+      steps_to_longest(tuned_start), steps_to_longest(quick_start));
+  EXPECT_EQ(steps_to_longest(quick_start), static_cast<int>(std::ceil(longest / 0.1)));
+  EXPECT_GT(steps_to_longest(tuned_start), steps_to_longest(quick_start) + 2);
+  // The stop is the same either way: the speed-up limits leave it alone.
+  ASSERT_EQ(tuned_stop.size(), quick_stop.size());
+  for (std::size_t i = 0; i < tuned_stop.size(); ++i) {
+    EXPECT_DOUBLE_EQ(tuned_stop[i].blend, quick_stop[i].blend) << "step " << i;
+    EXPECT_DOUBLE_EQ(tuned_stop[i].forward_m, quick_stop[i].forward_m) << "step " << i;
+  }
+  // So is a walk that speeds up from steps it is already making: turning on the spot, then
+  // asked for full speed, it blends in by the tuned limit.
+  const agent::ForwardKinematics fk(server_bridge::nao_model(0));
+  WalkEngine turning(fk, params);
+  for (int i = 0; i < 50; ++i) turning.step({0, 0, 0.5}, 0.02, agent::TorsoTilt{});
+  ASSERT_FALSE(turning.at_rest());
+  double blend = turning.blend(), rise = 0;
+  for (int i = 0; i < 150; ++i) {
+    turning.step({turning.max_speed().forward_m_s, 0, 0}, 0.02, agent::TorsoTilt{});
+    rise = std::max(rise, turning.blend() - blend);
+    blend = turning.blend();
+  }
+  EXPECT_DOUBLE_EQ(blend, 1.0);
+  EXPECT_LE(rise, params.fast_walk.blend_per_step + 1e-9);
 }
 
 // The hip yaw-pitch joints a gait asks for over two seconds of a command: how far it opens a
@@ -243,6 +327,23 @@ TEST(WalkEngine, TheSupportFootRollsOffItsHeelOverTheFrontOfItsSole) {
   EXPECT_EQ(parse_skill_params(with_fast_walk(""), "flat.xml").fast_walk.toe_off_rad, 0);
   EXPECT_THROW(parse_skill_params(with_fast_walk(R"( toe_off_deg="60")"), "bad.xml"), std::exception);
   EXPECT_THROW(parse_skill_params(with_fast_walk(R"( toe_off_share="0")"), "bad.xml"), std::exception);
+}
+
+TEST(WalkEngine, TheSpeedUpLimitsAreReadAndCheckedAndTheOthersByDefault) {
+  const auto plain = parse_skill_params(with_fast_walk(""), "plain.xml").fast_walk;
+  EXPECT_EQ(plain.speed_up_blend_per_step, plain.blend_per_step);
+  EXPECT_EQ(plain.speed_up_step_change_m, plain.step_change_m);
+  const auto quick =
+      parse_skill_params(with_fast_walk(R"( speed_up_blend_per_step="1" speed_up_step_change_m="0.08")"),
+                         "q.xml")
+          .fast_walk;
+  EXPECT_EQ(quick.speed_up_blend_per_step, 1.0);
+  EXPECT_EQ(quick.speed_up_step_change_m, 0.08);
+  EXPECT_EQ(quick.blend_per_step, 0.4);
+  EXPECT_THROW(parse_skill_params(with_fast_walk(R"( speed_up_blend_per_step="0")"), "bad.xml"),
+               std::exception);
+  EXPECT_THROW(parse_skill_params(with_fast_walk(R"( speed_up_step_change_m="0.5")"), "bad.xml"),
+               std::exception);
 }
 
 }  // namespace
