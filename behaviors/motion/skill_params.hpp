@@ -57,11 +57,11 @@ struct FastWalkParams {
   double foot_spread_m = -0.01;
   double torso_lean_rad = 0.17;
   double blend_per_step = 0.25;  // largest change of the blend (0 slow .. 1 fast) between steps
-  // The same two limits while the walk speeds up (the blend rising, a forward step
-  // lengthening); the reader makes them the two above when a file leaves them out. A start
-  // from rest spends its first second in short steps of the slower blends, and over a 10 s
-  // walk that second is what a quicker start gains; the stops and the changes of a game keep
-  // the limits they were tuned with.
+  // The same two limits for a start from rest, while its steps speed up straight ahead (the
+  // blend rising, a forward step lengthening); the reader makes them the two above when a file
+  // leaves them out. A start spends its first second in short steps of the slower blends, and
+  // over a 10 s walk that second is what a quicker start gains; the stops and the changes of a
+  // game keep the limits they were tuned with.
   double speed_up_blend_per_step = 0.25;
   double speed_up_step_change_m = 0.03;
   // Share of the swing the foot moves at its top speed (0: a cosine ease all the way). A

@@ -5,7 +5,7 @@
 //
 //   tune_walk TYPE [--generations N] [--seconds S] [--seed K] [--sigma S] [--out FILE] [--report on]
 //            [--control fixed] [--check N] [--game-runs N] [--game-seed S] [--straight-runs N]
-//            [--keep ATTRIBUTE]...
+//            [--curve-runs N] [--keep ATTRIBUTE]...
 //
 // --report on walks the start parameters at a range of commands from a stand, then turns on
 // the spot after walks of several speeds and lengths, and prints what each realized.
@@ -23,7 +23,8 @@
 // (e.g. toe_off_deg, to search a gait around a roll the search would otherwise drop).
 //
 // Each candidate walks straight ahead twice (--straight-runs N: N times), at half and a quarter
-// of its top speed, a curve twice as long as the straight runs, half speed with a side step, a
+// of its top speed, a curve twice as long as the straight runs (--curve-runs N: N times, the head
+// at another point of its scan each time), half speed with a side step, a
 // stop from full speed, and 10 s of commands changing every second as in a game (--game-runs N:
 // N such runs), so that a gait that only survives one exact start or one speed does not win.
 #include <Eigen/Dense>
@@ -109,6 +110,8 @@ unsigned g_game_seed = 1;
 // first from the spawn posture, the others from a stand, each with the head at another point of
 // its scan. One start of each is easy to overfit; --check walks six.
 int g_straight_runs = 2;
+// How many times the curve at full speed is walked, each with the head at another point of its scan.
+int g_curve_runs = 1;
 
 SkillParams decode(const SkillParams& base, const Eigen::VectorXd& x) {
   SkillParams p = base;
@@ -288,9 +291,12 @@ double score(SoloRobot& robot, const SkillParams& p, double seconds, Trial* stra
     if (m.fell) return f - 0.8;
     f -= 0.5 * std::abs(m.forward_m / m.seconds - want);
   }
-  const Trial b =
-      walk(robot, p, {max.forward_m_s, 0, 0.5 * walking_turn}, 2 * seconds, {.head_phase_s = head(4)});
-  if (b.fell) return f - 0.7;
+  for (int run = 0; run < g_curve_runs; ++run) {
+    const double phase = run == 0 ? head(4) : p.head.scan_period_s * (2 * (run - 1) + 1) / 14;
+    const Trial b =
+        walk(robot, p, {max.forward_m_s, 0, 0.5 * walking_turn}, 2 * seconds, {.head_phase_s = phase});
+    if (b.fell) return f - 0.7 + 0.02 * run;  // surviving more of them ranks higher
+  }
   // Forward and sideways at once, as the approach to a kick asks.
   const Trial d = walk(robot, p, {0.5 * max.forward_m_s, -max.left_m_s, 0}, 4, {.head_phase_s = head(5)});
   if (d.fell) return f - 0.65;
@@ -319,7 +325,8 @@ int main(int argc, char** argv) {
   if (argc < 2) {
     std::fprintf(stderr,
                  "usage: tune_walk TYPE [--generations N] [--seconds S] [--seed K] [--sigma S] [--out FILE] "
-                 "[--control fixed] [--check N] [--game-runs N] [--game-seed S] [--straight-runs N] [--keep "
+                 "[--control fixed] [--check N] [--game-runs N] [--game-seed S] [--straight-runs N] "
+                 "[--curve-runs N] [--keep "
                  "ATTRIBUTE]...\n");
     return 2;
   }
@@ -349,6 +356,8 @@ int main(int argc, char** argv) {
       g_game_runs = std::clamp(std::atoi(argv[i + 1]), 0, 99);
     else if (a == "--straight-runs")
       g_straight_runs = std::clamp(std::atoi(argv[i + 1]), 2, 14);
+    else if (a == "--curve-runs")
+      g_curve_runs = std::clamp(std::atoi(argv[i + 1]), 1, 14);
     else if (a == "--game-seed")
       g_game_seed = static_cast<unsigned>(std::clamp(std::atoi(argv[i + 1]), 1, 900));
     else if (a == "--control")
