@@ -5,7 +5,7 @@
   <walk_control gain_per_s="28.93" max_speed_rad_s="6.0" lead_s="0.009526"/>
   <posture foot_height_m="0.35" foot_forward_m="0.0" foot_spread_m="0.01" torso_lean_deg="0" arm_pitch_deg="-90" arm_roll_deg="-10" elbow_deg="30"/>
   <walk step_period_s="0.28" double_support="0.3" lift_m="0.02" sway_m="0.02" max_forward_m="0.05" max_backward_m="0.02" max_side_m="0.08" max_turn_deg="8" turn_in_place_deg="50" step_change_m="0.015" balance_gain="0.0"/>
-  <fast_walk speed_up_blend_per_step="1.0" speed_up_step_change_m="0.08" toe_off_deg="10" toe_off_share="0.6573" step_period_s="0.1551" double_support="0.024" lift_m="0.04754" sway_m="0.007237" max_forward_m="0.1696" step_change_m="0.05707" balance_gain="0.05656" foot_height_m="0.3377" foot_forward_m="-0.05196" foot_spread_m="-0.008078" torso_lean_deg="-1.327" blend_per_step="0.3537" swing_flat="0.5311" arm_swing_rad_per_m="8"/>
+  <fast_walk speed_up_blend_per_step="1" speed_up_step_change_m="0.08" toe_off_deg="10" toe_off_share="0.6573" step_period_s="0.1551" double_support="0.024" lift_m="0.04754" sway_m="0.007237" max_forward_m="0.1696" step_change_m="0.05707" balance_gain="0.05656" foot_height_m="0.3377" foot_forward_m="-0.05196" foot_spread_m="-0.008078" torso_lean_deg="-1.327" blend_per_step="0.3537" swing_flat="0.5311" arm_swing_rad_per_m="8"/>
   <head scan_amplitude_deg="100" scan_period_s="4" pitch_deg="-20"/>
   <approach position_tolerance_m="0.15" heading_tolerance_deg="12" slow_down_m="0.4" slow_down_speed_m_s="0.4" turn_gain="1.2" kick_tolerance_m="0.03"/>
   <kick name="short" min_distance_m="0" max_distance_m="5" ball_forward_m="0.1735" ball_side_m="0.05983" angle_deg="0.827">

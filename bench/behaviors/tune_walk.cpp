@@ -295,7 +295,8 @@ double score(SoloRobot& robot, const SkillParams& p, double seconds, Trial* stra
     const double phase = run == 0 ? head(4) : p.head.scan_period_s * (2 * (run - 1) + 1) / 14;
     const Trial b =
         walk(robot, p, {max.forward_m_s, 0, 0.5 * walking_turn}, 2 * seconds, {.head_phase_s = phase});
-    if (b.fell) return f - 0.7 + 0.02 * run;  // surviving more of them ranks higher
+    // Surviving more of them ranks higher, and still under a fall in the side step after them.
+    if (b.fell) return f - 0.7 + 0.04 * run / g_curve_runs;
   }
   // Forward and sideways at once, as the approach to a kick asks.
   const Trial d = walk(robot, p, {0.5 * max.forward_m_s, -max.left_m_s, 0}, 4, {.head_phase_s = head(5)});
