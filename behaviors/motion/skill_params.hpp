@@ -57,8 +57,8 @@ struct FastWalkParams {
   double foot_spread_m = -0.01;
   double torso_lean_rad = 0.17;
   double blend_per_step = 0.25;  // largest change of the blend (0 slow .. 1 fast) between steps
-  // The same two limits for a start from rest, while its steps speed up straight ahead (the
-  // blend rising, a forward step lengthening); the reader makes them the two above when a file
+  // The same two limits for a start from rest, while its forward steps lengthen (the blend
+  // rising, a forward step growing); the reader makes them the two above when a file
   // leaves them out. A start spends its first second in short steps of the slower blends, and
   // over a 10 s walk that second is what a quicker start gains; the stops and the changes of a
   // game keep the limits they were tuned with.

@@ -137,10 +137,10 @@ void WalkEngine::begin_step(const WalkCommand& c) {
   const auto& w = params_->walk;
   const auto& f = params_->fast_walk;
   previous_blend_ = blend_;
-  // The speed-up limits are a start's: from rest, for as long as each step speeds up straight
-  // ahead. A walk that speeds up from steps it is already making (in place, slowly, turning)
-  // keeps the tuned limits: a robot stepping in place that went straight into the fast gait
-  // fell.
+  // The speed-up limits are a start's: from rest, for as long as its forward steps lengthen
+  // (with or without a turn). A walk that speeds up from steps it is already making (in place,
+  // slowly, turning) keeps the tuned limits: a robot stepping in place that went straight into
+  // the fast gait fell.
   starting_ = c.forward_m_s > 0 && (!stepping_ || starting_);
   if (f.enabled) {
     // Blend by the share of the slow-to-fast speed range asked for; the slow gait's own range

@@ -99,7 +99,7 @@ class WalkEngine {
   double phase_ = 0;               // 0..1 within the step
   bool stepping_ = false;
   double blend_ = 0, previous_blend_ = 0;  // this step's blend and the last one's
-  bool starting_ = false;                  // a start from rest, still speeding up straight ahead
+  bool starting_ = false;                  // a start from rest, its forward steps still lengthening
   bool in_place_ = false;                  // this step turns on the spot (slow gait, no step)
   // How far each foot has rolled off its heel (toe_off_rad, negative: heel up), and
   // the swing foot's roll when its swing began, which it flattens from.

@@ -274,10 +274,11 @@ double score(SoloRobot& robot, const SkillParams& p, double seconds, Trial* stra
   const double walking_turn = probe.walking_turn_rad_s();
   // Each run starts with the head at another point of its scan.
   auto head = [&](int run) { return p.head.scan_period_s * run / 7; };
+  // Extra runs take the phases between those (halves of the sevenths).
+  auto between = [&](int extra) { return p.head.scan_period_s * (2 * extra + 1) / 14; };
   double f = 0;
   for (int run = 0; run < g_straight_runs; ++run) {
-    // Runs past the second take the head phases between the others' (halves of the sevenths).
-    const double phase = run < 2 ? head(run) : p.head.scan_period_s * (2 * (run - 2) + 1) / 14;
+    const double phase = run < 2 ? head(run) : between(run - 2);
     const Trial a = walk(robot, p, {max.forward_m_s, 0, 0}, seconds,
                          {.steer = true, .from_spawn = run == 0, .head_phase_s = phase});
     if (straight_out && run == 0) *straight_out = a;
@@ -292,7 +293,7 @@ double score(SoloRobot& robot, const SkillParams& p, double seconds, Trial* stra
     f -= 0.5 * std::abs(m.forward_m / m.seconds - want);
   }
   for (int run = 0; run < g_curve_runs; ++run) {
-    const double phase = run == 0 ? head(4) : p.head.scan_period_s * (2 * (run - 1) + 1) / 14;
+    const double phase = run == 0 ? head(4) : between(run - 1);
     const Trial b =
         walk(robot, p, {max.forward_m_s, 0, 0.5 * walking_turn}, 2 * seconds, {.head_phase_s = phase});
     // Surviving more of them ranks higher, and still under a fall in the side step after them.
@@ -327,8 +328,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr,
                  "usage: tune_walk TYPE [--generations N] [--seconds S] [--seed K] [--sigma S] [--out FILE] "
                  "[--control fixed] [--check N] [--game-runs N] [--game-seed S] [--straight-runs N] "
-                 "[--curve-runs N] [--keep "
-                 "ATTRIBUTE]...\n");
+                 "[--curve-runs N] [--keep ATTRIBUTE]...\n");
     return 2;
   }
   const auto parsed_type = bench::parse_type(argv[1]);
