@@ -84,6 +84,40 @@ bool WalkEngine::at_rest() const {
   return !stepping_ && still(left_) && still(right_);
 }
 
+agent::Pose2 WalkEngine::rest_shift() const {
+  // A foot's pose in the torso's walking frame (x forward, y left), from its offset.
+  const double spread = gait(0).foot_spread_m;
+  auto foot = [&](const FootOffset& o, bool left) {
+    const double place =
+        left ? spread - spawn_left_.translation().x() : -spread - spawn_right_.translation().x();
+    return agent::Pose2{{o.forward_m, place + o.left_m}, o.yaw_rad};
+  };
+  auto inverse = [](const agent::Pose2& p) {
+    const double c = std::cos(p.heading_rad), s = std::sin(p.heading_rad);
+    return agent::Pose2{{-(c * p.position.x() + s * p.position.y()), s * p.position.x() - c * p.position.y()},
+                        -p.heading_rad};
+  };
+  // The body over a planted foot that goes from `from` to `to` in the walking frame.
+  auto over = [&](const FootOffset& from, const FootOffset& to, bool left) {
+    return foot(from, left).moved(inverse(foot(to, left)));
+  };
+  agent::Pose2 shift;
+  WalkEngine e = *this;
+  // The rest of this step, then the stop's own steps (with no command, as step() makes them).
+  for (int i = 0; i < 32 && e.stepping_; ++i) {
+    const bool left_supports = e.right_swings_;
+    shift =
+        shift.moved(left_supports ? over(e.left_, e.left_goal_, true) : over(e.right_, e.right_goal_, false));
+    e.left_ = e.left_goal_;
+    e.right_ = e.right_goal_;
+    e.stepping_ = false;
+    if (e.at_rest()) break;
+    e.stepping_ = true;
+    e.begin_step(WalkCommand{});
+  }
+  return shift;
+}
+
 WalkCommand WalkEngine::precise_speed() const {
   const auto& w = params_->walk;
   return {w.max_forward_m / w.step_period_s, w.max_side_m / (2 * w.step_period_s),

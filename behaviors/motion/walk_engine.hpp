@@ -12,9 +12,10 @@
 // the posture glides from one step's blend to the next's, so the gait changes smoothly.
 #include <Eigen/Geometry>
 
+#include "agent/field/pose2.hpp"
 #include "agent/imu/orientation_filter.hpp"
-#include "behaviors/motion/joint_targets.hpp"
 #include "behaviors/motion/foot_kick.hpp"
+#include "behaviors/motion/joint_targets.hpp"
 #include "behaviors/motion/leg_ik.hpp"
 #include "behaviors/motion/skill_params.hpp"
 
@@ -53,6 +54,12 @@ class WalkEngine {
 
   // Both feet back in place (after a stop command has been walked out).
   bool at_rest() const;
+  // How far the walking frame will move once a stop asked for now has been walked out (x
+  // forward, y left, and the turn): the rest of the step being made and the steps that close
+  // the feet, each moving the body over its planted foot. A stop is not where it is called: a
+  // side step still open carries the body on by up to its width. The torso's sway about the
+  // frame is left out; the torso lags the sway it is asked for.
+  agent::Pose2 rest_shift() const;
   // Largest velocities the parameters allow (forward: the fast gait's, when there is one; turn:
   // on the spot).
   WalkCommand max_speed() const;

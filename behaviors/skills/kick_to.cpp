@@ -86,26 +86,37 @@ Status KickTo::approach(const SkillContext& ctx, SkillOutput& out) {
     if (steer_.turning) ++phase_cycles_.turn;
   } else {
     ++phase_cycles_.align;
-    // Close: align on the ball as seen, which is more precise than the self-localized pose.
+    // Close: align on the ball as seen, which is more precise than the self-localized pose,
+    // and, sideways and in heading, as it will lie once a stop called now is walked out: the
+    // side steps still open carry the body on by up to a step's width, and it is there that
+    // the placement is judged. Forward, the stop's steps fall short of their plan, and the
+    // ball as seen now is the better guess (docs/results/skills.md).
     const Eigen::Vector2d want(k.ball_forward_m, side);
-    const Eigen::Vector2d err = w.ball.relative - want;
+    const agent::Pose2 rest = engine_->rest_shift();
+    const Eigen::Vector2d err(w.ball.relative.x() - want.x(),
+                              rest.to_relative(w.ball.relative).y() - want.y());
+    const double rest_heading_error = agent::wrap_angle(heading_error - rest.heading_rad);
     const auto precise = engine_->precise_speed();
     // Straight on and well off: a few steps of the faster gait; the last centimetres in the
     // slow one, which places the feet precisely. Far behind, "straight on" allows more of a
     // sideways and heading error, which the steps in correct as they go (in the slow gait
     // alone, the last half metre took up to 7 s).
     const double far = std::max(0.0, err.x() - 0.1);
-    const bool straight = std::abs(err.y()) < 0.04 + 0.25 * far && std::abs(heading_error) < 0.15 + 0.3 * far;
+    const bool straight =
+        std::abs(err.y()) < 0.04 + 0.25 * far && std::abs(rest_heading_error) < 0.15 + 0.3 * far;
     const double ahead = straight && err.x() > 0.1 ? kLastStretchSpeed : precise.forward_m_s * 0.6;
     c.forward_m_s = std::clamp(1.5 * err.x(), -precise.forward_m_s * 0.5, ahead);
     c.left_m_s = std::clamp(2.0 * err.y(), -precise.left_m_s, precise.left_m_s);
     c.turn_rad_s =
-        std::clamp(1.0 * heading_error, -engine_->walking_turn_rad_s(), engine_->walking_turn_rad_s());
+        std::clamp(1.0 * rest_heading_error, -engine_->walking_turn_rad_s(), engine_->walking_turn_rad_s());
     // The sway moves the ball sideways in view by a few centimetres: stop when roughly in
     // place and judge the placement standing still. Aligning to a tighter tolerance than the
     // judgement's keeps a robot at the edge of it from stopping, being refused and stopping
     // again without ever stepping.
-    const bool near = err.norm() < 0.8 * p.approach.kick_tolerance_m && std::abs(heading_error) < 0.1;
+    // A ball too far ahead stays so through the stop, and the kicks mis-hit it sooner than one
+    // too close (type 3's short kick at 1 cm further than its placement).
+    const bool near = err.norm() < 0.8 * p.approach.kick_tolerance_m && err.x() < kFurthestAheadM &&
+                      std::abs(rest_heading_error) < 0.1;
     aligned_cycles_ = near ? aligned_cycles_ + 1 : 0;
     if (aligned_cycles_ >= 3) {
       phase_ = Phase::kStop;

@@ -88,7 +88,7 @@ int main(int argc, char** argv) {
   }
   std::mt19937 rng(seed);
   std::vector<double> times;
-  int good = 0, fell = 0, kicked = 0;
+  int good = 0, fell = 0, kicked = 0, refused = 0;
   behaviors::KickTo::PhaseCycles sum;
   std::vector<Eigen::Vector2d> belief_error;  // truth - belief of the ball's place at each kick
   std::printf("%-5s %7s %8s %8s %7s %8s %8s  %s\n", "trial", "start m", "bearing", "target", "time s",
@@ -108,11 +108,15 @@ int main(int argc, char** argv) {
                     r.placed_truth->x(), r.placed_truth->y(), e.x(), e.y());
       belief_error.push_back(e);
     }
-    std::printf("%-5d %7.2f %8.0f %8.0f %7.2f %8.2f %8.1f  %.2f(%.2f)/%.2f/%.2f/%.2f%s%s%s%s\n", t,
+    char refusals[32] = "";
+    if (r.placements_refused > 0)
+      std::snprintf(refusals, sizeof refusals, "  refused %d", r.placements_refused);
+    std::printf("%-5d %7.2f %8.0f %8.0f %7.2f %8.2f %8.1f  %.2f(%.2f)/%.2f/%.2f/%.2f%s%s%s%s%s\n", t,
                 s.distance_m, s.bearing_rad * kDeg, s.target_rad * kDeg, r.time_s, r.distance_m,
                 r.direction_rad * kDeg, 0.02 * r.phases.walk, 0.02 * r.phases.turn, 0.02 * r.phases.align,
-                0.02 * r.phases.stop, 0.02 * r.phases.kick, placed, r.kicked ? "" : "  not kicked",
+                0.02 * r.phases.stop, 0.02 * r.phases.kick, placed, refusals, r.kicked ? "" : "  not kicked",
                 r.fell ? "  fell" : "", trial.good ? "" : "  <- not good");
+    refused += r.placements_refused;
     good += trial.good;
     fell += r.fell;
     if (r.kicked) {
@@ -132,10 +136,10 @@ int main(int argc, char** argv) {
       "\ntype %d, %d trials, target %.1f m: good %d (%.0f %%), kicked %d, fell %d; time to the kick's end "
       "(kicked trials) median %.2f s, mean %.2f s; mean walk %.2f (turning on the spot %.2f), align %.2f, "
       "stop "
-      "%.2f, kick %.2f s\n",
+      "%.2f, kick %.2f s; %d placements refused\n",
       type, trials, target_m, good, 100.0 * good / trials, kicked, fell, median(times), mean,
       0.02 * sum.walk / n, 0.02 * sum.turn / n, 0.02 * sum.align / n, 0.02 * sum.stop / n,
-      0.02 * sum.kick / n);
+      0.02 * sum.kick / n, refused);
   if (!belief_error.empty()) {
     // How far the ball really lay from where the robot judged its placement: what the kick's
     // tuner (which places the ball by ground truth) must allow for.

@@ -1,6 +1,7 @@
 // KickTo's judgement of the ball's placement, without a server: standing still before a kick it
 // averages the ball as seen and kicks only when that lies within the kick's own
-// placement_tolerance_m of the placement (the approach's kick_tolerance_m when it has none).
+// placement_tolerance_m of the placement (the approach's kick_tolerance_m when it has none),
+// and it stops to judge only with the ball not too far ahead.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -61,9 +62,20 @@ TEST(KickTo, RefusesABallOutsideTheKicksOwnTolerance) {
   const Outcome off = judge(0.015, {0, 0.02});
   EXPECT_EQ(off.kicks, 0) << "2 cm off is outside 1.5 cm";
   EXPECT_GE(off.refused, 1);
-  const Outcome close = judge(0.015, {0.01, 0});
+  const Outcome close = judge(0.015, {0, 0.01});
   EXPECT_EQ(close.kicks, 1);
   EXPECT_EQ(close.refused, 0);
+}
+
+// The alignment stops only with the ball at most KickTo::kFurthestAheadM beyond its placement,
+// even within the tolerance: the stop's steps do not close a ball too far ahead, and the kicks
+// mis-hit one sooner than one too close.
+TEST(KickTo, DoesNotStopWithTheBallTooFarAhead) {
+  const Outcome ahead = judge(0, {0.015, 0});
+  EXPECT_EQ(ahead.kicks, 0) << "1.5 cm further ahead is within 3 cm but beyond 1 cm";
+  EXPECT_EQ(ahead.refused, 0) << "no stop to refuse";
+  const Outcome short_of = judge(0, {-0.015, 0});
+  EXPECT_EQ(short_of.kicks, 1) << "1.5 cm short of the placement stops and kicks";
 }
 
 TEST(KickTo, APlacementToleranceIsReadAndChecked) {

@@ -25,6 +25,7 @@ struct KickTrial {
   double time_s = 0;         // from the decision to the kick's end (or the time limit)
   bool kicked = false, fell = false;
   KickTo::PhaseCycles phases;
+  int placements_refused = 0;  // stops whose placement was judged off
   // Where the ball lay when the kick motion started, relative to the torso (forward, left): by
   // ground truth, and as the robot believed it, which the kick's placement was judged on.
   std::optional<Eigen::Vector2d> placed_truth, placed_belief;
@@ -78,8 +79,10 @@ inline KickTrial kick_trial(int type, const Eigen::Vector2d& start, double headi
     }
   }
   if (const auto* k =
-          dynamic_cast<const KickTo*>(robot.player().registry().find(agent::BehaviourId::kKickTo)))
+          dynamic_cast<const KickTo*>(robot.player().registry().find(agent::BehaviourId::kKickTo))) {
     r.phases = k->phase_cycles();
+    r.placements_refused = k->placements_refused();
+  }
   robot.player().set_decider(decide(agent::Decision::stand()));
   robot.run(150);  // the ball rolls out
   const auto b = robot.ball_truth();

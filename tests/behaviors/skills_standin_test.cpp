@@ -205,6 +205,49 @@ TEST_P(SkillsOnStandin, TurnsWhileWalkingSlowly) {
   EXPECT_GT(walked / 6, 0.04) << "it should walk while it turns";
 }
 
+// Where a stop called in the middle of a slow side step comes to rest (WalkEngine::rest_shift,
+// which the kick's alignment stops by): the open side step carries the body on after the call,
+// the way the plan says. The steps fall short of their plan (on the stand-in the body moved
+// 3-5 cm of the 7.5 planned, and turned 2-3 of the 5 degrees), so the plan is a bound.
+TEST_P(SkillsOnStandin, PredictsWhereAStopComesToRest) {
+  SoloRobot robot(GetParam(), constant(Decision::stand()));
+  robot.trainer(server_bridge::trainer::play_mode(server_bridge::PlayMode::kPlayOn));
+  robot.place(-6, 0, 0);
+  robot.run(25);
+  const auto& params = SoloRobot::params_for(GetParam());
+  const agent::ForwardKinematics fk(robot.player().model());
+  WalkEngine engine(fk, params);
+  const WalkCommand command{0.05, engine.precise_speed().left_m_s, 0.15};
+  ControlHistory control;
+  auto cycle = [&](const WalkCommand& c) {
+    robot.cycle_tracked([&] { return engine.step(c, 0.02, robot.player().world().self.tilt); },
+                        params.walk_control, control);
+  };
+  EXPECT_EQ(engine.rest_shift().position.norm(), 0.0) << "a walk at rest stays where it is";
+  for (int i = 0; i < 60; ++i) cycle(command);
+  const agent::Pose2 predicted = engine.rest_shift();
+  const auto called = robot.truth();
+  double lowest = 1;
+  for (int i = 0; i < 150 && !engine.at_rest(); ++i) cycle({});
+  for (int i = 0; i < 25; ++i) {
+    cycle({});
+    lowest = std::min(lowest, robot.truth().uprightness);
+  }
+  const auto rest = robot.truth();
+  const agent::Pose2 from{called.torso_m.head<2>(), called.heading_rad};
+  const Eigen::Vector2d moved = from.to_relative(rest.torso_m.head<2>());
+  const double turned = agent::wrap_angle(rest.heading_rad - called.heading_rad);
+  std::printf("stop type %d: predicted %+.3f %+.3f m %+.1f deg, moved %+.3f %+.3f m %+.1f deg\n", GetParam(),
+              predicted.position.x(), predicted.position.y(), predicted.heading_rad * 180 / std::numbers::pi,
+              moved.x(), moved.y(), turned * 180 / std::numbers::pi);
+  EXPECT_GT(lowest, 0.8) << "fell";
+  EXPECT_GT(moved.y(), 0.02) << "the open side step should carry the body on";
+  EXPECT_GT(predicted.position.y(), moved.y() - 0.005) << "the steps should not go beyond their plan";
+  EXPECT_LT(predicted.position.y(), 3.0 * moved.y()) << "the plan should be near what the steps make";
+  EXPECT_GT(turned, 0.01) << "the open turn should carry on too";
+  EXPECT_LT(turned, predicted.heading_rad + 0.02);
+}
+
 // Get-up from the front and from the back, after each of the pushes (each leaves the robot
 // lying otherwise): upright again by its own fall state within 10 s, still so a second later,
 // and upright by the ground truth, after at least four of the five (bench_skills prints the
