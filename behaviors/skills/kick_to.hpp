@@ -59,7 +59,7 @@ class KickTo final : public Behaviour {
   std::optional<Eigen::Vector2d> corner_;            // the corner round the ball walked to, from the ball
   static constexpr double kStagingM = 0.25;          // behind the spot: where the walk there ends
   static constexpr double kLastStretchSpeed = 0.25;  // m/s, lined up and more than 10 cm off
-  static constexpr double kFurthestAheadM = 0.01;    // the ball beyond its placement, to stop
+  static constexpr double kFurthestAheadM = 0.01;    // the most the ball may lie beyond its placement to stop
   // While stopped: the ball as seen, averaged, judged without the walk's sway in it.
   Eigen::Vector2d settled_sum_ = Eigen::Vector2d::Zero();
   int settled_cycles_ = 0;

@@ -169,25 +169,41 @@ TEST_P(SkillsOnStandin, TurnsOnTheSpotToFaceBehind) {
       << "it should stop facing the way asked for";
 }
 
+// A robot standing at (-6, 0) in play on, walked by a WalkEngine of its own, its targets tracked
+// as the skills track them.
+struct WalkingOnStandin {
+  explicit WalkingOnStandin(int type)
+      : robot(type, constant(Decision::stand())),
+        params(SoloRobot::params_for(type)),
+        fk(robot.player().model()),
+        engine(fk, params) {
+    robot.trainer(server_bridge::trainer::play_mode(server_bridge::PlayMode::kPlayOn));
+    robot.place(-6, 0, 0);
+    robot.run(25);
+  }
+  void cycle(const WalkCommand& c) {
+    robot.cycle_tracked([&] { return engine.step(c, 0.02, robot.player().world().self.tilt); },
+                        params.walk_control, control);
+  }
+  SoloRobot robot;
+  const SkillParams& params;
+  const agent::ForwardKinematics fk;
+  WalkEngine engine;
+  ControlHistory control;
+};
+
 // The slow gait asked to walk and turn, as a kick's alignment asks it: a turn takes two steps
 // (one foot opens, the body turns over it in the next), and when each step asked for the
 // command's turn over one step, a slow walk turned at a third of the rate asked for (about 6
 // deg/s of 17).
 TEST_P(SkillsOnStandin, TurnsWhileWalkingSlowly) {
-  SoloRobot robot(GetParam(), constant(Decision::stand()));
-  robot.trainer(server_bridge::trainer::play_mode(server_bridge::PlayMode::kPlayOn));
-  robot.place(-6, 0, 0);
-  robot.run(25);
-  const auto& params = SoloRobot::params_for(GetParam());
-  const agent::ForwardKinematics fk(robot.player().model());
-  WalkEngine engine(fk, params);
+  WalkingOnStandin w(GetParam());
+  auto& robot = w.robot;
   const WalkCommand command{0.1, 0, 0.3};
-  ControlHistory control;
   const auto start = robot.truth();
   double heading = start.heading_rad, turned = 0, lowest = 1;
   for (int i = 0; i < 300; ++i) {
-    robot.cycle_tracked([&] { return engine.step(command, 0.02, robot.player().world().self.tilt); },
-                        params.walk_control, control);
+    w.cycle(command);
     if (i % 5 != 4) continue;
     const auto t = robot.truth();
     turned += agent::wrap_angle(t.heading_rad - heading);
@@ -210,19 +226,11 @@ TEST_P(SkillsOnStandin, TurnsWhileWalkingSlowly) {
 // the way the plan says. The steps fall short of their plan (on the stand-in the body moved
 // 3-5 cm of the 7.5 planned, and turned 2-3 of the 5 degrees), so the plan is a bound.
 TEST_P(SkillsOnStandin, PredictsWhereAStopComesToRest) {
-  SoloRobot robot(GetParam(), constant(Decision::stand()));
-  robot.trainer(server_bridge::trainer::play_mode(server_bridge::PlayMode::kPlayOn));
-  robot.place(-6, 0, 0);
-  robot.run(25);
-  const auto& params = SoloRobot::params_for(GetParam());
-  const agent::ForwardKinematics fk(robot.player().model());
-  WalkEngine engine(fk, params);
+  WalkingOnStandin w(GetParam());
+  auto& robot = w.robot;
+  const auto& engine = w.engine;
   const WalkCommand command{0.05, engine.precise_speed().left_m_s, 0.15};
-  ControlHistory control;
-  auto cycle = [&](const WalkCommand& c) {
-    robot.cycle_tracked([&] { return engine.step(c, 0.02, robot.player().world().self.tilt); },
-                        params.walk_control, control);
-  };
+  auto cycle = [&](const WalkCommand& c) { w.cycle(c); };
   EXPECT_EQ(engine.rest_shift().position.norm(), 0.0) << "a walk at rest stays where it is";
   for (int i = 0; i < 60; ++i) cycle(command);
   const agent::Pose2 predicted = engine.rest_shift();
