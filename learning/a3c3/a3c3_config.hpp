@@ -2,6 +2,9 @@
 // Every hyperparameter of A3C3 and every switch of the Decisions table (a3c3.md, "Decisions for
 // our implementation"), as one value. Defaults are the code values common to all environments
 // (a3c3.md §4) and our fixes; each `original_*` flag restores the original's behaviour.
+#include <algorithm>
+#include <cstdint>
+
 #include "learning/nn/activation.hpp"
 #include "learning/optim/adam.hpp"
 
@@ -35,6 +38,11 @@ struct A3c3Config {
   double gamma = 0.9;
   int n_step = 25;
   double entropy_coef = 0.01;
+  // Beyond the original: the entropy weight goes linearly from entropy_coef to
+  // entropy_coef_final over the run's first entropy_anneal_steps env steps (0: constant). An
+  // exploring start that then commits to a protocol, in one run.
+  double entropy_coef_final = 0.0;
+  std::int64_t entropy_anneal_steps = 0;
   double value_coef = 0.5;  // on value_loss = 0.5 Σ (R - V)^2, so 0.25 on the squared TD errors
   double clip_norm = 40.0;
   double policy_clip_min = 1e-20;  // π is clipped to [1e-20, 1] inside the log
@@ -53,5 +61,13 @@ struct A3c3Config {
   //    true = mean losses and one summed step per segment (the option beside it).
   bool pooled_update = false;
 };
+
+// The entropy weight after `env_steps` steps of the run (all workers).
+inline double entropy_coef_at(const A3c3Config& c, std::int64_t env_steps) {
+  if (c.entropy_anneal_steps <= 0) return c.entropy_coef;
+  const double f =
+      std::min(1.0, static_cast<double>(env_steps) / static_cast<double>(c.entropy_anneal_steps));
+  return c.entropy_coef + f * (c.entropy_coef_final - c.entropy_coef);
+}
 
 }  // namespace ssl::learning

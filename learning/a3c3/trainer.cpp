@@ -156,14 +156,15 @@ TrainingReport train(const Experiment& e, const envs::EnvRegistry& registry, con
     const auto w = static_cast<std::size_t>(worker.id());
     try {
       while (true) {
-        std::int64_t index;
+        std::int64_t index, steps;
         {
           std::lock_guard lock(state.mutex);
           if (state.stop || !budget_left()) break;
           ++state.claimed;
           index = state.worker_episodes[w];
+          steps = state.env_steps;
         }
-        const EpisodeSummary s = worker.run_episode(index);
+        const EpisodeSummary s = worker.run_episode(index, steps);
         std::lock_guard lock(state.mutex);
         ++state.episodes;
         state.env_steps += s.steps;

@@ -27,10 +27,12 @@ Rng episode_rng(std::uint64_t seed, int worker, std::int64_t episode) {
   return Rng::derive(seed, kActStream + 16 * static_cast<std::uint64_t>(worker), static_cast<std::uint64_t>(episode));
 }
 
-A3c3Worker::A3c3Worker(const A3c3Model& model, const A3c3Config& config, std::unique_ptr<envs::MultiAgentEnv> env,
-                       SharedParameters& global, int worker_id, std::uint64_t seed)
+A3c3Worker::A3c3Worker(const A3c3Model& model, const A3c3Config& config,
+                       std::unique_ptr<envs::MultiAgentEnv> env, SharedParameters& global, int worker_id,
+                       std::uint64_t seed)
     : model_(model),
       config_(config),
+      entropy_start_(config.entropy_coef),
       env_(std::move(env)),
       global_(global),
       id_(worker_id),
@@ -42,7 +44,8 @@ A3c3Worker::A3c3Worker(const A3c3Model& model, const A3c3Config& config, std::un
       actor_(model, agents_, {config.comm_noise, config.delivery_failure, config.jumble}),
       learner_(model, config.n_step),
       segment_(model, agents_, config.n_step),
-      message_grads_(static_cast<std::size_t>(agents_), Mat<float>::Zero(model.received_size(), config.n_step)) {
+      message_grads_(static_cast<std::size_t>(agents_),
+                     Mat<float>::Zero(model.received_size(), config.n_step)) {
   if (env_->spec().metric_names.size() > kMaxEnvMetrics)
     throw std::invalid_argument("environment " + env_->spec().name + " names " +
                                 std::to_string(env_->spec().metric_names.size()) + " metrics; at most " +
@@ -72,7 +75,10 @@ void A3c3Worker::record(int t, const envs::TimeStep& ts) {
   std::copy(d.begin(), d.end(), segment_.delivery_at(t).begin());
 }
 
-EpisodeSummary A3c3Worker::run_episode(std::int64_t episode) {
+EpisodeSummary A3c3Worker::run_episode(std::int64_t episode, std::int64_t run_env_steps) {
+  A3c3Config schedule = config_;
+  schedule.entropy_coef = entropy_start_;
+  config_.entropy_coef = entropy_coef_at(schedule, run_env_steps);
   EpisodeSummary summary;
   global_.copy_to(local_);
   Rng rng = episode_rng(seed_, id_, episode);

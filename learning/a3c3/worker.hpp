@@ -67,9 +67,10 @@ class A3c3Worker {
   int id() const { return id_; }
   const envs::MultiAgentEnv& env() const { return *env_; }
 
-  // Plays and trains one episode. Throws TrainingDiverged (before applying anything) when a loss
-  // or gradient is not finite.
-  EpisodeSummary run_episode(std::int64_t episode);
+  // Plays and trains one episode, `run_env_steps` into the run (which sets the entropy weight
+  // when it is annealed). Throws TrainingDiverged (before applying anything) when a loss or
+  // gradient is not finite.
+  EpisodeSummary run_episode(std::int64_t episode, std::int64_t run_env_steps = 0);
 
  private:
   void record(int t, const envs::TimeStep& ts);
@@ -77,7 +78,8 @@ class A3c3Worker {
   void apply(std::span<float> grad, ParamRange range, const char* what, int agent, std::int64_t episode, int step);
 
   A3c3Model model_;
-  A3c3Config config_;
+  A3c3Config config_;  // its entropy weight is the episode's
+  double entropy_start_;
   std::unique_ptr<envs::MultiAgentEnv> env_;
   SharedParameters& global_;
   int id_;

@@ -18,9 +18,11 @@ struct Key {
   const char* element;
   const char* attribute;
 };
+// clang-format off
 constexpr Key kKeys[] = {
     {"algorithm", "name"},        {"algorithm", "gamma"},          {"algorithm", "learning_rate"},
     {"algorithm", "comm_size"},   {"algorithm", "n_step"},         {"algorithm", "entropy_coef"},
+    {"algorithm", "entropy_coef_final"},                           {"algorithm", "entropy_anneal_steps"},
     {"algorithm", "value_coef"},  {"algorithm", "clip_norm"},      {"algorithm", "adam_beta1"},
     {"algorithm", "adam_beta2"},  {"algorithm", "adam_epsilon"},   {"algorithm", "critic_inputs"},
     {"network", "comm_hidden"},
@@ -31,6 +33,7 @@ constexpr Key kKeys[] = {
     {"budget", "env_steps"},      {"budget", "episodes"},          {"output", "dir"},
     {"output", "checkpoint_every"},
 };
+// clang-format on
 constexpr const char* kElements[] = {"algorithm", "network", "channel", "original", "workers", "budget", "output"};
 
 // The document's values as text, keyed "element.attribute" ("name", "seed" for the root,
@@ -132,6 +135,8 @@ Experiment build(const core::XmlElement& root, const std::string& source) {
   c.comm_size = alg.get<int>("comm_size");
   c.n_step = alg.get<int>("n_step");
   c.entropy_coef = alg.get<double>("entropy_coef");
+  c.entropy_coef_final = alg.get<double>("entropy_coef_final");
+  c.entropy_anneal_steps = alg.get<std::int64_t>("entropy_anneal_steps");
   c.value_coef = alg.get<double>("value_coef");
   c.clip_norm = alg.get<double>("clip_norm");
   c.adam.beta1 = alg.get<double>("adam_beta1");
@@ -230,6 +235,8 @@ std::string experiment_to_xml(const Experiment& e) {
       {"algorithm.comm_size", std::to_string(c.comm_size)},
       {"algorithm.n_step", std::to_string(c.n_step)},
       {"algorithm.entropy_coef", num(c.entropy_coef)},
+      {"algorithm.entropy_coef_final", num(c.entropy_coef_final)},
+      {"algorithm.entropy_anneal_steps", std::to_string(c.entropy_anneal_steps)},
       {"algorithm.value_coef", num(c.value_coef)},
       {"algorithm.clip_norm", num(c.clip_norm)},
       {"algorithm.adam_beta1", num(c.adam.beta1)},

@@ -44,6 +44,29 @@ TEST(Experiment, OverridesAreAppliedAndValidated) {
   EXPECT_EQ(e.env_params[1].first, "intersections");
 }
 
+// The entropy weight is constant unless annealed: then it goes linearly from entropy_coef to
+// entropy_coef_final over the first entropy_anneal_steps env steps, and stays there.
+TEST(Experiment, TheEntropyWeightIsAnnealedLinearlyWhenAsked) {
+  const auto constant = parse_experiment(valid(), "valid.xml");
+  EXPECT_EQ(constant.a3c3.entropy_anneal_steps, 0);
+  EXPECT_DOUBLE_EQ(entropy_coef_at(constant.a3c3, 0), 0.01);
+  EXPECT_DOUBLE_EQ(entropy_coef_at(constant.a3c3, 1000000000), 0.01);
+  const auto e = parse_experiment(valid(), "valid.xml",
+                                  {"algorithm.entropy_coef=0.3", "algorithm.entropy_coef_final=0.01",
+                                   "algorithm.entropy_anneal_steps=1000"});
+  EXPECT_DOUBLE_EQ(entropy_coef_at(e.a3c3, 0), 0.3);
+  EXPECT_NEAR(entropy_coef_at(e.a3c3, 500), 0.155, 1e-15);
+  EXPECT_NEAR(entropy_coef_at(e.a3c3, 1000), 0.01, 1e-15);
+  EXPECT_NEAR(entropy_coef_at(e.a3c3, 5000), 0.01, 1e-15);
+  const auto again = parse_experiment(experiment_to_xml(e), "resolved.xml");
+  EXPECT_DOUBLE_EQ(again.a3c3.entropy_coef_final, 0.01);
+  EXPECT_EQ(again.a3c3.entropy_anneal_steps, 1000);
+  EXPECT_THROW(parse_experiment(valid(), "valid.xml", {"algorithm.entropy_anneal_steps=-1"}),
+               core::ConfigError);
+  EXPECT_THROW(parse_experiment(valid(), "valid.xml", {"algorithm.entropy_coef_final=-0.1"}),
+               core::ConfigError);
+}
+
 TEST(Experiment, CriticInputsSelectActionsAndMessages) {
   EXPECT_FALSE(parse_experiment(valid(), "valid.xml").a3c3.critic_actions);  // default 0 (a3c3.md §1.1)
   for (int k = 0; k < 8; ++k) {

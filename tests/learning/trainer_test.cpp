@@ -76,6 +76,24 @@ TEST(Trainer, ResumeFromACheckpointContinuesIdentically) {
   EXPECT_EQ(w.optimizer.step, s.optimizer.step);
 }
 
+// An annealed entropy weight follows the run's env steps, which the checkpoint keeps: the resumed
+// run goes on with the weight the whole one had, and the weight changes the run.
+TEST(Trainer, ResumeContinuesAnAnnealedEntropyWeightIdentically) {
+  ScratchDir dir("resume_anneal");
+  const auto reg = test_registry();
+  const std::vector<std::string> anneal{"algorithm.entropy_coef=0.5", "algorithm.entropy_coef_final=0.01",
+                                        "algorithm.entropy_anneal_steps=400"};
+  train(traffic(dir.path() / "whole", 16, 1, anneal), reg, {});
+  train(traffic(dir.path() / "split", 7, 1, anneal), reg, {});
+  TrainerOptions resume;
+  resume.resume_from = dir.path() / "split" / "checkpoint.ckpt";
+  train(traffic(dir.path() / "split", 16, 1, anneal), reg, resume);
+  EXPECT_EQ(read_text(dir.path() / "whole" / "metrics.csv"), read_text(dir.path() / "split" / "metrics.csv"));
+  train(traffic(dir.path() / "constant", 16), reg, {});
+  EXPECT_NE(read_text(dir.path() / "whole" / "metrics.csv"),
+            read_text(dir.path() / "constant" / "metrics.csv"));
+}
+
 TEST(Trainer, ResumeRefusesACheckpointOfOtherNetworks) {
   ScratchDir dir("resume_mismatch");
   const auto reg = test_registry();
