@@ -39,8 +39,8 @@ struct A3c3Config {
   int n_step = 25;
   double entropy_coef = 0.01;
   // Beyond the original: the entropy weight goes linearly from entropy_coef to
-  // entropy_coef_final over the run's first entropy_anneal_steps env steps (0: constant). An
-  // exploring start that then commits to a protocol, in one run.
+  // entropy_coef_final over the run's first entropy_anneal_steps env steps (0: constant), for
+  // an exploring start that commits later, in one run (docs/results/poc.md measures it).
   double entropy_coef_final = 0.0;
   std::int64_t entropy_anneal_steps = 0;
   double value_coef = 0.5;  // on value_loss = 0.5 Σ (R - V)^2, so 0.25 on the squared TD errors

@@ -31,8 +31,8 @@ A3c3Worker::A3c3Worker(const A3c3Model& model, const A3c3Config& config,
                        std::unique_ptr<envs::MultiAgentEnv> env, SharedParameters& global, int worker_id,
                        std::uint64_t seed)
     : model_(model),
+      schedule_(config),
       config_(config),
-      entropy_start_(config.entropy_coef),
       env_(std::move(env)),
       global_(global),
       id_(worker_id),
@@ -76,9 +76,7 @@ void A3c3Worker::record(int t, const envs::TimeStep& ts) {
 }
 
 EpisodeSummary A3c3Worker::run_episode(std::int64_t episode, std::int64_t run_env_steps) {
-  A3c3Config schedule = config_;
-  schedule.entropy_coef = entropy_start_;
-  config_.entropy_coef = entropy_coef_at(schedule, run_env_steps);
+  config_.entropy_coef = entropy_coef_at(schedule_, run_env_steps);
   EpisodeSummary summary;
   global_.copy_to(local_);
   Rng rng = episode_rng(seed_, id_, episode);

@@ -78,8 +78,8 @@ class A3c3Worker {
   void apply(std::span<float> grad, ParamRange range, const char* what, int agent, std::int64_t episode, int step);
 
   A3c3Model model_;
-  A3c3Config config_;  // its entropy weight is the episode's
-  double entropy_start_;
+  const A3c3Config schedule_;  // as given
+  A3c3Config config_;          // as given, with this episode's entropy weight
   std::unique_ptr<envs::MultiAgentEnv> env_;
   SharedParameters& global_;
   int id_;
