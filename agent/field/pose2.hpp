@@ -33,6 +33,8 @@ struct Pose2 {
   Pose2 moved(const Pose2& delta) const {
     return {to_field(delta.position), wrap_angle(heading_rad + delta.heading_rad)};
   }
+  // The frame this pose is given in, seen from the pose: p.moved(p.inverse()) is the identity.
+  Pose2 inverse() const { return {to_relative(Eigen::Vector2d::Zero()), wrap_angle(-heading_rad)}; }
 };
 
 }  // namespace ssl::agent

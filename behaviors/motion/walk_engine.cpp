@@ -92,14 +92,9 @@ agent::Pose2 WalkEngine::rest_shift() const {
         left ? spread - spawn_left_.translation().x() : -spread - spawn_right_.translation().x();
     return agent::Pose2{{o.forward_m, place + o.left_m}, o.yaw_rad};
   };
-  auto inverse = [](const agent::Pose2& p) {
-    const double c = std::cos(p.heading_rad), s = std::sin(p.heading_rad);
-    return agent::Pose2{{-(c * p.position.x() + s * p.position.y()), s * p.position.x() - c * p.position.y()},
-                        -p.heading_rad};
-  };
   // The body over a planted foot that goes from `from` to `to` in the walking frame.
   auto over = [&](const FootOffset& from, const FootOffset& to, bool left) {
-    return foot(from, left).moved(inverse(foot(to, left)));
+    return foot(from, left).moved(foot(to, left).inverse());
   };
   agent::Pose2 shift;
   WalkEngine e = *this;

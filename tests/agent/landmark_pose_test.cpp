@@ -31,6 +31,10 @@ TEST(Pose2, RelativeAndBack) {
   EXPECT_NEAR((p.to_field({0, 1}) - Eigen::Vector2d(0, 2)).norm(), 0, 1e-12);     // to the left
   const Pose2 m = p.moved({{1, 0}, 0.5});
   EXPECT_NEAR((m.position - Eigen::Vector2d(1, 3)).norm(), 0, 1e-12);
+  const Pose2 back = m.moved(m.inverse());
+  EXPECT_NEAR(back.position.norm(), 0, 1e-12);
+  EXPECT_NEAR(back.heading_rad, 0, 1e-12);
+  EXPECT_NEAR((p.inverse().position - Eigen::Vector2d(-2, 1)).norm(), 0, 1e-12);  // the origin from p
   EXPECT_NEAR(wrap_angle(3 * std::numbers::pi), std::numbers::pi, 1e-12);
   EXPECT_NEAR(wrap_angle(-3 * std::numbers::pi), std::numbers::pi, 1e-12);
 }
